@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_vehicle bench_vehicle.cpp)
+target_link_libraries(bench_vehicle PRIVATE auvnav::sim benchmark::benchmark)
+auvnav_set_warnings(bench_vehicle)
+set_target_properties(bench_vehicle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

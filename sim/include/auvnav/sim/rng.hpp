@@ -1,0 +1,49 @@
+// Seeded randomness. Every random draw in auvnav comes from an Rng owned by the episode that
+// uses it, so that one seed gives one result and episodes can run in parallel without sharing.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace auvnav::sim {
+
+// SplitMix64 finalizer: turns (seed, stream) into a well-mixed seed for an independent stream,
+// e.g. one per episode of a suite, so that episode k's draws do not depend on how many episodes
+// ran before it or on which thread.
+constexpr std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// A copyable random generator. The engine (mt19937_64) has a standardized output sequence, and
+// the distributions are written here rather than taken from <random>, whose distributions differ
+// between standard libraries: the same seed draws the same numbers with any compiler.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed = 0) : engine_(seed) {}
+
+  // Uniform in [0, 1), 53 random bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+  // Standard normal (Box-Muller; one draw per call keeps the generator state simple to reason
+  // about).
+  double normal() {
+    const double u1 = 1.0 - uniform();  // (0, 1], so the log is finite
+    const double u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+  }
+  double normal(double mean, double stddev) { return mean + stddev * normal(); }
+
+  std::uint64_t next_u64() { return engine_(); }
+
+  bool operator==(const Rng& other) const { return engine_ == other.engine_; }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace auvnav::sim

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# auvnav_test(name source... LIBS ...): one gtest binary, its tests registered with CTest.
+function(auvnav_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  auvnav_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+auvnav_test(test_remus100_physics test_remus100_physics.cpp LIBS auvnav::sim)
+auvnav_test(test_ocean_determinism test_ocean_determinism.cpp LIBS auvnav::sim)
+auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav)
+# The third-party headers are not ours to keep warning-free.
+target_compile_options(test_toolchain PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+
+# The command line, as a user runs it.
+add_test(NAME cli_trial_turn
+         COMMAND ${CMAKE_COMMAND} -DAUVNAV=$<TARGET_FILE:auvnav_cli> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_trial
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_trial.cmake)
+add_test(NAME cli_rejects_bad_option COMMAND auvnav_cli trial turn --fin-angle 45)
+set_tests_properties(cli_rejects_bad_option PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_version COMMAND auvnav_cli version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "OMPL 1\\.5")
+set_tests_properties(cli_trial_turn cli_rejects_bad_option cli_version PROPERTIES LABELS cli)
+
+# An outside project builds against the installed package with find_package(auvnav).
+add_test(NAME install_find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 900)
