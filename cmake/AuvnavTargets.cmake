@@ -6,9 +6,10 @@ function(auvnav_set_warnings target)
                                            -Wconversion -Wno-sign-conversion)
 endfunction()
 
+set(AUVNAV_SANITIZER_FLAGS -fsanitize=address,undefined)
 if(AUVNAV_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(${AUVNAV_SANITIZER_FLAGS} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(${AUVNAV_SANITIZER_FLAGS})
 endif()
 
 # auvnav_component(NAME name SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
@@ -24,6 +25,10 @@ function(auvnav_component)
       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} PUBLIC ${C_PUBLIC_DEPS} PRIVATE ${C_PRIVATE_DEPS})
     auvnav_set_warnings(${target})
+    if(AUVNAV_SANITIZE)
+      # Carried into the installed package, so that programs built against it link the runtimes.
+      target_link_options(${target} INTERFACE ${AUVNAV_SANITIZER_FLAGS})
+    endif()
   else()
     # A component whose code is still to come: it carries its dependencies already, so that the
     # toolchain is settled before the code arrives.

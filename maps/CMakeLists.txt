@@ -1,2 +1,4 @@
-# The world map: OctoMap for static obstacles, FCL for collision and clearance.
-auvnav_component(NAME maps PUBLIC_DEPS auvnav_sim auvnav_dep::octomap fcl)
+# The world map: OctoMap for static obstacles, FCL for collision and clearance, moving obstacles.
+auvnav_component(NAME maps
+  SOURCES src/geometry.cpp src/motion.cpp
+  PUBLIC_DEPS auvnav_sim auvnav_dep::octomap fcl)
