@@ -233,6 +233,14 @@ TEST(Remus100Construction, BadSettingsAreRefusedWithTheirName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mass = -1"), std::string::npos) << e.what();
   }
+  Remus100Parameters nan_coefficient;
+  nan_coefficient.n_uv = NAN;
+  try {
+    Remus100 model(nan_coefficient);
+    FAIL() << "NaN coefficient accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("Remus100Parameters.n_uv"), std::string::npos) << e.what();
+  }
   IntegratorSettings zero;
   zero.substeps = 0;
   EXPECT_THROW(Remus100(Remus100Parameters{}, ActuatorLimits{}, zero), std::invalid_argument);

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -33,13 +35,22 @@ void validate(const Remus100Parameters& p) {
   require(finite(p.i_zz) && p.i_zz > 0, "Remus100Parameters.i_zz", p.i_zz, "> 0");
   require(finite(p.length) && p.length > 0, "Remus100Parameters.length", p.length, "> 0");
   require(finite(p.diameter) && p.diameter > 0, "Remus100Parameters.diameter", p.diameter, "> 0");
-  const double all[] = {p.z_g,     p.x_u_dot, p.y_v_dot, p.y_r_dot, p.z_w_dot, p.z_q_dot, p.m_w_dot,
-                        p.m_q_dot, p.n_v_dot, p.n_r_dot, p.x_uu,    p.x_wq,    p.x_qq,    p.x_vr,
-                        p.x_rr,    p.y_vv,    p.y_rr,    p.y_uv,    p.y_ur,    p.y_uudr,  p.z_ww,
-                        p.z_qq,    p.z_uw,    p.z_uq,    p.z_uuds,  p.m_ww,    p.m_qq,    p.m_uw,
-                        p.m_uq,    p.m_uuds,  p.n_vv,    p.n_rr,    p.n_uv,    p.n_ur,    p.n_uudr};
-  for (double c : all)
-    require(finite(c), "Remus100Parameters (a hydrodynamic coefficient)", c, "finite");
+  const std::pair<const char*, double> coefficients[] = {
+      {"z_g", p.z_g},         {"x_u_dot", p.x_u_dot}, {"y_v_dot", p.y_v_dot},
+      {"y_r_dot", p.y_r_dot}, {"z_w_dot", p.z_w_dot}, {"z_q_dot", p.z_q_dot},
+      {"m_w_dot", p.m_w_dot}, {"m_q_dot", p.m_q_dot}, {"n_v_dot", p.n_v_dot},
+      {"n_r_dot", p.n_r_dot}, {"x_uu", p.x_uu},       {"x_wq", p.x_wq},
+      {"x_qq", p.x_qq},       {"x_vr", p.x_vr},       {"x_rr", p.x_rr},
+      {"y_vv", p.y_vv},       {"y_rr", p.y_rr},       {"y_uv", p.y_uv},
+      {"y_ur", p.y_ur},       {"y_uudr", p.y_uudr},   {"z_ww", p.z_ww},
+      {"z_qq", p.z_qq},       {"z_uw", p.z_uw},       {"z_uq", p.z_uq},
+      {"z_uuds", p.z_uuds},   {"m_ww", p.m_ww},       {"m_qq", p.m_qq},
+      {"m_uw", p.m_uw},       {"m_uq", p.m_uq},       {"m_uuds", p.m_uuds},
+      {"n_vv", p.n_vv},       {"n_rr", p.n_rr},       {"n_uv", p.n_uv},
+      {"n_ur", p.n_ur},       {"n_uudr", p.n_uudr}};
+  for (const auto& [name, value] : coefficients) {
+    require(finite(value), (std::string("Remus100Parameters.") + name).c_str(), value, "finite");
+  }
 }
 
 void validate(const ActuatorLimits& l) {

@@ -9,8 +9,7 @@ Simulator::Simulator(std::shared_ptr<const Remus100> model, const Ocean& ocean,
                      const VehicleState& start, std::uint64_t seed)
     : model_(std::move(model)), ocean_(ocean), rng_(seed), state_(start) {
   if (!model_) throw std::invalid_argument("Simulator: the vehicle model is null");
-  // The start must be inside the envelope, or the first step would report a divergence that
-  // the caller made.
+  // Actuators start inside their ranges: a start outside them is clamped, as the hardware would.
   state_.actuators = model_->apply_limits(start.actuators, start.actuators);
   ocean_state_ = ocean_.initial_state(rng_);
 }
