@@ -7,23 +7,25 @@ include(CMakeFindDependencyMacro)
 
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(octomap)
+find_dependency(dynamicEDT3D)
 find_dependency(fcl)
 find_dependency(ompl)
 find_dependency(Torch)
 
-if(NOT TARGET auvnav_dep::octomap)
-  add_library(auvnav_dep::octomap INTERFACE IMPORTED)
-  set_target_properties(auvnav_dep::octomap PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${OCTOMAP_INCLUDE_DIRS}"
-    INTERFACE_LINK_LIBRARIES "${OCTOMAP_LIBRARIES}")
-endif()
+# auvnav_wrap_dependency(name INCLUDES ... LIBRARIES ...): an imported interface target
+# auvnav_dep::<name> over a package's variables.
+function(auvnav_wrap_dependency name)
+  cmake_parse_arguments(W "" "" "INCLUDES;LIBRARIES" ${ARGN})
+  if(NOT TARGET auvnav_dep::${name})
+    add_library(auvnav_dep::${name} INTERFACE IMPORTED)
+    set_target_properties(auvnav_dep::${name} PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES "${W_INCLUDES}" INTERFACE_LINK_LIBRARIES "${W_LIBRARIES}")
+  endif()
+endfunction()
 
-if(NOT TARGET auvnav_dep::ompl)
-  add_library(auvnav_dep::ompl INTERFACE IMPORTED)
-  set_target_properties(auvnav_dep::ompl PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
-    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
-endif()
+auvnav_wrap_dependency(octomap INCLUDES ${OCTOMAP_INCLUDE_DIRS} LIBRARIES ${OCTOMAP_LIBRARIES})
+auvnav_wrap_dependency(dynamicedt3d INCLUDES ${DYNAMICEDT3D_INCLUDE_DIRS} LIBRARIES ${DYNAMICEDT3D_LIBRARIES})
+auvnav_wrap_dependency(ompl INCLUDES ${OMPL_INCLUDE_DIRS} LIBRARIES ${OMPL_LIBRARIES})
 
 if(NOT TARGET auvnav_dep::torch)
   add_library(auvnav_dep::torch INTERFACE IMPORTED)

@@ -1,4 +1,6 @@
-# The world map: OctoMap for static obstacles, FCL for collision and clearance, moving obstacles.
+# The world map: OctoMap for static obstacles, FCL for collision, DynamicEDT3D for distances to
+# map-only content, moving obstacles.
 auvnav_component(NAME maps
-  SOURCES src/geometry.cpp src/motion.cpp src/octree_io.cpp
-  PUBLIC_DEPS auvnav_sim auvnav_dep::octomap fcl)
+  SOURCES src/geometry.cpp src/motion.cpp src/shapes.cpp src/octree_io.cpp src/world_map.cpp
+  PUBLIC_DEPS auvnav_sim auvnav_dep::octomap
+  PRIVATE_DEPS fcl auvnav_dep::dynamicedt3d)

@@ -14,6 +14,7 @@ auvnav_test(test_remus100_physics test_remus100_physics.cpp LIBS auvnav::sim)
 auvnav_test(test_ocean_determinism test_ocean_determinism.cpp LIBS auvnav::sim)
 auvnav_test(test_maps_geometry test_maps_geometry.cpp LIBS auvnav::maps)
 auvnav_test(test_maps_octree_io test_maps_octree_io.cpp LIBS auvnav::maps)
+auvnav_test(test_world_map test_world_map.cpp LIBS auvnav::maps fcl)
 auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav)
 # The third-party headers are not ours to keep warning-free.
 target_compile_options(test_toolchain PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

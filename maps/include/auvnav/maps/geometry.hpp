@@ -9,6 +9,14 @@ namespace auvnav::maps {
 
 using sim::Vec3;
 
+// An axis-aligned box in the earth frame: the workspace, or a shape's bounding box.
+struct Bounds {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  bool contains(const Vec3& p) const {
+    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+  }
+};
+
 struct Sphere {
   Vec3 center = Vec3::Zero();
   double radius = 0.0;

@@ -8,13 +8,6 @@
 
 namespace auvnav::maps {
 
-struct Bounds {
-  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
-  bool contains(const Vec3& p) const {
-    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
-  }
-};
-
 class Motion {
  public:
   virtual ~Motion() = default;

@@ -1,0 +1,475 @@
+#include <algorithm>
+#include <cmath>
+#include <dynamicEDT3D/dynamicEDTOctomap.h>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+#include <octomap/OcTree.h>
+
+#include <auvnav/maps/octree_io.hpp>
+#include <auvnav/maps/world_map.hpp>
+
+namespace auvnav::maps {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Above this many cells the dense distance field (24 bytes a cell) is not built and map-only
+// distances fall back to FCL's distance(), which is exact but costs hundreds of microseconds.
+constexpr double kMaxDistanceFieldCells = 64e6;
+
+octomap::point3d to_point(const Vec3& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+Vec3 to_vec(const octomap::point3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
+
+std::string describe(const Vec3& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+fcl::Transform3d pose_along(const Vec3& center, const Vec3& axis) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = center;
+  tf.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
+  return tf;
+}
+
+// The hull as an FCL capsule (axis along local z) and its pose.
+struct FclCapsule {
+  fcl::Capsuled shape;
+  fcl::Transform3d pose;
+  explicit FclCapsule(const Capsule& c)
+      : shape(c.radius, std::max((c.b - c.a).norm(), 1e-9)),
+        pose(pose_along(0.5 * (c.a + c.b), (c.b - c.a).norm() > 1e-12
+                                               ? Vec3((c.b - c.a).normalized())
+                                               : Vec3::UnitZ())) {}
+};
+
+// Signed distance between the hull and a box or cylinder through FCL (GJK, about 1e-5 m). FCL
+// 0.7's signed-distance option does not report penetration for these pairs, so in contact the
+// depth comes from collide() with contacts.
+double fcl_signed_distance(const Capsule& hull, const fcl::CollisionGeometryd& shape,
+                           const fcl::Transform3d& pose) {
+  const FclCapsule cap(hull);
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(&cap.shape, cap.pose, &shape, pose, request, result);
+  if (result.min_distance > 0) return result.min_distance;
+  fcl::CollisionRequestd contact_request(1, /*enable_contact=*/true);
+  fcl::CollisionResultd contact;
+  fcl::collide(&cap.shape, cap.pose, &shape, pose, contact_request, contact);
+  if (contact.numContacts() == 0) return 0.0;  // touching
+  return -contact.getContact(0).penetration_depth;
+}
+
+double angle_above_horizontal(const Vec3& d) {
+  return std::atan2(-d.z(), std::hypot(d.x(), d.y()));
+}
+
+}  // namespace
+
+// Everything that does not move: built once, shared by copies of the map (read-only).
+struct WorldMap::Static {
+  Bounds bounds;
+  double resolution = 0.0;
+  double field_range = 0.0;
+  std::vector<Shape> shapes;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_shapes;  // null for spheres
+  std::vector<fcl::Transform3d> fcl_poses;
+  std::shared_ptr<octomap::OcTree> all;        // shapes rasterized + map files
+  std::shared_ptr<octomap::OcTree> map_only;   // map files; null without them
+  std::shared_ptr<fcl::OcTreed> fcl_map_only;  // FCL's view of map_only
+  std::unique_ptr<DynamicEDTOctomap> field;    // distances to map_only; null if too large
+
+  double map_only_distance(const Vec3& p) const;  // to the nearest map cell surface, >= 0
+};
+
+double WorldMap::Static::map_only_distance(const Vec3& p) const {
+  if (!map_only) return kInf;
+  if (field) {
+    const float d = field->getDistance(to_point(p));
+    if (d < 0) return field_range;  // outside the field's box
+    return std::max(0.0, static_cast<double>(d) - 0.5 * resolution);
+  }
+  // FCL distance() segfaults on an empty OcTree (FCL 0.7): guard it.
+  if (map_only->getNumLeafNodes() == 0) return kInf;
+  fcl::Sphered probe(1e-6);
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = p;
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(&probe, tf, fcl_map_only.get(), fcl::Transform3d::Identity(), request, result);
+  return std::max(0.0, result.min_distance);
+}
+
+namespace {
+
+void validate_spec(const WorldSpec& spec) {
+  const Bounds& b = spec.bounds;
+  if (!b.min.allFinite() || !b.max.allFinite() || !(b.max.array() > b.min.array()).all()) {
+    throw std::invalid_argument("world bounds " + describe(b.min) + " to " + describe(b.max) +
+                                ": expected finite corners with max > min on every axis");
+  }
+  if (!std::isfinite(spec.resolution) || spec.resolution <= 0 || spec.resolution > 10) {
+    throw std::invalid_argument("world resolution = " + std::to_string(spec.resolution) +
+                                ": expected a cell size in (0, 10] m");
+  }
+  if (!std::isfinite(spec.distance_field_range) || spec.distance_field_range <= 0) {
+    throw std::invalid_argument("world distance_field_range = " +
+                                std::to_string(spec.distance_field_range) + ": expected > 0 m");
+  }
+  for (std::size_t i = 0; i < spec.shapes.size(); ++i) {
+    const std::string what =
+        "static obstacle " + std::to_string(i) + " (" + shape_kind(spec.shapes[i]) + ")";
+    validate_shape(spec.shapes[i], what);
+    const Bounds box = bounding_box(spec.shapes[i]);
+    const Vec3 center = 0.5 * (box.min + box.max);
+    if (!b.contains(center)) {
+      throw std::invalid_argument(what + " centred at " + describe(center) +
+                                  " lies outside the workspace " + describe(b.min) + " to " +
+                                  describe(b.max));
+    }
+  }
+  for (std::size_t i = 0; i < spec.moving.size(); ++i) {
+    const MovingSphere& m = spec.moving[i];
+    const std::string what = "moving obstacle " + std::to_string(i);
+    if (!m.motion) throw std::invalid_argument(what + ": no motion given");
+    if (!std::isfinite(m.radius) || m.radius <= 0) {
+      throw std::invalid_argument(what + ": radius = " + std::to_string(m.radius) +
+                                  ", expected a finite value > 0 m");
+    }
+    if (const auto* track = dynamic_cast<const BackAndForth*>(m.motion.get())) {
+      for (const Vec3& end : {track->a(), track->b()}) {
+        if (!(end.array() - m.radius >= b.min.array() - 1e-9).all() ||
+            !(end.array() + m.radius <= b.max.array() + 1e-9).all()) {
+          throw std::invalid_argument(what + ": its track reaches " + describe(end) +
+                                      ", where a sphere of radius " + std::to_string(m.radius) +
+                                      " m leaves the workspace");
+        }
+      }
+    }
+  }
+}
+
+// Marks every cell whose centre lies inside the shape (clipped to the workspace).
+void rasterize(const Shape& shape, const Bounds& world, octomap::OcTree& tree) {
+  const Bounds box = bounding_box(shape);
+  const Vec3 lo = box.min.cwiseMax(world.min), hi = box.max.cwiseMin(world.max);
+  if (!(hi.array() >= lo.array()).all()) return;
+  const octomap::OcTreeKey k0 = tree.coordToKey(to_point(lo)), k1 = tree.coordToKey(to_point(hi));
+  const float occupied = tree.getClampingThresMaxLog();
+  const auto* sphere = std::get_if<Sphere>(&shape);
+  for (unsigned i = k0[0]; i <= k1[0]; ++i) {
+    const double x = tree.keyToCoord(static_cast<octomap::key_type>(i));
+    for (unsigned j = k0[1]; j <= k1[1]; ++j) {
+      const double y = tree.keyToCoord(static_cast<octomap::key_type>(j));
+      if (sphere) {  // the column's z range in closed form
+        const double dx = x - sphere->center.x(), dy = y - sphere->center.y();
+        const double h2 = sphere->radius * sphere->radius - dx * dx - dy * dy;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        const double z_lo = std::max(sphere->center.z() - h, lo.z()),
+                     z_hi = std::min(sphere->center.z() + h, hi.z());
+        if (z_hi < z_lo) continue;
+        const octomap::key_type kz0 = tree.coordToKey(z_lo), kz1 = tree.coordToKey(z_hi);
+        for (unsigned k = kz0; k <= kz1; ++k) {
+          const double z = tree.keyToCoord(static_cast<octomap::key_type>(k));
+          if (dx * dx + dy * dy + (z - sphere->center.z()) * (z - sphere->center.z()) <=
+              sphere->radius * sphere->radius) {
+            tree.setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(i),
+                                                 static_cast<octomap::key_type>(j),
+                                                 static_cast<octomap::key_type>(k)),
+                              occupied, true);
+          }
+        }
+        continue;
+      }
+      for (unsigned k = k0[2]; k <= k1[2]; ++k) {
+        const octomap::OcTreeKey key(static_cast<octomap::key_type>(i),
+                                     static_cast<octomap::key_type>(j),
+                                     static_cast<octomap::key_type>(k));
+        if (signed_distance(shape, to_vec(tree.keyToCoord(key))) <= 0) {
+          tree.setNodeValue(key, occupied, true);
+        }
+      }
+    }
+  }
+}
+
+// Copies the occupied cells of a loaded file into `into` (same resolution), expanding pruned
+// leaves into cells.
+void merge_occupied(const octomap::OcTree& from, octomap::OcTree& into) {
+  const double res = into.getResolution();
+  const float occupied = into.getClampingThresMaxLog();
+  for (auto it = from.begin_leafs(); it != from.end_leafs(); ++it) {
+    if (!from.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    const Vec3 corner = to_vec(it.getCoordinate()) - Vec3::Constant(0.5 * size - 0.5 * res);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int c = 0; c < n; ++c) {
+          into.setNodeValue(to_point(corner + res * Vec3(a, b, c)), occupied, true);
+        }
+  }
+}
+
+}  // namespace
+
+WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
+  validate_spec(spec);
+  auto s = std::make_shared<Static>();
+  s->bounds = spec.bounds;
+  s->resolution = spec.resolution;
+  s->field_range = spec.distance_field_range;
+  s->shapes = spec.shapes;
+  s->all = std::make_shared<octomap::OcTree>(spec.resolution);
+  for (const Shape& shape : spec.shapes) {
+    rasterize(shape, spec.bounds, *s->all);
+    if (const auto* b = std::get_if<Box>(&shape)) {
+      s->fcl_shapes.push_back(std::make_shared<fcl::Boxd>(2.0 * b->half_extents));
+      fcl::Transform3d tf = fcl::Transform3d::Identity();
+      tf.translation() = b->center;
+      tf.linear() = Eigen::AngleAxisd(b->yaw, Vec3::UnitZ()).toRotationMatrix();
+      s->fcl_poses.push_back(tf);
+    } else if (const auto* c = std::get_if<Cylinder>(&shape)) {
+      s->fcl_shapes.push_back(std::make_shared<fcl::Cylinderd>(c->radius, 2.0 * c->half_length));
+      s->fcl_poses.push_back(pose_along(c->center, c->axis));
+    } else {
+      s->fcl_shapes.push_back(nullptr);
+      s->fcl_poses.push_back(fcl::Transform3d::Identity());
+    }
+  }
+  if (!spec.map_files.empty()) {
+    s->map_only = std::make_shared<octomap::OcTree>(spec.resolution);
+    for (const auto& file : spec.map_files) {
+      const std::unique_ptr<octomap::OcTree> loaded = load_octree(file);
+      if (std::abs(loaded->getResolution() - spec.resolution) > 1e-9) {
+        throw std::runtime_error(file.string() + ": resolution " +
+                                 std::to_string(loaded->getResolution()) +
+                                 " m differs from the world's " + std::to_string(spec.resolution) +
+                                 " m: expected equal (set the world resolution to the file's)");
+      }
+      merge_occupied(*loaded, *s->map_only);
+      merge_occupied(*loaded, *s->all);
+    }
+    s->map_only->updateInnerOccupancy();
+    s->map_only->prune();
+    s->fcl_map_only =
+        std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(s->map_only));
+    const Vec3 extent = spec.bounds.max - spec.bounds.min;
+    const double cells = (extent / spec.resolution).prod();
+    if (cells <= kMaxDistanceFieldCells) {
+      const auto range = static_cast<float>(spec.distance_field_range);  // metres
+      s->field = std::make_unique<DynamicEDTOctomap>(
+          range, s->map_only.get(), to_point(spec.bounds.min), to_point(spec.bounds.max), false);
+      s->field->update();
+    }
+  }
+  s->all->updateInnerOccupancy();
+  s->all->prune();
+  static_ = std::move(s);
+  set_time(0.0);
+}
+
+WorldMap::~WorldMap() = default;
+WorldMap::WorldMap(const WorldMap&) = default;
+WorldMap& WorldMap::operator=(const WorldMap&) = default;
+WorldMap::WorldMap(WorldMap&&) noexcept = default;
+WorldMap& WorldMap::operator=(WorldMap&&) noexcept = default;
+
+const Bounds& WorldMap::bounds() const {
+  return static_->bounds;
+}
+double WorldMap::resolution() const {
+  return static_->resolution;
+}
+const std::vector<Shape>& WorldMap::shapes() const {
+  return static_->shapes;
+}
+bool WorldMap::has_map_content() const {
+  return static_->map_only != nullptr;
+}
+const octomap::OcTree& WorldMap::octree() const {
+  return *static_->all;
+}
+
+void WorldMap::set_time(double t) {
+  time_ = t;
+  moving_now_.resize(moving_.size());
+  for (std::size_t i = 0; i < moving_.size(); ++i)
+    moving_now_[i] = moving_[i].at(t);
+}
+
+double WorldMap::clearance(const Capsule& hull) const {
+  const Static& s = *static_;
+  double best = kInf;
+  for (std::size_t i = 0; i < s.shapes.size(); ++i) {
+    if (const auto* sphere = std::get_if<Sphere>(&s.shapes[i])) {
+      best = std::min(best, signed_distance(hull, *sphere));
+    } else {
+      best = std::min(best, fcl_signed_distance(hull, *s.fcl_shapes[i], s.fcl_poses[i]));
+    }
+  }
+  for (const Sphere& m : moving_now_)
+    best = std::min(best, signed_distance(hull, m));
+  if (s.map_only) {
+    // Sample the hull's axis at half-cell spacing: the map is no finer than its cells.
+    const double len = (hull.b - hull.a).norm();
+    const int n = 1 + static_cast<int>(std::ceil(len / (0.5 * s.resolution)));
+    for (int i = 0; i <= n; ++i) {
+      const Vec3 p = hull.a + (hull.b - hull.a) * (static_cast<double>(i) / n);
+      best = std::min(best, std::max(0.0, s.map_only_distance(p) - hull.radius));
+    }
+  }
+  return best;
+}
+
+bool WorldMap::in_collision(const Capsule& hull) const {
+  const Static& s = *static_;
+  for (std::size_t i = 0; i < s.shapes.size(); ++i) {
+    if (const auto* sphere = std::get_if<Sphere>(&s.shapes[i])) {
+      if (signed_distance(hull, *sphere) <= 0) return true;
+    } else if (fcl_signed_distance(hull, *s.fcl_shapes[i], s.fcl_poses[i]) <= 0) {
+      return true;
+    }
+  }
+  for (const Sphere& m : moving_now_) {
+    if (signed_distance(hull, m) <= 0) return true;
+  }
+  if (s.fcl_map_only && s.map_only->getNumLeafNodes() > 0) {
+    const FclCapsule cap(hull);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&cap.shape, cap.pose, s.fcl_map_only.get(), fcl::Transform3d::Identity(), request,
+                 result);
+    if (result.isCollision()) return true;
+  }
+  return false;
+}
+
+std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) const {
+  const Static& s = *static_;
+  std::vector<NearbyObstacle> out;
+  out.reserve(s.shapes.size() + moving_now_.size() + 1);
+  auto add = [&](NearbyObstacle o) {
+    const Vec3 d = o.center - point;
+    o.bearing = std::atan2(d.y(), d.x());
+    o.elevation = angle_above_horizontal(d);
+    out.push_back(o);
+  };
+  for (std::size_t i = 0; i < s.shapes.size(); ++i) {
+    NearbyObstacle o;
+    o.source = NearbyObstacle::Source::shape;
+    o.index = static_cast<int>(i);
+    if (const auto* sphere = std::get_if<Sphere>(&s.shapes[i])) {
+      o.center = sphere->center;
+      o.radius = sphere->radius;
+      o.distance = signed_distance(point, *sphere);
+    } else {
+      // The sphere tangent to the surface at the nearest point, on the obstacle's side.
+      const Vec3 surface = nearest_surface_point(s.shapes[i], point);
+      o.distance = signed_distance(s.shapes[i], point);
+      o.radius = equivalent_radius(s.shapes[i]);
+      const Vec3 to_surface = surface - point;
+      const double n = to_surface.norm();
+      const Vec3 inward =
+          n > 1e-12 ? Vec3((o.distance >= 0 ? 1.0 : -1.0) * to_surface / n) : Vec3::UnitX();
+      o.center = surface + o.radius * inward;
+    }
+    add(o);
+  }
+  for (std::size_t i = 0; i < moving_now_.size(); ++i) {
+    NearbyObstacle o;
+    o.source = NearbyObstacle::Source::moving;
+    o.index = static_cast<int>(i);
+    o.center = moving_now_[i].center;
+    o.radius = moving_now_[i].radius;
+    o.velocity = moving_[i].motion->velocity(time_);
+    o.distance = signed_distance(point, moving_now_[i]);
+    add(o);
+  }
+  if (s.field) {
+    // Map-only content: the nearest occupied cell, as a sphere of the cell's extent.
+    float d = 0;
+    octomap::point3d cell;
+    s.field->getDistanceAndClosestObstacle(to_point(point), d, cell);
+    if (d >= 0 && d < s.field->getMaxDist()) {  // at the range there may be no closest cell
+      NearbyObstacle o;
+      o.source = NearbyObstacle::Source::map_cell;
+      o.center = to_vec(cell);
+      o.radius = 0.5 * s.resolution;
+      o.distance = (point - o.center).norm() - o.radius;
+      add(o);
+    }
+  }
+  const std::size_t n = std::min(k, out.size());
+  std::partial_sort(
+      out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n), out.end(),
+      [](const NearbyObstacle& a, const NearbyObstacle& b) { return a.distance < b.distance; });
+  out.resize(n);
+  return out;
+}
+
+std::optional<double> WorldMap::cast_ray(const Vec3& origin, const Vec3& direction,
+                                         double max_range) const {
+  const octomap::OcTree& tree = *static_->all;
+  const Vec3 dir = direction.normalized();
+  double best = kInf;
+  // castRay() returns at once from an occupied start cell: answer that case first.
+  const octomap::OcTreeNode* start = tree.search(to_point(origin));
+  if (start && tree.isNodeOccupied(start)) return 0.0;
+  octomap::point3d end;
+  if (tree.castRay(to_point(origin), to_point(dir), end, /*ignoreUnknownCells=*/true, max_range)) {
+    octomap::point3d hit;
+    const bool surface = tree.getRayIntersection(to_point(origin), to_point(dir), end, hit);
+    best = ((surface ? to_vec(hit) : to_vec(end)) - origin).norm();
+  }
+  for (const Sphere& m : moving_now_) {  // ray-sphere in closed form
+    const Vec3 oc = origin - m.center;
+    const double b = oc.dot(dir), c = oc.squaredNorm() - m.radius * m.radius;
+    if (c <= 0) return 0.0;  // inside
+    const double disc = b * b - c;
+    if (disc < 0) continue;
+    const double t = -b - std::sqrt(disc);
+    if (t >= 0) best = std::min(best, t);
+  }
+  if (best <= max_range) return best;
+  return std::nullopt;
+}
+
+double WorldMap::static_clearance(const Vec3& point) const {
+  const Static& s = *static_;
+  double best = s.map_only_distance(point);
+  for (const Shape& shape : s.shapes)
+    best = std::min(best, signed_distance(shape, point));
+  return best;
+}
+
+bool WorldMap::is_valid(const Vec3& point, double inflation) const {
+  const Bounds& b = static_->bounds;
+  if (!point.allFinite()) return false;
+  if (!(point.array() - inflation >= b.min.array()).all() ||
+      !(point.array() + inflation <= b.max.array()).all()) {
+    return false;
+  }
+  return static_clearance(point) >= inflation;
+}
+
+void WorldMap::save(const std::filesystem::path& path) const {
+  save_octree(*static_->all, path);
+}
+
+}  // namespace auvnav::maps
