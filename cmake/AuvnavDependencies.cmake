@@ -10,6 +10,8 @@ find_dependency(octomap)
 find_dependency(dynamicEDT3D)
 find_dependency(fcl)
 find_dependency(ompl)
+find_dependency(yaml-cpp)
+find_dependency(nlohmann_json 3)
 find_dependency(Torch)
 
 # auvnav_wrap_dependency(name INCLUDES ... LIBRARIES ...): an imported interface target

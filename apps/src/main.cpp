@@ -12,6 +12,7 @@
 #include <torch/version.h>
 
 #include "output.hpp"
+#include "run_command.hpp"
 #include "trials.hpp"
 
 namespace {
@@ -116,6 +117,8 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/trial";
   std::vector<double> current, current_sigma, disturbance;
   add_trial_command(app, trial_options, out_dir, current, current_sigma, disturbance);
+  auvnav::apps::RunOptions run_options;
+  auvnav::apps::add_run_command(app, run_options);
   auto* version = app.add_subcommand("version", "Print the versions of auvnav and its libraries");
   CLI11_PARSE(app, argc, argv);
 
@@ -124,6 +127,7 @@ int main(int argc, char** argv) {
       print_version();
       return 0;
     }
+    if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {
     std::cerr << "auvnav: " << e.what() << "\n";

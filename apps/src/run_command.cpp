@@ -1,0 +1,65 @@
+#include "run_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/missions/episode.hpp>
+#include <auvnav/missions/results.hpp>
+
+namespace auvnav::apps {
+
+void add_run_command(CLI::App& app, RunOptions& o) {
+  auto* run = app.add_subcommand("run",
+                                 "Fly a mission file: targets in order, until success, "
+                                 "collision, timeout or divergence");
+  run->add_option("mission", o.mission, "Mission file (YAML, docs/mission-format.md)")->required();
+  run->add_option("--controller", o.controller, "Controller name, instead of the mission's");
+  run->add_option("--plugin", o.plugins,
+                  "Shared library registering more controllers (repeatable)");
+  run->add_option("--out", o.out, "Folder for trajectory.csv and summary.json");
+  run->add_flag("--quiet", o.quiet, "Print nothing but errors");
+}
+
+int run_mission_command(const RunOptions& o) {
+  missions::Mission mission = missions::load_mission(o.mission);
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  std::vector<std::string> plugins = o.plugins;
+  if (!mission.controller.plugin.empty()) plugins.push_back(mission.controller.plugin);
+  for (const std::string& lib : plugins)
+    registry.load_plugin(lib);
+
+  controllers::Parameters params = mission.controller.parameters;
+  std::string name = mission.controller.name;
+  if (!o.controller.empty() && o.controller != name) {
+    name = o.controller;
+    params = {};  // the mission's parameters belong to its own controller
+  }
+  std::unique_ptr<controllers::Controller> controller = registry.create(name, params);
+
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  const maps::WorldMap world(mission.world);
+  missions::check_mission_geometry(mission, world, vehicle->parameters());
+  const missions::EpisodeResult result =
+      missions::run_episode(mission, *controller, vehicle, world);
+
+  const std::string out = o.out.empty() ? "out/run/" + mission.name : o.out;
+  missions::write_episode(out, result, mission, name);
+  const missions::EpisodeSummary& s = result.summary;
+  if (!o.quiet) {
+    std::printf("%s with %s: %s (%s)\n", mission.name.c_str(), name.c_str(),
+                missions::to_string(s.status), s.detail.c_str());
+    std::printf(
+        "  targets %d/%d, min clearance %.2f m, path %.1f m (%.2f x straight), %d steps, "
+        "%.1f s simulated, %.1f us/step in the controller\n",
+        s.targets_reached, s.target_count, s.min_clearance, s.path_length,
+        s.straight_line > 0 ? s.path_length / s.straight_line : 0.0, s.steps, s.sim_time,
+        s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0);
+    std::printf("  wrote %s/trajectory.csv and %s/summary.json\n", out.c_str(), out.c_str());
+  }
+  return s.status == missions::EpisodeStatus::success ? 0 : 4;
+}
+
+}  // namespace auvnav::apps

@@ -1,0 +1,63 @@
+// Controllers by name: the built-in ones, registered explicitly, and those of plugin libraries.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <auvnav/controllers/controller.hpp>
+#include <auvnav/controllers/parameters.hpp>
+
+// Bumped whenever Controller, Perception, MissionContext or Registry change in a way that breaks
+// binary compatibility; a plugin built against another version is refused.
+#define AUVNAV_CONTROLLER_INTERFACE_VERSION 1
+
+namespace auvnav::controllers {
+
+// Builds a configured controller, or throws ConfigError naming the parameter.
+using Factory = std::function<std::unique_ptr<Controller>(const Parameters&)>;
+
+class Registry {
+ public:
+  // Throws std::invalid_argument if the name is taken or empty.
+  void add(const std::string& name, const std::string& description, Factory factory);
+
+  // A configured controller. Throws ConfigError for an unknown name (listing the known ones) or
+  // for bad or unknown parameters.
+  std::unique_ptr<Controller> create(const std::string& name, Parameters params) const;
+
+  bool contains(const std::string& name) const { return entries_.count(name) > 0; }
+  std::vector<std::string> names() const;
+  const std::string& description(const std::string& name) const;
+
+  // Loads a shared library and lets it register its controllers. Throws std::runtime_error naming
+  // the library when it cannot be opened, lacks the registration function, or was built against
+  // another interface version. Returns the names it added.
+  std::vector<std::string> load_plugin(const std::string& path);
+
+ private:
+  struct Entry {
+    std::string description;
+    Factory factory;
+  };
+  std::map<std::string, Entry> entries_;
+  std::vector<std::shared_ptr<void>> libraries_;  // kept open while controllers may exist
+};
+
+// Registers los_pid and pid_apf (and, as later components add theirs, the rest).
+void register_builtin_controllers(Registry& registry);
+
+}  // namespace auvnav::controllers
+
+// What a plugin library exports: its interface version, and a function that adds its controllers.
+// Use it once in a plugin's source:  AUVNAV_CONTROLLER_PLUGIN(my_register_function)
+#define AUVNAV_CONTROLLER_PLUGIN(register_function)                                         \
+  extern "C" __attribute__((visibility("default"))) int auvnav_plugin_interface_version() { \
+    return AUVNAV_CONTROLLER_INTERFACE_VERSION;                                             \
+  }                                                                                         \
+  extern "C" __attribute__((visibility("default"))) void auvnav_plugin_register(            \
+      auvnav::controllers::Registry* registry) {                                            \
+    register_function(*registry);                                                           \
+  }

@@ -1,0 +1,142 @@
+// The classical controllers: los_pid (LOS guidance straight at the target, no avoidance) and
+// pid_apf (the paper's baseline: a local APF path recomputed every few steps, tracked by LOS +
+// PID).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <auvnav/controllers/autopilot.hpp>
+#include <auvnav/controllers/registry.hpp>
+
+namespace auvnav::controllers {
+namespace {
+
+double leg_speed(const Perception& p, double fallback) {
+  return p.target && p.target->speed ? *p.target->speed : fallback;
+}
+
+class LosPid final : public Controller {
+ public:
+  explicit LosPid(const Parameters& p)
+      : autopilot_(AutopilotSettings::from(p)),
+        steep_(autopilot_.settings().max_pitch),
+        cruise_speed_(p.number_in("speed", 1.5, 0.5, 2.5)) {}
+
+  void reset(const MissionContext& context) override {
+    autopilot_.reset();
+    steep_.reset();
+    dt_ = context.vehicle ? context.vehicle->control_step() : 0.1;
+  }
+
+  void on_target(int) override { steep_.reset(); }
+
+  sim::ActuatorCommand act(const Perception& p) override {
+    const LosAngles los =
+        los_angles(*p.vehicle, steep_.aim(*p.vehicle, p.target->position), p.ground_velocity);
+    return autopilot_.command(*p.vehicle, {los.heading, los.elevation, leg_speed(p, cruise_speed_)},
+                              dt_);
+  }
+
+ private:
+  Autopilot autopilot_;
+  SteepTargetGuard steep_;
+  double cruise_speed_;
+  double dt_ = 0.1;
+};
+
+class PidApf final : public Controller {
+ public:
+  explicit PidApf(const Parameters& p)
+      : autopilot_(AutopilotSettings::from(p)),
+        steep_(autopilot_.settings().max_pitch),
+        cruise_speed_(p.number_in("speed", 1.6, 0.5, 2.5)),
+        avoid_speed_(p.number_in("avoid_speed", 1.4, 0.5, 2.5)),
+        replan_every_(static_cast<int>(p.number_in("replan_every", 5, 1, 1000))),
+        lookahead_(p.number_in("lookahead", 4.0, 0.5, 50.0)),
+        neighbours_(static_cast<int>(p.number_in("obstacles", 8, 1, 64))),
+        safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)) {
+    field_.attraction = p.number_in("attraction", field_.attraction, 0.0, 1e3);
+    field_.repulsion = p.number_in("repulsion", field_.repulsion, 0.0, 1e4);
+    field_.influence = p.number_in("influence", field_.influence, 0.1, 100.0);
+    field_.vortex = p.number_in("vortex", field_.vortex, 0.0, 100.0);
+    field_.goal_exponent = p.number_in("goal_exponent", field_.goal_exponent, 0.0, 5.0);
+    path_.step = p.number_in("path_step", path_.step, 0.1, 10.0);
+    path_.points = static_cast<int>(p.number_in("path_points", path_.points, 2, 200));
+    path_.smoothing = p.number_in("path_smoothing", path_.smoothing, 0.0, 0.95);
+    path_.max_climb = autopilot_.settings().max_pitch;
+  }
+
+  Capabilities capabilities() const override {
+    Capabilities c;
+    c.nearest_obstacles = neighbours_;
+    return c;
+  }
+
+  void reset(const MissionContext& context) override {
+    autopilot_.reset();
+    steep_.reset();
+    dt_ = context.vehicle ? context.vehicle->control_step() : 0.1;
+    path_points_.clear();
+  }
+
+  void on_target(int) override {
+    path_points_.clear();
+    steep_.reset();
+  }
+
+  sim::ActuatorCommand act(const Perception& p) override {
+    const sim::VehicleState& s = *p.vehicle;
+    const Vec3 goal = steep_.aim(s, p.target->position);
+    double nearest = 1e9;
+    if (path_points_.empty() || p.step % replan_every_ == 0) {
+      // Obstacles grow by the hull's half length and a margin: the field keeps the whole body away.
+      std::vector<FieldObstacle> obstacles;
+      for (const maps::NearbyObstacle& o : *p.nearest) {
+        obstacles.push_back({o.center, o.radius + 0.8 + safety_margin_, o.velocity});
+      }
+      path_.speed = std::max(s.u(), 0.5);
+      path_points_ = apf_local_path(s.position, sim::body_to_earth(s.pitch, s.yaw).col(0), goal,
+                                    obstacles, field_, path_);
+    }
+    for (const maps::NearbyObstacle& o : *p.nearest)
+      nearest = std::min(nearest, o.distance);
+    const Vec3 aim = lookahead_point(s.position);
+    const LosAngles los = los_angles(s, aim, p.ground_velocity);
+    const double speed = nearest < field_.influence ? avoid_speed_ : leg_speed(p, cruise_speed_);
+    return autopilot_.command(s, {los.heading, los.elevation, speed}, dt_);
+  }
+
+ private:
+  // The first path point at least `lookahead_` from the vehicle (the path's end if none is).
+  Vec3 lookahead_point(const Vec3& position) const {
+    for (const Vec3& q : path_points_) {
+      if ((q - position).norm() >= lookahead_) return q;
+    }
+    return path_points_.back();
+  }
+
+  Autopilot autopilot_;
+  SteepTargetGuard steep_;
+  ApfSettings field_;
+  PathSettings path_;
+  double cruise_speed_, avoid_speed_;
+  int replan_every_;
+  double lookahead_;
+  int neighbours_;
+  double safety_margin_;
+  double dt_ = 0.1;
+  std::vector<Vec3> path_points_;
+};
+
+}  // namespace
+
+void register_builtin_controllers(Registry& registry) {
+  registry.add("los_pid", "LOS guidance straight at each target with PID autopilots; no avoidance",
+               [](const Parameters& p) { return std::make_unique<LosPid>(p); });
+  registry.add("pid_apf",
+               "the paper's baseline: an APF local path recomputed every few steps, tracked by "
+               "LOS and speed-scheduled PID",
+               [](const Parameters& p) { return std::make_unique<PidApf>(p); });
+}
+
+}  // namespace auvnav::controllers

@@ -1,0 +1,119 @@
+#include <algorithm>
+#include <cmath>
+
+#include <auvnav/controllers/guidance.hpp>
+
+namespace auvnav::controllers {
+
+double sideslip(const sim::VehicleState& s) {
+  return std::atan2(s.v(), std::hypot(s.u(), s.w()));
+}
+
+LosAngles los_angles(const sim::VehicleState& s, const Vec3& point) {
+  const Vec3 d = point - s.position;
+  LosAngles a;
+  a.horizontal_distance = std::hypot(d.x(), d.y());
+  a.distance = d.norm();
+  a.bearing = std::atan2(d.y(), d.x());
+  a.heading = sim::wrap_angle(a.bearing - sideslip(s));
+  a.elevation = -std::atan2(d.z(), a.horizontal_distance);
+  return a;
+}
+
+Vec3 SteepTargetGuard::aim(const sim::VehicleState& s, const Vec3& goal) {
+  const Vec3 d = goal - s.position;
+  const double horizontal = std::hypot(d.x(), d.y());
+  const double slope = std::abs(d.z()) / std::max(horizontal, 1e-6);
+  // Hysteresis: start spiralling above 95 % of the pitch limit, stop below 75 %.
+  if (!spiralling_ && slope > std::tan(0.95 * max_pitch_) && std::abs(d.z()) > 1.0) {
+    spiralling_ = true;
+    const double bearing = std::atan2(d.y(), d.x());
+    side_ = sim::wrap_angle(s.yaw - bearing) >= 0 ? 1.0 : -1.0;  // spiral the way the hull turns
+  } else if (spiralling_ && slope < std::tan(0.75 * max_pitch_)) {
+    spiralling_ = false;
+  }
+  if (!spiralling_) return goal;
+  // 120 degrees off the bearing: a turn that widens, climbing or diving at the limit.
+  const double heading = std::atan2(d.y(), d.x()) + side_ * 2.0944;
+  const double run = 10.0;
+  return s.position + Vec3(run * std::cos(heading), run * std::sin(heading),
+                           std::copysign(run * std::tan(max_pitch_), d.z()));
+}
+
+LosAngles los_angles(const sim::VehicleState& s, const Vec3& point, const Vec3& ground_velocity) {
+  LosAngles a = los_angles(s, point);
+  if (std::hypot(ground_velocity.x(), ground_velocity.y()) > 0.3) {
+    const double drift =
+        sim::wrap_angle(std::atan2(ground_velocity.y(), ground_velocity.x()) - s.yaw);
+    a.heading = sim::wrap_angle(a.bearing - drift);
+  }
+  return a;
+}
+
+double pid(const PidGains& g, PidState& state, double error, double rate, double dt) {
+  if (g.ki > 0) {
+    state.integral += error * dt;
+    const double cap = g.integral_limit / g.ki;
+    state.integral = std::clamp(state.integral, -cap, cap);
+  }
+  return g.kp * error + g.ki * state.integral - g.kd * rate;
+}
+
+Vec3 apf_force(const Vec3& p, const Vec3& goal, const std::vector<FieldObstacle>& obstacles,
+               const ApfSettings& f) {
+  const Vec3 to_goal = goal - p;
+  const double d_goal = to_goal.norm();
+  const Vec3 goal_dir = d_goal > 1e-9 ? Vec3(to_goal / d_goal) : Vec3::Zero();
+  Vec3 force = f.attraction * goal_dir;
+  for (const FieldObstacle& o : obstacles) {
+    const Vec3 away = p - o.center;
+    const double centre_distance = away.norm();
+    const double d = centre_distance - o.radius;  // to the surface
+    if (d >= f.influence || centre_distance < 1e-9) continue;
+    const Vec3 n = away / centre_distance;
+    const double dd = std::max(d, 0.0) + 0.1;
+    const double excess = 1.0 / dd - 1.0 / f.influence;
+    const double goal_scale = std::pow(std::min(d_goal / f.influence, 1.0), f.goal_exponent);
+    const double push = f.repulsion * o.radius * excess / (dd * dd) * goal_scale;
+    force += push * n;
+    // Tangential part: the goal direction with its component along n removed points around the
+    // obstacle on the goal's side; when the goal is straight behind, turn to starboard-down.
+    Vec3 tangent = goal_dir - goal_dir.dot(n) * n;
+    if (tangent.norm() < 1e-3) tangent = n.cross(Vec3::UnitZ());
+    if (tangent.norm() < 1e-3) tangent = n.cross(Vec3::UnitX());
+    force += f.vortex * push * tangent.normalized();
+  }
+  return force;
+}
+
+std::vector<Vec3> apf_local_path(const Vec3& start, const Vec3& initial_direction, const Vec3& goal,
+                                 const std::vector<FieldObstacle>& obstacles,
+                                 const ApfSettings& field, const PathSettings& path) {
+  std::vector<Vec3> out{start};
+  std::vector<FieldObstacle> predicted = obstacles;
+  Vec3 dir = initial_direction.norm() > 1e-9 ? Vec3(initial_direction.normalized()) : Vec3::UnitX();
+  const double max_vertical = std::sin(path.max_climb);
+  Vec3 p = start;
+  for (int k = 1; k < path.points; ++k) {
+    const double t = k * path.step / path.speed;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      predicted[i].center = obstacles[i].center + obstacles[i].velocity * t;
+    }
+    const Vec3 f = apf_force(p, goal, predicted, field);
+    if (f.norm() < 1e-9) break;
+    dir = (path.smoothing * dir + (1.0 - path.smoothing) * f.normalized()).normalized();
+    // Keep the flight-path angle within the vehicle's climb limit.
+    const double h = std::hypot(dir.x(), dir.y());
+    if (std::abs(dir.z()) > max_vertical && h > 1e-9) {
+      const double scale = std::sqrt(1.0 - max_vertical * max_vertical) / h;
+      dir = Vec3(dir.x() * scale, dir.y() * scale, std::copysign(max_vertical, dir.z()));
+    }
+    const double remaining = (goal - p).norm();
+    p += std::min(path.step, remaining) * dir;
+    out.push_back(p);
+    if (remaining <= path.step) break;
+  }
+  return out;
+}
+
+}  // namespace auvnav::controllers

@@ -1,0 +1,73 @@
+#include <algorithm>
+#include <dlfcn.h>
+#include <stdexcept>
+
+#include <auvnav/controllers/registry.hpp>
+
+namespace auvnav::controllers {
+
+void Registry::add(const std::string& name, const std::string& description, Factory factory) {
+  if (name.empty()) throw std::invalid_argument("Registry::add: a controller needs a name");
+  if (entries_.count(name)) {
+    throw std::invalid_argument("Registry::add: a controller named '" + name +
+                                "' is registered already");
+  }
+  entries_[name] = {description, std::move(factory)};
+}
+
+std::vector<std::string> Registry::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, entry] : entries_)
+    out.push_back(name);
+  return out;
+}
+
+const std::string& Registry::description(const std::string& name) const {
+  return entries_.at(name).description;
+}
+
+std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters params) const {
+  const auto it = entries_.find(name);
+  if (it == entries_.end()) {
+    std::string known;
+    for (const auto& [n, e] : entries_)
+      known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError("unknown controller '" + name + "' (known: " + known + ")");
+  }
+  params.set_owner("controller " + name);
+  std::unique_ptr<Controller> controller = it->second.factory(params);
+  params.require_all_used();
+  return controller;
+}
+
+std::vector<std::string> Registry::load_plugin(const std::string& path) {
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error("plugin " + path + ": cannot be loaded: " + ::dlerror());
+  std::shared_ptr<void> library(handle, [](void* h) { ::dlclose(h); });
+  using VersionFn = int (*)();
+  using RegisterFn = void (*)(Registry*);
+  auto version = reinterpret_cast<VersionFn>(::dlsym(handle, "auvnav_plugin_interface_version"));
+  auto reg = reinterpret_cast<RegisterFn>(::dlsym(handle, "auvnav_plugin_register"));
+  if (!version || !reg) {
+    throw std::runtime_error("plugin " + path +
+                             ": not an auvnav controller plugin (it does not export "
+                             "auvnav_plugin_interface_version and auvnav_plugin_register; use "
+                             "AUVNAV_CONTROLLER_PLUGIN)");
+  }
+  if (version() != AUVNAV_CONTROLLER_INTERFACE_VERSION) {
+    throw std::runtime_error("plugin " + path + ": built against controller interface version " +
+                             std::to_string(version()) + ", this auvnav has version " +
+                             std::to_string(AUVNAV_CONTROLLER_INTERFACE_VERSION) +
+                             ": rebuild it against this installation");
+  }
+  const std::vector<std::string> before = names();
+  reg(this);
+  libraries_.push_back(library);
+  std::vector<std::string> added;
+  for (const std::string& n : names()) {
+    if (std::find(before.begin(), before.end(), n) == before.end()) added.push_back(n);
+  }
+  return added;
+}
+
+}  // namespace auvnav::controllers

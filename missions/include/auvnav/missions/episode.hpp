@@ -1,0 +1,96 @@
+// The episode loop that every mission run, comparison, dataset collection and learning
+// environment shares: perceive -> act -> limit and integrate -> advance the world -> check
+// collision and capture -> record.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <auvnav/controllers/controller.hpp>
+#include <auvnav/missions/mission.hpp>
+#include <auvnav/sim/simulator.hpp>
+
+namespace auvnav::missions {
+
+enum class EpisodeStatus { running, success, collision, timeout, diverged, controller_error };
+const char* to_string(EpisodeStatus s);
+
+struct StepRecord {
+  sim::VehicleState state;         // after the step
+  sim::ActuatorCommand requested;  // what the controller asked for
+  double clearance = 0.0;          // hull to the nearest obstacle surface after the step, m
+  int target = 0;                  // target being flown to during the step
+};
+
+struct EpisodeSummary {
+  EpisodeStatus status = EpisodeStatus::running;
+  std::string detail;  // why it ended, in words
+  int targets_reached = 0;
+  int target_count = 0;
+  double min_clearance = 0.0;  // m, over every step (negative: contact depth)
+  double path_length = 0.0;    // m over ground
+  double straight_line = 0.0;  // m, start -> target 0 -> target 1 ... in straight legs
+  int steps = 0;
+  double sim_time = 0.0;            // s
+  double controller_seconds = 0.0;  // wall time spent in act(), s
+};
+
+// One mission flown once. Owns the simulator, the world (its own copy: moving obstacles have
+// their own time) and the random streams, so episodes can run in parallel.
+class Episode {
+ public:
+  Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> vehicle,
+          const maps::WorldMap& world, int nearest_obstacles = 2);
+
+  bool done() const { return summary_.status != EpisodeStatus::running; }
+  const EpisodeSummary& summary() const { return summary_; }
+  const Mission& mission() const { return *mission_; }
+  const sim::VehicleState& vehicle() const { return sim_.state(); }
+  const maps::WorldMap& world() const { return world_; }
+  const sim::Remus100& model() const { return sim_.model(); }
+  int target_index() const { return target_; }
+  const std::vector<controllers::Target>& targets() const { return targets_; }
+
+  // What the controller sees now (valid until the next step).
+  const controllers::Perception& perceive(bool with_map);
+
+  // Applies one command; returns the record of the step. Ends the episode on success, contact,
+  // step limit, leg timeout or divergence.
+  const StepRecord& step(const sim::ActuatorCommand& requested);
+
+  // Marks the episode ended by a controller fault (the loop goes on with other episodes).
+  void fail_controller(const std::string& what);
+
+ private:
+  void end(EpisodeStatus status, std::string detail);
+
+  const Mission* mission_;
+  sim::Simulator sim_;
+  maps::WorldMap world_;
+  std::vector<controllers::Target> targets_;
+  int nearest_k_;
+  int target_ = 0;
+  double leg_start_time_ = 0.0;
+  std::vector<maps::NearbyObstacle> nearest_;
+  controllers::Perception perception_;
+  StepRecord last_;
+  EpisodeSummary summary_;
+};
+
+struct RunOptions {
+  bool record = true;  // keep every step's record
+};
+
+struct EpisodeResult {
+  EpisodeSummary summary;
+  std::vector<StepRecord> trajectory;
+};
+
+// Flies `mission` with `controller` from reset to the end. Never throws for what happens in
+// flight (a controller exception ends the episode with controller_error).
+EpisodeResult run_episode(const Mission& mission, controllers::Controller& controller,
+                          std::shared_ptr<const sim::Remus100> vehicle, const maps::WorldMap& world,
+                          const RunOptions& options = {});
+
+}  // namespace auvnav::missions

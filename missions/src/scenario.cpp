@@ -1,0 +1,249 @@
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <auvnav/missions/scenario.hpp>
+#include <auvnav/sim/rng.hpp>
+
+#include "yaml_reader.hpp"
+
+namespace auvnav::missions {
+namespace {
+
+using detail::YamlReader;
+
+Vec3 uniform_in(const maps::Bounds& b, sim::Rng& rng) {
+  return {rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
+          rng.uniform(b.min.z(), b.max.z())};
+}
+
+Vec3 random_unit(sim::Rng& rng) {
+  Vec3 v(rng.normal(), rng.normal(), rng.normal());
+  return v.norm() > 1e-9 ? Vec3(v.normalized()) : Vec3::UnitX();
+}
+
+double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p) {
+  return (maps::closest_point_on_segment(a, b, p) - p).norm();
+}
+
+// Keeps obstacles off the start and the targets, and inside the workspace.
+bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
+  const maps::Bounds& b = m.world.bounds;
+  if (!(c.array() - r >= b.min.array()).all() || !(c.array() + r <= b.max.array()).all())
+    return false;
+  if ((c - m.start.position).norm() < r + keep_clear + 1.0) return false;
+  for (const MissionTarget& t : m.targets) {
+    if ((c - t.target.position).norm() < r + keep_clear + t.target.capture_radius) return false;
+  }
+  return true;
+}
+
+// A point on one of the straight legs, between 25 % and 75 % of its length, plus a small offset.
+Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
+  const int leg = static_cast<int>(rng.uniform() * static_cast<double>(m.targets.size()));
+  const Vec3 a =
+      leg == 0 ? m.start.position : m.targets[static_cast<std::size_t>(leg - 1)].target.position;
+  const Vec3 b = m.targets[static_cast<std::size_t>(leg)].target.position;
+  return a + rng.uniform(0.25, 0.75) * (b - a) + offset * random_unit(rng);
+}
+
+}  // namespace
+
+Mission generate_mission(const ScenarioFamily& f, int index) {
+  sim::Rng rng(sim::mix_seed(f.seed, static_cast<std::uint64_t>(index)));
+  Mission m = f.base;
+  m.name = f.name + "/" + std::to_string(index);
+  m.source = f.source + "#" + std::to_string(index);
+  m.seed = sim::mix_seed(f.seed ^ 0x5eedu, static_cast<std::uint64_t>(index));
+  m.start.position = f.start_position;
+  m.start.heading = sim::deg_to_rad(f.start_heading_deg.draw(rng));
+  m.start.speed = f.start_speed;
+  m.targets.clear();
+  Vec3 from = f.start_position;
+  for (int i = 0; i < f.target_count; ++i) {
+    Vec3 p = uniform_in(f.target_box, rng);
+    for (int tries = 0; tries < 100 && (p - from).norm() < f.min_leg_length; ++tries) {
+      p = uniform_in(f.target_box, rng);
+    }
+    MissionTarget t;
+    t.target.position = p;
+    t.target.capture_radius = f.capture_radius;
+    m.targets.push_back(t);
+    from = p;
+  }
+  m.world.shapes.clear();
+  m.world.moving.clear();
+  for (int i = 0; i < f.static_spheres; ++i) {
+    const double r = f.static_radius.draw(rng);
+    Vec3 c;
+    for (int tries = 0; tries < 200; ++tries) {
+      c = i < f.static_on_path ? point_on_legs(m, rng, 0.5 * r) : uniform_in(m.world.bounds, rng);
+      if (placeable(m, c, r, f.keep_clear)) break;
+    }
+    if (placeable(m, c, r, f.keep_clear)) m.world.shapes.push_back(maps::Sphere{c, r});
+  }
+  for (int i = 0; i < f.moving_spheres; ++i) {
+    const double r = f.moving_radius.draw(rng);
+    const double speed = f.moving_speed.draw(rng);
+    for (int tries = 0; tries < 200; ++tries) {
+      const Vec3 c =
+          i < f.moving_across_path ? point_on_legs(m, rng, 0.0) : uniform_in(m.world.bounds, rng);
+      if (!placeable(m, c, r, f.keep_clear)) continue;
+      try {
+        auto track = std::make_shared<maps::BackAndForth>(maps::back_and_forth_within(
+            m.world.bounds, c, random_unit(rng), r, speed, rng.uniform()));
+        m.world.moving.push_back({r, track});
+        break;
+      } catch (const std::invalid_argument&) {
+        // the sphere does not fit at this point; draw another
+      }
+    }
+  }
+  const double current = f.current_speed.draw(rng);
+  const double direction = rng.uniform(-sim::kPi, sim::kPi);
+  m.ocean.current_mean += Vec3(current * std::cos(direction), current * std::sin(direction), 0.0);
+  return m;
+}
+
+bool straight_line_blocked(const Mission& m) {
+  Vec3 a = m.start.position;
+  for (const MissionTarget& t : m.targets) {
+    const Vec3 b = t.target.position;
+    for (const maps::Shape& s : m.world.shapes) {
+      if (const auto* sp = std::get_if<maps::Sphere>(&s)) {
+        if (segment_distance(a, b, sp->center) < sp->radius + 0.1) return true;
+      } else if (maps::signed_distance(s, maps::closest_point_on_segment(
+                                              a, b, maps::nearest_surface_point(s, a))) < 0.1) {
+        return true;
+      }
+    }
+    for (const maps::MovingSphere& ms : m.world.moving) {
+      if (segment_distance(a, b, ms.motion->position(0.0)) < ms.radius + 0.1) return true;
+    }
+    a = b;
+  }
+  return false;
+}
+
+int count_blocked_lines(const ScenarioFamily& family) {
+  int n = 0;
+  for (int i = 0; i < family.episodes; ++i)
+    n += straight_line_blocked(generate_mission(family, i));
+  return n;
+}
+
+ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& source_name,
+                           const std::string& base_dir) {
+  YamlReader r(source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw MissionError(
+        {source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg});
+  }
+  ScenarioFamily f;
+  f.source = source_name;
+  if (!r.expect_map(root, "", {"suite", "episodes", "seed", "template", "generate"})) {
+    throw MissionError(r.problems());
+  }
+  f.name =
+      r.text(root, "suite", "", false).value_or(std::filesystem::path(source_name).stem().string());
+  if (auto n = r.number(root, "episodes", "", true, 1, 1e7)) f.episodes = static_cast<int>(*n);
+  if (auto s = r.number(root, "seed", "", false, 0, 1.8e19))
+    f.seed = static_cast<std::uint64_t>(*s);
+  // The template is a mission without targets: reuse the mission reader with a placeholder.
+  YAML::Node tmpl = root["template"].IsDefined() ? YAML::Clone(root["template"])
+                                                 : YAML::Node(YAML::NodeType::Map);
+  if (!tmpl.IsMap()) {
+    r.problem(root["template"], "template", "expected a mission without start and targets");
+  } else {
+    for (const char* k : {"start", "targets", "name", "seed"}) {
+      if (tmpl[k].IsDefined())
+        r.problem(tmpl[k], std::string("template.") + k, "set by the generator: remove it");
+    }
+    YAML::Node placeholder;
+    placeholder["position"] = std::vector<double>{0, 0, 0};
+    tmpl["targets"].push_back(placeholder);
+    try {
+      YAML::Emitter e;
+      e << tmpl;
+      f.base = parse_mission(e.c_str(), source_name + " (template)", base_dir);
+    } catch (const MissionError& e) {
+      for (const std::string& p : e.problems())
+        r.problems().push_back(p);
+    }
+  }
+  const YAML::Node g = root["generate"];
+  if (!g.IsDefined()) r.problem(root, "generate", "missing");
+  if (g.IsDefined() &&
+      r.expect_map(g, "generate",
+                   {"start", "targets", "static_spheres", "moving_spheres", "current"})) {
+    auto range = [&](const YAML::Node& n, const char* key, const std::string& path, Range& out) {
+      if (auto v = r.numbers(n, key, path, 2, false)) {
+        if ((*v)[1] < (*v)[0])
+          r.problem(n[key], detail::join(path, key), "expected [low, high] with low <= high");
+        else
+          out = {(*v)[0], (*v)[1]};
+      }
+    };
+    if (const YAML::Node s = g["start"];
+        s.IsDefined() && r.expect_map(s, "generate.start", {"position", "heading_deg", "speed"})) {
+      if (auto p = r.vec3(s, "position", "generate.start", false)) f.start_position = *p;
+      range(s, "heading_deg", "generate.start", f.start_heading_deg);
+      if (auto v = r.number(s, "speed", "generate.start", false, 0, 2.5)) f.start_speed = *v;
+    }
+    if (const YAML::Node t = g["targets"];
+        t.IsDefined() &&
+        r.expect_map(t, "generate.targets",
+                     {"count", "min", "max", "min_leg_length", "capture_radius"})) {
+      if (auto n = r.number(t, "count", "generate.targets", false, 1, 1000))
+        f.target_count = static_cast<int>(*n);
+      const auto lo = r.vec3(t, "min", "generate.targets", false),
+                 hi = r.vec3(t, "max", "generate.targets", false);
+      if (lo && hi) f.target_box = {*lo, *hi};
+      if (auto v = r.number(t, "min_leg_length", "generate.targets", false, 0, 1e4))
+        f.min_leg_length = *v;
+      if (auto v = r.number(t, "capture_radius", "generate.targets", false, 0.1, 100))
+        f.capture_radius = *v;
+    }
+    if (const YAML::Node s = g["static_spheres"];
+        s.IsDefined() &&
+        r.expect_map(s, "generate.static_spheres", {"count", "on_path", "radius", "keep_clear"})) {
+      if (auto n = r.number(s, "count", "generate.static_spheres", false, 0, 1e4))
+        f.static_spheres = static_cast<int>(*n);
+      if (auto n = r.number(s, "on_path", "generate.static_spheres", false, 0, 1e4))
+        f.static_on_path = static_cast<int>(*n);
+      range(s, "radius", "generate.static_spheres", f.static_radius);
+      if (auto v = r.number(s, "keep_clear", "generate.static_spheres", false, 0, 100))
+        f.keep_clear = *v;
+    }
+    if (const YAML::Node s = g["moving_spheres"];
+        s.IsDefined() &&
+        r.expect_map(s, "generate.moving_spheres", {"count", "across_path", "radius", "speed"})) {
+      if (auto n = r.number(s, "count", "generate.moving_spheres", false, 0, 1e4))
+        f.moving_spheres = static_cast<int>(*n);
+      if (auto n = r.number(s, "across_path", "generate.moving_spheres", false, 0, 1e4))
+        f.moving_across_path = static_cast<int>(*n);
+      range(s, "radius", "generate.moving_spheres", f.moving_radius);
+      range(s, "speed", "generate.moving_spheres", f.moving_speed);
+    }
+    if (const YAML::Node c = g["current"];
+        c.IsDefined() && r.expect_map(c, "generate.current", {"speed"})) {
+      range(c, "speed", "generate.current", f.current_speed);
+    }
+  }
+  if (!r.problems().empty()) throw MissionError(r.problems());
+  return f;
+}
+
+ScenarioFamily load_suite(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw MissionError({path + ": cannot open the suite file"});
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_suite(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace auvnav::missions

@@ -1,0 +1,48 @@
+// A checked walk over a YAML document: every access names its key path, wrong types and unknown
+// keys become "file:line:column: path: expected ..." problems, collected rather than thrown one
+// by one, so that a user sees every mistake in a file at once.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include <auvnav/sim/types.hpp>
+
+namespace auvnav::missions::detail {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::string source) : source_(std::move(source)) {}
+
+  std::vector<std::string>& problems() { return problems_; }
+  void problem(const YAML::Node& at, const std::string& path, const std::string& message);
+
+  // Reports keys of `map` not in `known` (and a non-map node).
+  bool expect_map(const YAML::Node& node, const std::string& path,
+                  const std::set<std::string>& known);
+
+  std::optional<double> number(const YAML::Node& map, const std::string& key,
+                               const std::string& path, bool required, double lo = -1e300,
+                               double hi = 1e300);
+  std::optional<std::string> text(const YAML::Node& map, const std::string& key,
+                                  const std::string& path, bool required);
+  std::optional<sim::Vec3> vec3(const YAML::Node& map, const std::string& key,
+                                const std::string& path, bool required);
+  std::optional<std::vector<double>> numbers(const YAML::Node& map, const std::string& key,
+                                             const std::string& path, std::size_t size,
+                                             bool required);
+  std::optional<bool> flag(const YAML::Node& map, const std::string& key, const std::string& path);
+
+ private:
+  std::string where(const YAML::Node& at) const;
+  std::string source_;
+  std::vector<std::string> problems_;
+};
+
+std::string join(const std::string& path, const std::string& key);
+
+}  // namespace auvnav::missions::detail

@@ -1,0 +1,111 @@
+// One contract for every registered controller: the same small missions, the same invariants.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/missions/episode.hpp>
+
+namespace auvnav::missions {
+namespace {
+
+std::vector<Mission> contract_missions() {
+  Mission base;
+  base.world.bounds = {Vec3(-40, -40, -40), Vec3(40, 40, 40)};
+  base.start.speed = 1.4;
+  base.limits.max_steps = 400;
+  base.seed = 11;
+  Mission open = base;
+  open.name = "open";
+  MissionTarget t;
+  t.target.position = Vec3(25, 10, 8);
+  open.targets = {t};
+  Mission cluttered = open;
+  cluttered.name = "cluttered-moving-current";
+  cluttered.world.shapes.push_back(maps::Sphere{Vec3(12, 5, 4), 2.5});
+  cluttered.world.moving.push_back(
+      {2.0, std::make_shared<maps::BackAndForth>(Vec3(15, -10, 5), Vec3(15, 20, 5), 1.0, 0.3)});
+  cluttered.ocean.current_mean = Vec3(0.2, -0.1, 0);
+  cluttered.ocean.disturbance_sigma << 1, 1, 1, 0.2, 0.2;
+  return {open, cluttered};
+}
+
+class ControllerContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { controllers::register_builtin_controllers(registry_); }
+  std::unique_ptr<controllers::Controller> make() { return registry_.create(GetParam(), {}); }
+  controllers::Registry registry_;
+};
+
+bool same(const std::vector<StepRecord>& a, const std::vector<StepRecord>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].state.position != b[i].state.position || a[i].state.velocity != b[i].state.velocity ||
+        a[i].requested.thrust != b[i].requested.thrust ||
+        a[i].requested.rudder != b[i].requested.rudder ||
+        a[i].requested.stern_plane != b[i].requested.stern_plane) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST_P(ControllerContract, CommandsAreFiniteAndTheActuatorsStayInTheirLimits) {
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  const sim::ActuatorLimits& lim = vehicle->limits();
+  for (const Mission& m : contract_missions()) {
+    auto c = make();
+    const EpisodeResult r = run_episode(m, *c, vehicle, maps::WorldMap(m.world));
+    ASSERT_FALSE(r.trajectory.empty());
+    EXPECT_NE(r.summary.status, EpisodeStatus::controller_error) << r.summary.detail;
+    EXPECT_NE(r.summary.status, EpisodeStatus::diverged) << m.name;
+    for (const StepRecord& s : r.trajectory) {
+      ASSERT_TRUE(std::isfinite(s.requested.thrust) && std::isfinite(s.requested.stern_plane) &&
+                  std::isfinite(s.requested.rudder))
+          << m.name << " t = " << s.state.time;
+      const sim::ActuatorCommand& a = s.state.actuators;
+      ASSERT_GE(a.thrust, lim.thrust_min);
+      ASSERT_LE(a.thrust, lim.thrust_max);
+      ASSERT_LE(std::abs(a.rudder), lim.fin_max + 1e-12);
+      ASSERT_LE(std::abs(a.stern_plane), lim.fin_max + 1e-12);
+    }
+  }
+}
+
+TEST_P(ControllerContract, ResetRestoresTheInitialBehaviour) {
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  const std::vector<Mission> missions = contract_missions();
+  auto c = make();
+  const EpisodeResult first =
+      run_episode(missions[1], *c, vehicle, maps::WorldMap(missions[1].world));
+  run_episode(missions[0], *c, vehicle, maps::WorldMap(missions[0].world));  // dirty it
+  const EpisodeResult again =
+      run_episode(missions[1], *c, vehicle, maps::WorldMap(missions[1].world));
+  EXPECT_TRUE(same(first.trajectory, again.trajectory));
+}
+
+TEST_P(ControllerContract, SameSeedSameTrajectoryDifferentSeedDifferentOne) {
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  Mission m = contract_missions()[1];
+  auto a = make(), b = make();
+  const EpisodeResult ra = run_episode(m, *a, vehicle, maps::WorldMap(m.world));
+  const EpisodeResult rb = run_episode(m, *b, vehicle, maps::WorldMap(m.world));
+  EXPECT_TRUE(same(ra.trajectory, rb.trajectory));
+  m.seed = 12;  // other disturbance draws
+  auto c = make();
+  EXPECT_FALSE(
+      same(ra.trajectory, run_episode(m, *c, vehicle, maps::WorldMap(m.world)).trajectory));
+}
+
+std::vector<std::string> registered() {
+  controllers::Registry r;
+  controllers::register_builtin_controllers(r);
+  return r.names();
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, ControllerContract, ::testing::ValuesIn(registered()),
+                         [](const auto& param_info) { return param_info.param; });
+
+}  // namespace
+}  // namespace auvnav::missions

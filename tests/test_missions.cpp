@@ -1,0 +1,285 @@
+// Mission files (schema, errors with line and column), controller parameters and the registry,
+// scenario suites, and the episode loop's statuses.
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/missions/episode.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+namespace auvnav::missions {
+namespace {
+
+const char* kGood = R"(
+name: small
+seed: 3
+start: {position: [0, 0, 5], heading_deg: 90, speed: 1.4}
+targets:
+  - {position: [0, 30, 5], capture_radius: 2.5, timeout: 60}
+  - {position: [20, 30, 10]}
+world:
+  bounds: {min: [-20, -20, -20], max: [40, 40, 40]}
+  resolution: 0.5
+  obstacles:
+    - sphere: {center: [0, 15, 5], radius: 3}
+    - box: {center: [20, 10, 5], half_extents: [1, 2, 3], yaw_deg: 30}
+    - cylinder: {center: [-10, 0, 0], axis: [0, 0, 1], radius: 1, half_length: 10}
+  moving:
+    - {radius: 2, start: [10, 20, 5], direction: [1, 0, 0], speed: 0.5, phase: 0.25}
+    - {radius: 1.5, from: [30, 0, 0], to: [30, 20, 0], speed: 1.0}
+ocean: {current: [0.1, 0, 0], disturbance_sigma: [1, 1, 1, 0.1, 0.1]}
+controller: {name: pid_apf, parameters: {influence: 9, speed: 1.5}}
+limits: {max_steps: 1500}
+)";
+
+TEST(MissionFile, ReadsEveryField) {
+  const Mission m = parse_mission(kGood, "good.yaml");
+  EXPECT_EQ(m.name, "small");
+  EXPECT_EQ(m.seed, 3u);
+  EXPECT_NEAR(m.start.heading, sim::kPi / 2, 1e-12);
+  ASSERT_EQ(m.targets.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.targets[0].target.capture_radius, 2.5);
+  EXPECT_DOUBLE_EQ(*m.targets[0].timeout, 60.0);
+  EXPECT_DOUBLE_EQ(m.targets[1].target.capture_radius, 2.0);  // the default
+  EXPECT_EQ(m.world.shapes.size(), 3u);
+  EXPECT_EQ(m.world.moving.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.world.resolution, 0.5);
+  EXPECT_DOUBLE_EQ(m.ocean.current_mean.x(), 0.1);
+  EXPECT_EQ(m.controller.name, "pid_apf");
+  EXPECT_EQ(m.limits.max_steps, 1500);
+}
+
+std::vector<std::string> problems_of(const std::string& yaml) {
+  try {
+    parse_mission(yaml, "bad.yaml");
+  } catch (const MissionError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+bool mentions(const std::vector<std::string>& problems, const std::string& text) {
+  for (const std::string& p : problems) {
+    if (p.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(MissionFile, ReportsEveryProblemWithFileLineAndColumn) {
+  const auto p = problems_of(R"(name: bad
+start: {position: [0, 0], heading_deg: 90}
+targets:
+  - {position: [0, 30, 5], capture_radius: -1}
+  - {posiiton: [1, 2, 3]}
+world:
+  resolution: fine
+controller: {name: pid_apf}
+limits: {max_steps: 10}
+colour: blue
+)");
+  EXPECT_TRUE(mentions(p, "bad.yaml:2:")) << ::testing::PrintToString(p);
+  EXPECT_TRUE(mentions(p, "start.position: expected a list of 3 numbers"));
+  EXPECT_TRUE(mentions(p, "bad.yaml:4:") &&
+              mentions(p, "targets[0].capture_radius: -1 is out of range"));
+  EXPECT_TRUE(mentions(p, "targets[1].posiiton: unknown key"));
+  EXPECT_TRUE(mentions(p, "targets[1].position: missing"));
+  EXPECT_TRUE(mentions(p, "world.resolution: 'fine' is not a finite number"));
+  EXPECT_TRUE(mentions(p, "bad.yaml:10:1: colour: unknown key"));
+  EXPECT_GE(p.size(), 6u);
+}
+
+TEST(MissionFile, NotYamlAndMissingTargetsAreRefused) {
+  EXPECT_TRUE(mentions(problems_of("targets: [1, 2\n"), "not valid YAML"));
+  EXPECT_TRUE(mentions(problems_of("name: x\n"), "targets: missing"));
+  EXPECT_THROW(load_mission("/nonexistent/mission.yaml"), MissionError);
+}
+
+TEST(MissionFile, TargetInsideAnObstacleAndStartInContactAreRefused) {
+  Mission m = parse_mission(kGood, "good.yaml");
+  m.targets[0].target.position = Vec3(0, 15, 5);  // the sphere's centre
+  m.start.position = Vec3(-10, 0.5, 0);           // inside the cylinder
+  const maps::WorldMap world(m.world);
+  try {
+    check_mission_geometry(m, world, sim::Remus100Parameters{});
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_TRUE(mentions(e.problems(), "targets[0].position lies inside a static obstacle"));
+    EXPECT_TRUE(
+        mentions(e.problems(), "start: the hull at the start position touches an obstacle"));
+  }
+}
+
+TEST(Registry, UnknownControllersAndParametersAreNamed) {
+  controllers::Registry r;
+  controllers::register_builtin_controllers(r);
+  EXPECT_TRUE(r.contains("pid_apf"));
+  EXPECT_TRUE(r.contains("los_pid"));
+  try {
+    r.create("pid_afp", {});
+    FAIL();
+  } catch (const controllers::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown controller 'pid_afp' (known: los_pid, pid_apf"),
+              std::string::npos)
+        << e.what();
+  }
+  controllers::Parameters typo;
+  typo.set("influnce", 5.0);
+  try {
+    r.create("pid_apf", typo);
+    FAIL();
+  } catch (const controllers::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller pid_apf: unknown parameter 'influnce'"),
+              std::string::npos)
+        << e.what();
+  }
+  controllers::Parameters wrong;
+  wrong.set("influence", std::string("far"));
+  EXPECT_THROW(r.create("pid_apf", wrong), controllers::ConfigError);
+  controllers::Parameters out_of_range;
+  out_of_range.set("replan_every", 0.0);
+  EXPECT_THROW(r.create("pid_apf", out_of_range), controllers::ConfigError);
+  EXPECT_THROW(r.add("pid_apf", "again", nullptr), std::invalid_argument);
+}
+
+TEST(Registry, PluginsThatCannotLoadAreRefusedByName) {
+  controllers::Registry r;
+  try {
+    r.load_plugin("/nonexistent/libplugin.so");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("plugin /nonexistent/libplugin.so: cannot be loaded"),
+              std::string::npos);
+  }
+  // A shared library that is not a plugin.
+  EXPECT_THROW(r.load_plugin("libm.so.6"), std::runtime_error);
+}
+
+struct Flown {
+  EpisodeResult result;
+  Mission mission;
+};
+
+Flown fly(Mission m, const std::string& controller) {
+  controllers::Registry r;
+  controllers::register_builtin_controllers(r);
+  auto c = r.create(controller, {});
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  const maps::WorldMap world(m.world);
+  Flown f{run_episode(m, *c, vehicle, world), m};
+  return f;
+}
+
+Mission open_water() {
+  Mission m;
+  m.name = "open";
+  m.world.bounds = {Vec3(-60, -60, -60), Vec3(60, 60, 60)};
+  m.start.speed = 1.4;
+  MissionTarget a, b;
+  a.target.position = Vec3(30, 0, 5);
+  b.target.position = Vec3(30, 30, 0);
+  m.targets = {a, b};
+  m.limits.max_steps = 1500;
+  return m;
+}
+
+TEST(Episode, ReachesTargetsInOrderAndSucceeds) {
+  const Flown f = fly(open_water(), "los_pid");
+  EXPECT_EQ(f.result.summary.status, EpisodeStatus::success) << f.result.summary.detail;
+  EXPECT_EQ(f.result.summary.targets_reached, 2);
+  EXPECT_EQ(f.result.trajectory.front().target, 0);
+  EXPECT_EQ(f.result.trajectory.back().target, 1);
+  EXPECT_GT(f.result.summary.path_length, f.result.summary.straight_line * 0.99);
+  EXPECT_NEAR(f.result.summary.sim_time, 0.1 * f.result.summary.steps, 1e-9);
+}
+
+TEST(Episode, LosPidFliesIntoAnObstacleOnItsLine) {
+  Mission m = open_water();
+  m.world.shapes.push_back(maps::Sphere{Vec3(15, 0, 2.5), 3.0});
+  const Flown f = fly(m, "los_pid");
+  EXPECT_EQ(f.result.summary.status, EpisodeStatus::collision);
+  EXPECT_LE(f.result.summary.min_clearance, 0.0);
+  const Flown g = fly(m, "pid_apf");
+  EXPECT_EQ(g.result.summary.status, EpisodeStatus::success) << g.result.summary.detail;
+  EXPECT_GT(g.result.summary.min_clearance, 0.5);
+}
+
+TEST(Episode, StepLimitAndLegTimeoutEndWithTimeout) {
+  Mission m = open_water();
+  m.limits.max_steps = 50;
+  EXPECT_EQ(fly(m, "los_pid").result.summary.status, EpisodeStatus::timeout);
+  Mission leg = open_water();
+  leg.targets[0].timeout = 5.0;
+  const Flown f = fly(leg, "los_pid");
+  EXPECT_EQ(f.result.summary.status, EpisodeStatus::timeout);
+  EXPECT_NEAR(f.result.summary.sim_time, 5.1, 1e-9);
+}
+
+TEST(Episode, ADivergingSimulationEndsTheEpisodeNotTheProgram) {
+  Mission m = open_water();
+  m.ocean.disturbance_sigma << 0, 0, 0, 0, 5000;
+  EXPECT_EQ(fly(m, "los_pid").result.summary.status, EpisodeStatus::diverged);
+}
+
+class Throwing final : public controllers::Controller {
+ public:
+  void reset(const controllers::MissionContext&) override {}
+  sim::ActuatorCommand act(const controllers::Perception& p) override {
+    if (p.step == 3) throw std::runtime_error("boom");
+    return {4, 0, 0};
+  }
+};
+
+TEST(Episode, AThrowingControllerEndsWithControllerError) {
+  Throwing c;
+  const Mission m = open_water();
+  const EpisodeResult r =
+      run_episode(m, c, std::make_shared<const sim::Remus100>(), maps::WorldMap(m.world));
+  EXPECT_EQ(r.summary.status, EpisodeStatus::controller_error);
+  EXPECT_NE(r.summary.detail.find("boom"), std::string::npos);
+  EXPECT_EQ(r.summary.steps, 3);
+}
+
+const char* kSuite = R"(
+suite: tiny
+episodes: 20
+seed: 5
+template:
+  world: {bounds: {min: [-35, -35, -35], max: [35, 35, 35]}, resolution: 0.25}
+  limits: {max_steps: 800}
+generate:
+  start: {position: [0, 0, 0], heading_deg: [-180, 180]}
+  targets: {count: 1, min: [-30, -30, -30], max: [30, 30, 30], min_leg_length: 20}
+  static_spheres: {count: 3, on_path: 2, radius: [2, 4]}
+  moving_spheres: {count: 3, across_path: 2, radius: [2, 4], speed: [0.3, 1.2]}
+)";
+
+TEST(Suite, MissionsAreReproducibleIndependentAndPlacedAsAsked) {
+  const ScenarioFamily f = parse_suite(kSuite, "tiny.yaml");
+  EXPECT_EQ(f.episodes, 20);
+  const Mission a = generate_mission(f, 7), b = generate_mission(f, 7), c = generate_mission(f, 8);
+  EXPECT_EQ(a.targets[0].target.position, b.targets[0].target.position);
+  EXPECT_NE(a.targets[0].target.position, c.targets[0].target.position);
+  EXPECT_EQ(a.world.shapes.size(), 3u);
+  EXPECT_EQ(a.world.moving.size(), 3u);
+  EXPECT_GE((a.targets[0].target.position - a.start.position).norm(), 20.0);
+  // Two spheres on the line: most missions have their straight line blocked.
+  EXPECT_GE(count_blocked_lines(f), 15);
+  for (int i = 0; i < f.episodes; ++i) {
+    const Mission m = generate_mission(f, i);
+    const maps::WorldMap world(m.world);
+    EXPECT_NO_THROW(check_mission_geometry(m, world, sim::Remus100Parameters{})) << i;
+  }
+}
+
+TEST(Suite, BadSuitesAreRefusedWithTheKey) {
+  try {
+    parse_suite("suite: x\nepisodes: 0\ngenerate: {targets: {count: 1}}\n", "s.yaml");
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_TRUE(mentions(e.problems(), "episodes: 0 is out of range"));
+  }
+}
+
+}  // namespace
+}  // namespace auvnav::missions
