@@ -16,7 +16,11 @@ auvnav_test(test_maps_geometry test_maps_geometry.cpp LIBS auvnav::maps)
 auvnav_test(test_maps_octree_io test_maps_octree_io.cpp LIBS auvnav::maps)
 auvnav_test(test_world_map test_world_map.cpp LIBS auvnav::maps fcl)
 auvnav_test(test_guidance test_guidance.cpp LIBS auvnav::controllers)
+add_library(test_bad_version_plugin MODULE plugin/bad_version_plugin.cpp)
 auvnav_test(test_missions test_missions.cpp LIBS auvnav::missions)
+add_dependencies(test_missions test_bad_version_plugin)
+target_compile_definitions(test_missions PRIVATE
+  AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>")
 auvnav_test(test_controller_contract test_controller_contract.cpp LIBS auvnav::missions)
 auvnav_test(test_paper_scenes test_paper_scenes.cpp LIBS auvnav::missions)
 target_compile_definitions(test_paper_scenes PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -39,3 +43,18 @@ add_test(NAME install_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer ${CMAKE_CURRENT_BINARY_DIR}/install_check)
 set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 900)
+
+# A controller plugin built out of tree against the installed package, loaded with --plugin.
+add_test(NAME plugin_out_of_tree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_plugin.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvnav_cli> ${CMAKE_CURRENT_BINARY_DIR}/plugin_check)
+set_tests_properties(plugin_out_of_tree PROPERTIES LABELS install TIMEOUT 900)
+
+add_test(NAME cli_run_mission
+         COMMAND auvnav_cli run ${PROJECT_SOURCE_DIR}/examples/missions/fig10_dynamic.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_run)
+add_test(NAME cli_run_reports_bad_mission
+         COMMAND auvnav_cli run ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mission.yaml)
+set_tests_properties(cli_run_reports_bad_mission PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_mission.yaml:4:[0-9]+: targets\\[0\\].capture_radius")
+set_tests_properties(cli_run_mission cli_run_reports_bad_mission PROPERTIES LABELS cli)

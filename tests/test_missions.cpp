@@ -153,6 +153,14 @@ TEST(Registry, PluginsThatCannotLoadAreRefusedByName) {
   }
   // A shared library that is not a plugin.
   EXPECT_THROW(r.load_plugin("libm.so.6"), std::runtime_error);
+  try {
+    r.load_plugin(AUVNAV_BAD_VERSION_PLUGIN);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("built against controller interface version 999"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 struct Flown {

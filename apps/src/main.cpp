@@ -11,6 +11,7 @@
 #include <ompl/config.h>
 #include <torch/version.h>
 
+#include "learning_commands.hpp"
 #include "output.hpp"
 #include "run_command.hpp"
 #include "trials.hpp"
@@ -119,6 +120,9 @@ int main(int argc, char** argv) {
   add_trial_command(app, trial_options, out_dir, current, current_sigma, disturbance);
   auvnav::apps::RunOptions run_options;
   auvnav::apps::add_run_command(app, run_options);
+  auvnav::apps::TrainOptions train_options;
+  auvnav::apps::EvaluateOptions evaluate_options;
+  auvnav::apps::add_learning_commands(app, train_options, evaluate_options);
   auto* version = app.add_subcommand("version", "Print the versions of auvnav and its libraries");
   CLI11_PARSE(app, argc, argv);
 
@@ -128,6 +132,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
+    if (app.got_subcommand("train-sac")) {
+      std::string command_line;
+      for (int i = 0; i < argc; ++i)
+        command_line += (i ? " " : "") + std::string(argv[i]);
+      return auvnav::apps::run_train_sac(train_options, command_line);
+    }
+    if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {
     std::cerr << "auvnav: " << e.what() << "\n";

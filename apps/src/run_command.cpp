@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/results.hpp>
 
@@ -26,6 +27,7 @@ int run_mission_command(const RunOptions& o) {
   missions::Mission mission = missions::load_mission(o.mission);
   controllers::Registry registry;
   controllers::register_builtin_controllers(registry);
+  learning::register_learning_controllers(registry);
   std::vector<std::string> plugins = o.plugins;
   if (!mission.controller.plugin.empty()) plugins.push_back(mission.controller.plugin);
   for (const std::string& lib : plugins)

@@ -32,7 +32,8 @@ class Registry {
   std::vector<std::string> names() const;
   const std::string& description(const std::string& name) const;
 
-  // Loads a shared library and lets it register its controllers. Throws std::runtime_error naming
+  // Loads a shared library and lets it register its controllers. Controllers made by a plugin
+  // must not outlive the registry that loaded it. Throws std::runtime_error naming
   // the library when it cannot be opened, lacks the registration function, or was built against
   // another interface version. Returns the names it added.
   std::vector<std::string> load_plugin(const std::string& path);
@@ -42,8 +43,10 @@ class Registry {
     std::string description;
     Factory factory;
   };
+  // Declared first so that it is destroyed last: the factories below hold code of these
+  // libraries, so the libraries are closed only after the entries are gone.
+  std::vector<std::shared_ptr<void>> libraries_;
   std::map<std::string, Entry> entries_;
-  std::vector<std::shared_ptr<void>> libraries_;  // kept open while controllers may exist
 };
 
 // Registers los_pid and pid_apf (and, as later components add theirs, the rest).

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace auvnav::sim {
 
@@ -41,6 +44,18 @@ class Rng {
   std::uint64_t next_u64() { return engine_(); }
 
   bool operator==(const Rng& other) const { return engine_ == other.engine_; }
+
+  // The engine's state as text, for checkpoints; set_state() restores it exactly.
+  std::string state() const {
+    std::ostringstream out;
+    out << engine_;
+    return out.str();
+  }
+  void set_state(const std::string& text) {
+    std::istringstream in(text);
+    in >> engine_;
+    if (!in) throw std::invalid_argument("Rng::set_state: not a generator state");
+  }
 
  private:
   std::mt19937_64 engine_;

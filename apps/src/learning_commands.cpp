@@ -1,0 +1,43 @@
+#include "learning_commands.hpp"
+
+#include <cstdio>
+
+#include <auvnav/learning/train_sac.hpp>
+
+namespace auvnav::apps {
+
+void add_learning_commands(CLI::App& app, TrainOptions& t, EvaluateOptions& e) {
+  auto* train = app.add_subcommand("train-sac", "Train a SAC policy online over a scenario family");
+  train->add_option("config", t.config, "Training config (YAML, docs/learning.md)")->required();
+  train->add_option("--out", t.out, "Folder for checkpoints, curves and the policy")->required();
+  train->add_flag("--resume", t.resume, "Continue from the newest checkpoint in --out");
+  auto* eval = app.add_subcommand("evaluate", "Fly a trained policy greedily over a suite");
+  eval->add_option("model", e.model, "Policy folder (actor.json, actor.pt)")->required();
+  eval->add_option("--suite", e.suite, "Suite file")->required();
+  eval->add_option("--episodes", e.episodes, "Missions 0..N-1 of the suite")->capture_default_str();
+}
+
+int run_train_sac(const TrainOptions& o, const std::string& command_line) {
+  const learning::TrainSacConfig config = learning::load_train_sac_config(o.config);
+  const learning::TrainResult r = learning::train_sac(config, o.out, o.resume, command_line);
+  std::printf(
+      "train-sac: %ld env steps, %ld updates, %ld episodes in %.0f s%s; validation success "
+      "%.1f %%, collisions %.1f %%; policy in %s/policy\n",
+      r.env_steps, r.updates, r.episodes, r.wall_seconds,
+      r.interrupted ? " (interrupted, checkpoint saved)" : "", 100 * r.validation_success,
+      100 * r.validation_collision, o.out.c_str());
+  return 0;
+}
+
+int run_evaluate(const EvaluateOptions& o) {
+  learning::Actor actor = learning::load_actor(o.model);
+  const learning::EvalResult r = learning::evaluate_policy(actor, o.suite, o.episodes, {});
+  std::printf(
+      "%s on %s (%d missions): success %d, collisions %d, timeouts %d, mean path %.1f m, "
+      "mean min clearance %.2f m\n",
+      o.model.c_str(), o.suite.c_str(), r.episodes, r.successes, r.collisions, r.timeouts,
+      r.mean_path_length, r.mean_min_clearance);
+  return 0;
+}
+
+}  // namespace auvnav::apps

@@ -1,0 +1,24 @@
+// `auvnav train-sac` and `auvnav evaluate`.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace auvnav::apps {
+
+struct TrainOptions {
+  std::string config, out;
+  bool resume = false;
+};
+
+struct EvaluateOptions {
+  std::string model, suite;
+  int episodes = 100;
+};
+
+void add_learning_commands(CLI::App& app, TrainOptions& train, EvaluateOptions& evaluate);
+int run_train_sac(const TrainOptions& o, const std::string& command_line);
+int run_evaluate(const EvaluateOptions& o);
+
+}  // namespace auvnav::apps

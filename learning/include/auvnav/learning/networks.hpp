@@ -1,0 +1,51 @@
+// The networks of SAC and CQL (the paper's Table 2: 4 hidden layers of 128 units).
+// Critics are one ensemble module: both twins run as one batched matrix multiply per layer, half
+// the kernel launches of two separate MLPs.
+#pragma once
+
+#include <vector>
+
+#include <torch/torch.h>
+
+namespace auvnav::learning {
+
+// E independent MLPs evaluated together: weights [E, in, out], input [E, B, in] or [B, in].
+class EnsembleMlpImpl : public torch::nn::Module {
+ public:
+  EnsembleMlpImpl(int members, int in, int hidden, int layers, int out);
+  torch::Tensor forward(torch::Tensor x);  // -> [E, B, out]
+  int members() const { return members_; }
+
+ private:
+  int members_;
+  std::vector<torch::Tensor> weights_, biases_;
+};
+TORCH_MODULE(EnsembleMlp);
+
+// Tanh-squashed Gaussian policy: mean and log std from one MLP.
+class ActorImpl : public torch::nn::Module {
+ public:
+  ActorImpl(int obs, int act, int hidden, int layers);
+  // Mean and log std (clamped to [-5, 2]) of the pre-squash Gaussian.
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs);
+  // The deterministic action tanh(mean), used by every controller and for evaluation.
+  torch::Tensor greedy(torch::Tensor obs);
+  // A reparameterized sample with the given standard-normal noise, and its log probability
+  // (with the tanh change of variables).
+  std::pair<torch::Tensor, torch::Tensor> sample(torch::Tensor obs, torch::Tensor noise);
+
+  torch::nn::Sequential body{nullptr};
+  torch::nn::Linear head{nullptr};
+  int act_dim;
+};
+TORCH_MODULE(Actor);
+
+struct Critics {
+  EnsembleMlp online{nullptr}, target{nullptr};
+  Critics(int obs, int act, int hidden, int layers, int members = 2);
+  torch::Tensor q(const torch::Tensor& obs, const torch::Tensor& act);         // [E, B, 1]
+  torch::Tensor q_target(const torch::Tensor& obs, const torch::Tensor& act);  // [E, B, 1]
+  void soft_update(double tau);
+};
+
+}  // namespace auvnav::learning

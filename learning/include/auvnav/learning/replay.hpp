@@ -1,0 +1,40 @@
+// A fixed-capacity ring of transitions, in flat float arrays (what both SAC's buffer and an
+// offline dataset hold), with batches drawn from the trainer's seeded generator.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include <auvnav/learning/observation.hpp>
+#include <auvnav/sim/rng.hpp>
+
+namespace auvnav::learning {
+
+struct Batch {
+  torch::Tensor obs, act, reward, next_obs, done;  // [B, 30], [B, 3], [B, 1], [B, 30], [B, 1]
+};
+
+class ReplayBuffer {
+ public:
+  explicit ReplayBuffer(std::size_t capacity);
+
+  void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal);
+  Batch sample(std::size_t batch, sim::Rng& rng) const;
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+
+  // Binary file with a header (layout name, version, width, capacity, size, position); written
+  // atomically. load() refuses another layout or a truncated file.
+  void save(const std::string& path) const;
+  void load(const std::string& path);
+
+ private:
+  static constexpr int kObs = kObservationWidth, kAct = kActionWidth;
+  std::size_t capacity_, size_ = 0, next_ = 0;
+  std::vector<float> obs_, act_, reward_, next_obs_, done_;
+};
+
+}  // namespace auvnav::learning

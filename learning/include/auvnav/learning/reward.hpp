@@ -1,0 +1,48 @@
+// The paper's reward (eq. 30-38), every constant configurable, every term reported on its own so
+// that shaping can be inspected. Defaults and the reason for each: docs/learning.md.
+#pragma once
+
+#include <deque>
+
+#include <auvnav/controllers/controller.hpp>
+
+namespace auvnav::learning {
+
+struct RewardSettings {
+  double scale = 0.01;                        // k (eq. 38): keeps returns of order 10
+  double goal_bonus = 1000.0;                 // r_g inside the capture radius (eq. 30)
+  double k1 = 0.01;                           // r_g = -k1 d_g elsewhere, per m
+  double k21 = 0.3, k22 = 0.3;                // r_los = -k21 e_psi^2 - k22 e_theta^2 (eq. 33)
+  double k3 = 1.0;                            // r_obs gain (eq. 34)
+  double rho_o = 8.0;                         // r_obs influence distance, m
+  double obstacle_floor = -1000;              // r_obs is never below this (eq. 34's max)
+  double k41 = 1.0, k42 = 1.0;                // r_q, r_r (eq. 35-36)
+  double turn_error = 1.0;                    // rad: "large" pitch/heading error in eq. 35-36
+  double k51 = 0.05, k52 = 0.05, k53 = 0.05;  // r_T, r_ds, r_dr per N and per degree (eq. 37)
+  int tau1 = 5;                               // moving-average window of eq. 37, steps
+  double collision_penalty = -1000.0;         // added once on contact (the episode ends)
+};
+
+struct RewardTerms {
+  double goal = 0, los = 0, obstacle = 0, pitch_rate = 0, yaw_rate = 0, thrust = 0, stern = 0,
+         rudder = 0, collision = 0;
+  double total = 0;  // scale * sum
+};
+
+// Tracks the command history eq. 37 needs; one per episode.
+class RewardFunction {
+ public:
+  explicit RewardFunction(const RewardSettings& s = {}) : s_(s) {}
+  void reset() { history_.clear(); }
+  const RewardSettings& settings() const { return s_; }
+
+  // The reward of arriving in `p` (after the step) with the actuators it shows, `reached` when a
+  // target was captured in the step and `collided` on contact.
+  RewardTerms operator()(const controllers::Perception& p, bool reached, bool collided);
+
+ private:
+  RewardSettings s_;
+  std::deque<sim::ActuatorCommand> history_;
+};
+
+}  // namespace auvnav::learning

@@ -1,0 +1,232 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <auvnav/learning/sac.hpp>
+#include <auvnav/sim/files.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+// torch::save into memory, then an atomic file write.
+template <class T>
+void save_atomically(const T& thing, const fs::path& path) {
+  std::ostringstream out(std::ios::binary);
+  torch::save(thing, out);
+  sim::write_file_atomically(path, out.str());
+}
+
+void save_optimizer(const torch::optim::Optimizer& opt, const fs::path& path) {
+  torch::serialize::OutputArchive archive;
+  opt.save(archive);
+  std::ostringstream out(std::ios::binary);
+  archive.save_to(out);
+  sim::write_file_atomically(path, out.str());
+}
+
+void load_optimizer(torch::optim::Optimizer& opt, const fs::path& path) {
+  torch::serialize::InputArchive archive;
+  archive.load_from(path.string());
+  opt.load(archive);
+}
+
+}  // namespace
+
+nlohmann::json SacConfig::to_json() const {
+  return {{"hidden", hidden},
+          {"layers", layers},
+          {"actor_lr", actor_lr},
+          {"critic_lr", critic_lr},
+          {"alpha_lr", alpha_lr},
+          {"gamma", gamma},
+          {"tau", tau},
+          {"target_entropy", target_entropy},
+          {"initial_alpha", initial_alpha},
+          {"batch", batch}};
+}
+
+SacConfig SacConfig::from_json(const nlohmann::json& j) {
+  SacConfig c;
+  for (const auto& [key, value] : j.items()) {
+    if (!value.is_number()) throw std::runtime_error("sac." + key + ": expected a number");
+    if (key == "hidden")
+      c.hidden = value.get<int>();
+    else if (key == "layers")
+      c.layers = value.get<int>();
+    else if (key == "actor_lr")
+      c.actor_lr = value.get<double>();
+    else if (key == "critic_lr")
+      c.critic_lr = value.get<double>();
+    else if (key == "alpha_lr")
+      c.alpha_lr = value.get<double>();
+    else if (key == "gamma")
+      c.gamma = value.get<double>();
+    else if (key == "tau")
+      c.tau = value.get<double>();
+    else if (key == "target_entropy")
+      c.target_entropy = value.get<double>();
+    else if (key == "initial_alpha")
+      c.initial_alpha = value.get<double>();
+    else if (key == "batch")
+      c.batch = value.get<int>();
+    else
+      throw std::runtime_error("sac." + key + ": unknown key");
+  }
+  if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.gamma <= 0 || c.gamma >= 1 || c.tau <= 0 ||
+      c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 || c.alpha_lr <= 0 || c.initial_alpha <= 0) {
+    throw std::runtime_error(
+        "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0");
+  }
+  return c;
+}
+
+torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng) {
+  torch::Tensor t = torch::empty({rows, cols});
+  float* p = t.data_ptr<float>();
+  for (long i = 0; i < rows * cols; ++i)
+    p[i] = static_cast<float>(rng.normal());
+  return t;
+}
+
+SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed)
+    : config_(c),
+      actor_([&] {
+        torch::manual_seed(seed);  // initial weights only; every later draw is our Rng's
+        return Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
+      }()),
+      critics_(kObservationWidth, kActionWidth, c.hidden, c.layers) {
+  log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
+  actor_opt_ = std::make_unique<torch::optim::Adam>(actor_->parameters(),
+                                                    torch::optim::AdamOptions(c.actor_lr));
+  critic_opt_ = std::make_unique<torch::optim::Adam>(critics_.online->parameters(),
+                                                     torch::optim::AdamOptions(c.critic_lr));
+  alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
+                                                    torch::optim::AdamOptions(c.alpha_lr));
+}
+
+UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
+  const long n = b.obs.size(0);
+  const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
+  const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
+  const torch::Tensor alpha = log_alpha_.exp().detach();
+  UpdateStats stats;
+
+  // Critics: soft Bellman backup from the target twins' minimum.
+  torch::Tensor target;
+  {
+    torch::NoGradGuard guard;
+    const auto [next_action, next_logp] = actor_->sample(b.next_obs, noise_next);
+    const torch::Tensor next_q = std::get<0>(critics_.q_target(b.next_obs, next_action).min(0));
+    target = b.reward + config_.gamma * (1.0 - b.done) * (next_q - alpha * next_logp);
+  }
+  const torch::Tensor q = critics_.q(b.obs, b.act);  // [2, B, 1]
+  const torch::Tensor critic_loss = 0.5 * (q - target.unsqueeze(0)).pow(2).mean(1).sum();
+  critic_opt_->zero_grad();
+  critic_loss.backward();
+  critic_opt_->step();
+
+  // Actor: maximize min Q - alpha log pi, with the critics' weights held fixed.
+  for (auto& p : critics_.online->parameters())
+    p.set_requires_grad(false);
+  const auto [action, logp] = actor_->sample(b.obs, noise_now);
+  const torch::Tensor q_pi = std::get<0>(critics_.q(b.obs, action).min(0));
+  const torch::Tensor actor_loss = (alpha * logp - q_pi).mean();
+  actor_opt_->zero_grad();
+  actor_loss.backward();
+  actor_opt_->step();
+  for (auto& p : critics_.online->parameters())
+    p.set_requires_grad(true);
+
+  // Temperature: keep the policy's entropy near the target.
+  const torch::Tensor alpha_loss = -(log_alpha_ * (logp.detach() + config_.target_entropy)).mean();
+  alpha_opt_->zero_grad();
+  alpha_loss.backward();
+  alpha_opt_->step();
+
+  critics_.soft_update(config_.tau);
+  stats.critic_loss = critic_loss.item<double>();
+  stats.actor_loss = actor_loss.item<double>();
+  stats.alpha = alpha.item<double>();
+  stats.q_mean = q_pi.mean().item<double>();
+  stats.entropy = -logp.mean().item<double>();
+  return stats;
+}
+
+torch::Tensor SacAgent::explore(const torch::Tensor& obs, sim::Rng& rng) {
+  torch::NoGradGuard guard;
+  return actor_->sample(obs, normal_noise(obs.size(0), kActionWidth, rng)).first;
+}
+
+torch::Tensor SacAgent::greedy(const torch::Tensor& obs) {
+  torch::NoGradGuard guard;
+  return actor_->greedy(obs);
+}
+
+void SacAgent::save(const std::string& dir) const {
+  fs::create_directories(dir);
+  save_atomically(actor_, fs::path(dir) / "actor.pt");
+  save_atomically(critics_.online, fs::path(dir) / "critics.pt");
+  save_atomically(critics_.target, fs::path(dir) / "critics_target.pt");
+  save_atomically(log_alpha_, fs::path(dir) / "log_alpha.pt");
+  save_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
+  save_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
+  save_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+}
+
+void SacAgent::load(const std::string& dir) {
+  torch::load(actor_, (fs::path(dir) / "actor.pt").string());
+  torch::load(critics_.online, (fs::path(dir) / "critics.pt").string());
+  torch::load(critics_.target, (fs::path(dir) / "critics_target.pt").string());
+  torch::Tensor la;
+  torch::load(la, (fs::path(dir) / "log_alpha.pt").string());
+  {
+    torch::NoGradGuard guard;
+    log_alpha_.copy_(la);
+  }
+  for (auto& p : critics_.target->parameters())
+    p.set_requires_grad(false);
+  load_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
+  load_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
+  load_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+}
+
+void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
+                const std::string& dir) {
+  fs::create_directories(dir);
+  save_atomically(actor, fs::path(dir) / "actor.pt");
+  nlohmann::json meta = {{"observation_layout", kPaperLayout.name},
+                         {"observation_version", kPaperLayout.version},
+                         {"observation_width", kPaperLayout.width},
+                         {"action_width", kActionWidth},
+                         {"hidden", config.hidden},
+                         {"layers", config.layers},
+                         {"provenance", provenance}};
+  sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
+}
+
+Actor load_actor(const std::string& dir) {
+  const fs::path meta_path = fs::path(dir) / "actor.json";
+  std::ifstream in(meta_path);
+  if (!in)
+    throw std::runtime_error(
+        meta_path.string() +
+        ": cannot open (expected a policy folder with actor.json and actor.pt)");
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(in);
+    require_layout(meta.at("observation_layout").get<std::string>(),
+                   meta.at("observation_version").get<int>(),
+                   meta.at("observation_width").get<int>(), meta_path.string());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(meta_path.string() + ": " + e.what());
+  }
+  Actor actor(kObservationWidth, kActionWidth, meta.at("hidden").get<int>(),
+              meta.at("layers").get<int>());
+  torch::load(actor, (fs::path(dir) / "actor.pt").string());
+  actor->eval();
+  return actor;
+}
+
+}  // namespace auvnav::learning
