@@ -7,7 +7,9 @@ function(auvnav_test name)
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   auvnav_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # One BLAS thread: small LibTorch ops on a busy second core are much slower with more.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+                       ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
 endfunction()
 
 auvnav_test(test_remus100_physics test_remus100_physics.cpp LIBS auvnav::sim)
@@ -21,9 +23,13 @@ auvnav_test(test_missions test_missions.cpp LIBS auvnav::missions)
 add_dependencies(test_missions test_bad_version_plugin)
 target_compile_definitions(test_missions PRIVATE
   AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>")
-auvnav_test(test_controller_contract test_controller_contract.cpp LIBS auvnav::missions)
+auvnav_test(test_controller_contract test_controller_contract.cpp LIBS auvnav::learning)
+target_compile_options(test_controller_contract PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_paper_scenes test_paper_scenes.cpp LIBS auvnav::missions)
 target_compile_definitions(test_paper_scenes PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+auvnav_test(test_learning test_learning.cpp LIBS auvnav::learning)
+target_compile_definitions(test_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_options(test_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav)
 # The third-party headers are not ours to keep warning-free.
 target_compile_options(test_toolchain PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

@@ -56,10 +56,10 @@ EnvStep Environment::step(const Action& action) {
   const bool collided = s.status == missions::EpisodeStatus::collision;
   const controllers::Perception& p = episode_->perceive(false);
   out.observation = encode_observation(p);
-  out.terms = reward_(p, s.targets_reached > reached_before, collided);
+  const bool diverged = s.status == missions::EpisodeStatus::diverged;
+  out.terms = reward_(p, s.targets_reached > reached_before, collided || diverged);
   out.reward = out.terms.total;
-  out.terminated = s.status == missions::EpisodeStatus::success || collided ||
-                   s.status == missions::EpisodeStatus::diverged;
+  out.terminated = s.status == missions::EpisodeStatus::success || collided || diverged;
   out.truncated = s.status == missions::EpisodeStatus::timeout;
   return out;
 }

@@ -8,16 +8,16 @@ namespace auvnav::learning {
 namespace {
 
 // Eq. 35-36: damp the rate when the error is small, push to turn when it is large.
-double rate_term(double error, double rate, double k, double large) {
+double rate_term(double error, double rate, double k, double k_turn, double large) {
   if (std::abs(error) <= large && std::abs(rate) > 0.1) return -k * rate * rate;
-  if (std::abs(error) > large && std::abs(rate) < 0.1) return -1.0 / (std::abs(rate) + 0.1);
+  if (std::abs(error) > large && std::abs(rate) < 0.1) return -k_turn / (std::abs(rate) + 0.1);
   return 0.0;
 }
 
 }  // namespace
 
 RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool reached,
-                                       bool collided) {
+                                       bool failed) {
   const sim::VehicleState& s = *p.vehicle;
   RewardTerms t;
   const controllers::LosAngles los = controllers::los_angles(s, p.target->position);
@@ -35,8 +35,8 @@ RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool re
                             s_.obstacle_floor);
     }
   }
-  t.pitch_rate = rate_term(e_theta, s.q(), s_.k41, s_.turn_error);
-  t.yaw_rate = rate_term(e_psi, s.r(), s_.k42, s_.turn_error);
+  t.pitch_rate = rate_term(e_theta, s.q(), s_.k41, s_.k_turn, s_.turn_error);
+  t.yaw_rate = rate_term(e_psi, s.r(), s_.k42, s_.k_turn, s_.turn_error);
   // Eq. 37: distance of the command from the moving average of the previous tau1 commands.
   const sim::ActuatorCommand& now = s.actuators;
   if (!history_.empty()) {
@@ -51,7 +51,7 @@ RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool re
   }
   history_.push_back(now);
   if (static_cast<int>(history_.size()) > s_.tau1) history_.pop_front();
-  t.collision = collided ? s_.collision_penalty : 0.0;
+  t.collision = failed ? s_.collision_penalty : 0.0;
   t.total = s_.scale * (t.goal + t.los + t.obstacle + t.pitch_rate + t.yaw_rate + t.thrust +
                         t.stern + t.rudder + t.collision);
   return t;

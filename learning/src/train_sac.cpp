@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <deque>
+#include <dlfcn.h>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -79,6 +80,15 @@ std::string fmt_duration(double s) {
 
 }  // namespace
 
+void set_compute_threads(int threads) {
+  torch::set_num_threads(threads);
+  // LibTorch links the system BLAS; OpenBLAS keeps its own thread pool, which
+  // torch::set_num_threads does not reach and which spins against a busy second core.
+  using SetThreads = void (*)(int);
+  if (auto f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    f(threads);
+}
+
 TrainSacConfig load_train_sac_config(const std::string& path) {
   YAML::Node root;
   try {
@@ -136,7 +146,7 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
   if (const YAML::Node r = root["reward"]; r.IsDefined()) {
     check_keys(r,
                {"scale", "goal_bonus", "k1", "k21", "k22", "k3", "rho_o", "obstacle_floor", "k41",
-                "k42", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty"},
+                "k42", "k_turn", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty"},
                path, "reward");
     RewardSettings& w = c.reward;
     read(r, "scale", w.scale, path), read(r, "goal_bonus", w.goal_bonus, path),
@@ -197,7 +207,7 @@ EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
 
 TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool resume,
                       const std::string& command_line) {
-  torch::set_num_threads(c.threads);
+  set_compute_threads(c.threads);
   const fs::path out(out_dir);
   fs::create_directories(out / "checkpoints");
   const missions::ScenarioFamily family = missions::load_suite(c.suite);
@@ -210,6 +220,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   std::vector<EnvSlot> slots(static_cast<std::size_t>(c.parallel_envs));
   std::deque<double> recent_returns, recent_success;
   double previous_wall = 0;
+  double update_debt = 0;  // fractional updates owed (updates_per_step * env steps)
 
   auto start_slot = [&](EnvSlot& slot, long index) {
     slot.mission_index = index;
@@ -235,6 +246,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     result.episodes = st.at("episodes");
     previous_wall = st.at("wall_seconds");
     next_mission = st.at("next_mission");
+    update_debt = st.at("update_debt");
     rng.set_state(st.at("rng"));
     for (double x : st.at("recent_returns"))
       recent_returns.push_back(x);
@@ -275,6 +287,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                                {"updates", result.updates},
                                {"episodes", result.episodes},
                                {"next_mission", next_mission},
+                               {"update_debt", update_debt},
                                {"wall_seconds", result.wall_seconds},
                                {"rng", rng.state()},
                                {"recent_returns", recent_returns},
@@ -325,7 +338,6 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   const auto wall = [&] {
     return previous_wall + std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  double update_debt = 0;
   UpdateStats last;
   long next_log = (result.env_steps / 5000 + 1) * 5000;
   long next_eval = (result.env_steps / c.eval_every + 1) * c.eval_every;

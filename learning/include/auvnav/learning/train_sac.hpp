@@ -29,6 +29,9 @@ struct TrainSacConfig {
   RewardSettings reward;
 };
 
+// Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too.
+void set_compute_threads(int threads);
+
 // Reads a training config (docs/learning.md); throws std::runtime_error naming the key.
 TrainSacConfig load_train_sac_config(const std::string& path);
 

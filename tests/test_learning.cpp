@@ -1,0 +1,224 @@
+// The MDP (observation layout, reward terms, actions through the shared episode loop), SAC
+// updates and files, and resume giving the same result as an uninterrupted run.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/learning/environment.hpp>
+#include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/train_sac.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::kPi;
+using sim::Vec3;
+
+struct Scene {
+  sim::VehicleState s;
+  controllers::Target target;
+  std::vector<maps::NearbyObstacle> nearest;
+  controllers::Perception p;
+  Scene() {
+    s.position = Vec3::Zero();
+    s.yaw = kPi / 2;  // heading east
+    s.velocity[0] = 1.5;
+    s.actuators = {4.5, 0.0, sim::deg_to_rad(15)};
+    target.position = Vec3(0, 30, 0);  // straight ahead, 30 m
+    maps::NearbyObstacle o;
+    o.center = Vec3(-5, 0, 0);  // due north = 90 degrees to port of an east heading
+    o.radius = 2;
+    o.distance = 3;
+    o.bearing = 0.0;
+    o.velocity = Vec3(0, 1.2, 0);  // moving east, along our heading
+    nearest = {o};
+    p.vehicle = &s;
+    p.target = &target;
+    p.nearest = &nearest;
+  }
+};
+
+TEST(Observation, EncodesThePaperStateRelativeToTheVehicle) {
+  Scene sc;
+  const Observation o = encode_observation(sc.p);
+  EXPECT_EQ(static_cast<int>(o.size()), kPaperLayout.width);
+  EXPECT_FLOAT_EQ(o[0], 0.75f);                 // u / 2
+  EXPECT_NEAR(o[7], std::sin(-kPi / 2), 1e-6);  // obstacle bearing: 90 degrees to port
+  EXPECT_NEAR(o[8], 0.0, 1e-6);
+  EXPECT_FLOAT_EQ(o[10], 3.0f / 20.0f);  // distance
+  EXPECT_FLOAT_EQ(o[11], 0.5f);          // radius / 4
+  EXPECT_NEAR(o[12], 1.0, 1e-6);         // its velocity is along our heading
+  EXPECT_NEAR(o[13], 0.0, 1e-6);
+  // The second obstacle is absent: far and small.
+  EXPECT_FLOAT_EQ(o[15], 0.f);
+  EXPECT_FLOAT_EQ(o[16], 1.f);
+  EXPECT_FLOAT_EQ(o[18], 1.f);
+  // Target straight ahead at 30 m.
+  EXPECT_NEAR(o[23], 0.0, 1e-6);
+  EXPECT_NEAR(o[24], 1.0, 1e-6);
+  EXPECT_NEAR(o[26], 0.5, 1e-6);
+  EXPECT_NEAR(o[27], 0.0, 1e-6);  // thrust 4.5 N is the middle
+  EXPECT_NEAR(o[29], 0.5, 1e-6);  // rudder 15 of 30 degrees
+}
+
+TEST(Observation, AnotherLayoutIsRefusedByName) {
+  EXPECT_NO_THROW(require_layout("auvnav-paper", 1, 30, "x"));
+  try {
+    require_layout("auvnav-paper", 2, 31, "model/actor.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "model/actor.json: observation layout auvnav-paper v2 (31 numbers)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Reward, TermsFollowEquations30To38) {
+  Scene sc;
+  RewardSettings rs;
+  RewardFunction reward(rs);
+  const RewardTerms t = reward(sc.p, false, false);
+  EXPECT_NEAR(t.goal, -0.001 * 30.0, 1e-12);
+  EXPECT_NEAR(t.los, 0.0, 1e-12);  // heading and pitch on the line of sight
+  const double x = 1.0 / 3.1 - 1.0 / 8.0;
+  EXPECT_NEAR(t.obstacle, -0.5 * 2 * x * x - 2 * x * 30.0 / 3.0, 1e-12);
+  EXPECT_EQ(t.pitch_rate, 0.0);
+  EXPECT_EQ(t.thrust, 0.0);  // no history yet
+  EXPECT_NEAR(t.total, 0.01 * (t.goal + t.obstacle), 1e-12);
+  // Reached: the bonus replaces the distance term.
+  EXPECT_NEAR(reward(sc.p, true, false).goal, 1000.0, 1e-12);
+  // A large heading error with no yaw rate is pushed to turn (eq. 36).
+  sc.target.position = Vec3(0, -30, 0);  // behind
+  EXPECT_NEAR(reward(sc.p, false, false).yaw_rate, -0.02 / 0.1, 1e-9);
+  // Collision adds its penalty.
+  EXPECT_NEAR(reward(sc.p, false, true).collision, -1000.0, 1e-12);
+}
+
+TEST(Reward, SmoothnessMeasuresTheCommandAgainstItsMovingAverage) {
+  Scene sc;
+  RewardFunction reward;
+  reward(sc.p, false, false);
+  sc.s.actuators.rudder = sim::deg_to_rad(17);  // 2 degrees off the previous command
+  EXPECT_NEAR(reward(sc.p, false, false).rudder, -0.01 * 2.0, 1e-9);
+}
+
+TEST(Actions, AreThePapersIncrementsAndRoundTrip) {
+  const sim::ActuatorCommand held{4.0, 0.1, -0.1};
+  const sim::ActuatorCommand next = apply_action(held, {1.0f, -0.5f, 2.0f});
+  EXPECT_DOUBLE_EQ(next.thrust, 5.0);
+  EXPECT_NEAR(next.stern_plane, 0.1 - sim::deg_to_rad(0.5), 1e-12);
+  EXPECT_NEAR(next.rudder, -0.1 + sim::deg_to_rad(1.0), 1e-12);  // clipped to one step
+  const Action back = action_between(held, next);
+  EXPECT_NEAR(back[0], 1.0f, 1e-6);
+  EXPECT_NEAR(back[1], -0.5f, 1e-6);
+  EXPECT_NEAR(back[2], 1.0f, 1e-6);
+}
+
+missions::Mission small_mission() {
+  missions::Mission m;
+  m.world.bounds = {Vec3(-40, -40, -40), Vec3(40, 40, 40)};
+  m.world.shapes.push_back(maps::Sphere{Vec3(10, 3, 0), 2.0});
+  m.start.speed = 1.4;
+  missions::MissionTarget t;
+  t.target.position = Vec3(25, 0, 5);
+  m.targets = {t};
+  m.limits.max_steps = 300;
+  m.ocean.disturbance_sigma << 1, 1, 1, 0.1, 0.1;
+  m.seed = 4;
+  return m;
+}
+
+TEST(Environment, StepsTheSameEpisodeLoopAsEveryController) {
+  const missions::Mission m = small_mission();
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  Environment env(vehicle);
+  env.reset(m);
+  const maps::WorldMap world(m.world);
+  missions::Episode direct(m, vehicle, world, 2);
+  for (int k = 0; k < 200 && !direct.done(); ++k) {
+    const Action a{0.3f, -0.2f, static_cast<float>(std::sin(0.05 * k))};
+    const EnvStep st = env.step(a);
+    direct.perceive(false);
+    direct.step(apply_action(direct.vehicle().actuators, a));
+    ASSERT_EQ(env.episode().vehicle().position, direct.vehicle().position) << k;
+    ASSERT_EQ(st.terminated || st.truncated, direct.done());
+  }
+}
+
+SacConfig tiny() {
+  SacConfig c;
+  c.hidden = 16;
+  c.layers = 2;
+  c.batch = 32;
+  return c;
+}
+
+TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
+  SacAgent agent(tiny(), 1);
+  ReplayBuffer replay(1000);
+  sim::Rng rng(2);
+  Observation o{}, n{};
+  for (int i = 0; i < 200; ++i) {
+    for (float& x : o)
+      x = static_cast<float>(rng.uniform(-1, 1));
+    for (float& x : n)
+      x = static_cast<float>(rng.uniform(-1, 1));
+    const Action a{static_cast<float>(rng.uniform(-1, 1)), 0.f, 0.f};
+    replay.add(o.data(), a.data(), a[0], n.data(), i % 50 == 0);
+  }
+  const torch::Tensor probe = torch::ones({1, kObservationWidth});
+  const torch::Tensor before = agent.greedy(probe).clone();
+  UpdateStats st;
+  for (int i = 0; i < 20; ++i)
+    st = agent.update(replay.sample(32, rng), rng);
+  EXPECT_TRUE(std::isfinite(st.critic_loss) && std::isfinite(st.actor_loss));
+  EXPECT_FALSE(torch::equal(before, agent.greedy(probe)));
+  const fs::path dir = fs::temp_directory_path() / "auvnav_test_sac";
+  fs::remove_all(dir);
+  save_actor(agent.actor(), tiny(), {{"test", true}}, dir.string());
+  Actor loaded = load_actor(dir.string());
+  EXPECT_TRUE(torch::equal(agent.greedy(probe), loaded->greedy(probe)));
+  agent.save((dir / "agent").string());
+  SacAgent other(tiny(), 99);
+  other.load((dir / "agent").string());
+  EXPECT_TRUE(torch::equal(agent.greedy(probe), other.greedy(probe)));
+  replay.save((dir / "replay.bin").string());
+  ReplayBuffer again(1000);
+  again.load((dir / "replay.bin").string());
+  sim::Rng r1(5), r2(5);
+  EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
+}
+
+TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
+  TrainSacConfig c;
+  c.suite = c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  c.validation_episodes = 2;
+  c.total_env_steps = 1600;
+  c.parallel_envs = 8;
+  c.start_steps = 400;
+  c.updates_per_step = 0.25;
+  c.eval_every = 100000;
+  c.checkpoint_every = 100000;
+  c.replay_capacity = 5000;
+  c.sac = tiny();
+  const fs::path root = fs::temp_directory_path() / "auvnav_test_resume";
+  fs::remove_all(root);
+  train_sac(c, (root / "straight").string(), false, "test");
+  TrainSacConfig half = c;
+  half.total_env_steps = 800;
+  train_sac(half, (root / "resumed").string(), false, "test");
+  const TrainResult r = train_sac(c, (root / "resumed").string(), true, "test");
+  EXPECT_EQ(r.env_steps, 1600);
+  Actor a = load_actor((root / "straight" / "policy").string());
+  Actor b = load_actor((root / "resumed" / "policy").string());
+  const auto pa = a->parameters(), pb = b->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+}
+
+}  // namespace
+}  // namespace auvnav::learning
