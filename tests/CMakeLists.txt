@@ -30,7 +30,7 @@ target_compile_definitions(test_paper_scenes PRIVATE AUVNAV_EXAMPLES_DIR="${PROJ
 auvnav_test(test_learning test_learning.cpp LIBS auvnav::learning)
 target_compile_definitions(test_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
-auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav)
+auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav auvnav_dep::ompl fcl)
 # The third-party headers are not ours to keep warning-free.
 target_compile_options(test_toolchain PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 

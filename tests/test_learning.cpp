@@ -81,7 +81,7 @@ TEST(Reward, TermsFollowEquations30To38) {
   RewardSettings rs;
   RewardFunction reward(rs);
   const RewardTerms t = reward(sc.p, false, false);
-  EXPECT_NEAR(t.goal, -0.001 * 30.0, 1e-12);
+  EXPECT_NEAR(t.goal, -0.005 * 30.0, 1e-12);
   EXPECT_NEAR(t.los, 0.0, 1e-12);  // heading and pitch on the line of sight
   const double x = 1.0 / 3.1 - 1.0 / 8.0;
   EXPECT_NEAR(t.obstacle, -0.5 * 2 * x * x - 2 * x * 30.0 / 3.0, 1e-12);
@@ -92,9 +92,9 @@ TEST(Reward, TermsFollowEquations30To38) {
   EXPECT_NEAR(reward(sc.p, true, false).goal, 1000.0, 1e-12);
   // A large heading error with no yaw rate is pushed to turn (eq. 36).
   sc.target.position = Vec3(0, -30, 0);  // behind
-  EXPECT_NEAR(reward(sc.p, false, false).yaw_rate, -0.02 / 0.1, 1e-9);
+  EXPECT_NEAR(reward(sc.p, false, false).yaw_rate, -0.05 / 0.1, 1e-9);
   // Collision adds its penalty.
-  EXPECT_NEAR(reward(sc.p, false, true).collision, -1000.0, 1e-12);
+  EXPECT_NEAR(reward(sc.p, false, true).collision, -3000.0, 1e-12);
 }
 
 TEST(Reward, SmoothnessMeasuresTheCommandAgainstItsMovingAverage) {

@@ -8,11 +8,13 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <fcl/config.h>
-#include <ompl/config.h>
 #include <torch/version.h>
+
+#include <auvnav/planners/planner.hpp>
 
 #include "learning_commands.hpp"
 #include "output.hpp"
+#include "plan_command.hpp"
 #include "run_command.hpp"
 #include "trials.hpp"
 
@@ -104,8 +106,8 @@ void print_version() {
   std::cout << "auvnav 0.1.0\n"
             << "  Eigen " << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.'
             << EIGEN_MINOR_VERSION << "\n  OctoMap " << AUVNAV_OCTOMAP_VERSION << "\n  FCL "
-            << FCL_VERSION << "\n  OMPL " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.'
-            << OMPL_PATCH_VERSION << "\n  LibTorch " << TORCH_VERSION << "\n";
+            << FCL_VERSION << "\n  OMPL " << auvnav::planners::ompl_version() << "\n  LibTorch "
+            << TORCH_VERSION << "\n";
 }
 
 }  // namespace
@@ -120,6 +122,8 @@ int main(int argc, char** argv) {
   add_trial_command(app, trial_options, out_dir, current, current_sigma, disturbance);
   auvnav::apps::RunOptions run_options;
   auvnav::apps::add_run_command(app, run_options);
+  auvnav::apps::PlanOptions plan_options;
+  auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
   auvnav::apps::EvaluateOptions evaluate_options;
   auvnav::apps::add_learning_commands(app, train_options, evaluate_options);
@@ -132,6 +136,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
+    if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
     if (app.got_subcommand("train-sac")) {
       std::string command_line;
       for (int i = 0; i < argc; ++i)

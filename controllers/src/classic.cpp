@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include <auvnav/controllers/autopilot.hpp>
+#include <auvnav/controllers/apf_tracker.hpp>
 #include <auvnav/controllers/registry.hpp>
 
 namespace auvnav::controllers {
@@ -14,6 +14,12 @@ namespace {
 double leg_speed(const Perception& p, double fallback) {
   return p.target && p.target->speed ? *p.target->speed : fallback;
 }
+
+}  // namespace
+
+std::unique_ptr<Controller> make_ompl_los(const Parameters& p);
+
+namespace {
 
 class LosPid final : public Controller {
  public:
@@ -44,88 +50,96 @@ class LosPid final : public Controller {
   double dt_ = 0.1;
 };
 
+}  // namespace
+
+ApfTracker::ApfTracker(const Parameters& p)
+    : autopilot_(AutopilotSettings::from(p)),
+      steep_(autopilot_.settings().max_pitch),
+      cruise_speed_(p.number_in("speed", 1.6, 0.5, 2.5)),
+      avoid_speed_(p.number_in("avoid_speed", 1.4, 0.5, 2.5)),
+      replan_every_(static_cast<int>(p.number_in("replan_every", 5, 1, 1000))),
+      lookahead_(p.number_in("lookahead", 4.0, 0.5, 50.0)),
+      neighbours_(static_cast<int>(p.number_in("obstacles", 8, 1, 64))),
+      safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)) {
+  field_.attraction = p.number_in("attraction", field_.attraction, 0.0, 1e3);
+  field_.repulsion = p.number_in("repulsion", field_.repulsion, 0.0, 1e4);
+  field_.influence = p.number_in("influence", field_.influence, 0.1, 100.0);
+  field_.vortex = p.number_in("vortex", field_.vortex, 0.0, 100.0);
+  field_.goal_exponent = p.number_in("goal_exponent", field_.goal_exponent, 0.0, 5.0);
+  path_.step = p.number_in("path_step", path_.step, 0.1, 10.0);
+  path_.points = static_cast<int>(p.number_in("path_points", path_.points, 2, 200));
+  path_.smoothing = p.number_in("path_smoothing", path_.smoothing, 0.0, 0.95);
+  path_.max_climb = autopilot_.settings().max_pitch;
+}
+
+void ApfTracker::reset(double dt) {
+  autopilot_.reset();
+  steep_.reset();
+  orbit_.reset();
+  dt_ = dt;
+  path_points_.clear();
+}
+
+void ApfTracker::new_goal() {
+  path_points_.clear();
+  steep_.reset();
+  orbit_.reset();
+}
+
+sim::ActuatorCommand ApfTracker::track(const Perception& p, const Vec3& target, bool is_target,
+                                       std::optional<double> speed) {
+  const sim::VehicleState& s = *p.vehicle;
+  // A path point from a planner is flyable already; the guards are for the targets themselves.
+  const Vec3 goal = is_target ? steep_.aim(s, orbit_.aim(s, target)) : target;
+  if (path_points_.empty() || p.step % replan_every_ == 0) {
+    // Obstacles grow by the hull's half length and a margin: the field keeps the whole body away.
+    std::vector<FieldObstacle> obstacles;
+    for (const maps::NearbyObstacle& o : *p.nearest) {
+      obstacles.push_back({o.center, o.radius + 0.8 + safety_margin_, o.velocity});
+    }
+    path_.speed = std::max(s.u(), 0.5);
+    path_points_ = apf_local_path(s.position, sim::body_to_earth(s.pitch, s.yaw).col(0), goal,
+                                  obstacles, field_, path_);
+  }
+  double nearest = 1e9;
+  for (const maps::NearbyObstacle& o : *p.nearest)
+    nearest = std::min(nearest, o.distance);
+  const LosAngles los = los_angles(s, lookahead_point(s.position), p.ground_velocity);
+  const double v = nearest < field_.influence ? avoid_speed_ : speed.value_or(cruise_speed_);
+  return autopilot_.command(s, {los.heading, los.elevation, v}, dt_);
+}
+
+Vec3 ApfTracker::lookahead_point(const Vec3& position) const {
+  for (const Vec3& q : path_points_) {
+    if ((q - position).norm() >= lookahead_) return q;
+  }
+  return path_points_.back();
+}
+
+namespace {
+
 class PidApf final : public Controller {
  public:
-  explicit PidApf(const Parameters& p)
-      : autopilot_(AutopilotSettings::from(p)),
-        steep_(autopilot_.settings().max_pitch),
-        cruise_speed_(p.number_in("speed", 1.6, 0.5, 2.5)),
-        avoid_speed_(p.number_in("avoid_speed", 1.4, 0.5, 2.5)),
-        replan_every_(static_cast<int>(p.number_in("replan_every", 5, 1, 1000))),
-        lookahead_(p.number_in("lookahead", 4.0, 0.5, 50.0)),
-        neighbours_(static_cast<int>(p.number_in("obstacles", 8, 1, 64))),
-        safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)) {
-    field_.attraction = p.number_in("attraction", field_.attraction, 0.0, 1e3);
-    field_.repulsion = p.number_in("repulsion", field_.repulsion, 0.0, 1e4);
-    field_.influence = p.number_in("influence", field_.influence, 0.1, 100.0);
-    field_.vortex = p.number_in("vortex", field_.vortex, 0.0, 100.0);
-    field_.goal_exponent = p.number_in("goal_exponent", field_.goal_exponent, 0.0, 5.0);
-    path_.step = p.number_in("path_step", path_.step, 0.1, 10.0);
-    path_.points = static_cast<int>(p.number_in("path_points", path_.points, 2, 200));
-    path_.smoothing = p.number_in("path_smoothing", path_.smoothing, 0.0, 0.95);
-    path_.max_climb = autopilot_.settings().max_pitch;
-  }
+  explicit PidApf(const Parameters& p) : tracker_(p) {}
 
   Capabilities capabilities() const override {
     Capabilities c;
-    c.nearest_obstacles = neighbours_;
+    c.nearest_obstacles = tracker_.neighbours();
     return c;
   }
 
   void reset(const MissionContext& context) override {
-    autopilot_.reset();
-    steep_.reset();
-    dt_ = context.vehicle ? context.vehicle->control_step() : 0.1;
-    path_points_.clear();
+    tracker_.reset(context.vehicle ? context.vehicle->control_step() : 0.1);
   }
 
-  void on_target(int) override {
-    path_points_.clear();
-    steep_.reset();
-  }
+  void on_target(int) override { tracker_.new_goal(); }
 
   sim::ActuatorCommand act(const Perception& p) override {
-    const sim::VehicleState& s = *p.vehicle;
-    const Vec3 goal = steep_.aim(s, p.target->position);
-    double nearest = 1e9;
-    if (path_points_.empty() || p.step % replan_every_ == 0) {
-      // Obstacles grow by the hull's half length and a margin: the field keeps the whole body away.
-      std::vector<FieldObstacle> obstacles;
-      for (const maps::NearbyObstacle& o : *p.nearest) {
-        obstacles.push_back({o.center, o.radius + 0.8 + safety_margin_, o.velocity});
-      }
-      path_.speed = std::max(s.u(), 0.5);
-      path_points_ = apf_local_path(s.position, sim::body_to_earth(s.pitch, s.yaw).col(0), goal,
-                                    obstacles, field_, path_);
-    }
-    for (const maps::NearbyObstacle& o : *p.nearest)
-      nearest = std::min(nearest, o.distance);
-    const Vec3 aim = lookahead_point(s.position);
-    const LosAngles los = los_angles(s, aim, p.ground_velocity);
-    const double speed = nearest < field_.influence ? avoid_speed_ : leg_speed(p, cruise_speed_);
-    return autopilot_.command(s, {los.heading, los.elevation, speed}, dt_);
+    return tracker_.track(p, p.target->position, true, p.target->speed);
   }
 
  private:
-  // The first path point at least `lookahead_` from the vehicle (the path's end if none is).
-  Vec3 lookahead_point(const Vec3& position) const {
-    for (const Vec3& q : path_points_) {
-      if ((q - position).norm() >= lookahead_) return q;
-    }
-    return path_points_.back();
-  }
-
-  Autopilot autopilot_;
-  SteepTargetGuard steep_;
-  ApfSettings field_;
-  PathSettings path_;
-  double cruise_speed_, avoid_speed_;
-  int replan_every_;
-  double lookahead_;
-  int neighbours_;
-  double safety_margin_;
-  double dt_ = 0.1;
-  std::vector<Vec3> path_points_;
+  ApfTracker tracker_;
 };
 
 }  // namespace
@@ -137,6 +151,10 @@ void register_builtin_controllers(Registry& registry) {
                "the paper's baseline: an APF local path recomputed every few steps, tracked by "
                "LOS and speed-scheduled PID",
                [](const Parameters& p) { return std::make_unique<PidApf>(p); });
+  registry.add("ompl_los",
+               "an OMPL global path through every target on the static map, tracked by LOS and "
+               "PID with the APF layer for moving obstacles; replans when the vehicle strays",
+               [](const Parameters& p) { return make_ompl_los(p); });
 }
 
 }  // namespace auvnav::controllers

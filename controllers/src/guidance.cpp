@@ -50,6 +50,19 @@ LosAngles los_angles(const sim::VehicleState& s, const Vec3& point, const Vec3& 
   return a;
 }
 
+Vec3 OrbitGuard::aim(const sim::VehicleState& s, const Vec3& goal) {
+  const Vec3 d = goal - s.position;
+  const double horizontal = std::hypot(d.x(), d.y());
+  const double off_bow = std::abs(sim::wrap_angle(std::atan2(d.y(), d.x()) - s.yaw));
+  if (!extending_ && horizontal < diameter_ && off_bow > 1.2)
+    extending_ = true;
+  else if (extending_ && horizontal > 1.6 * diameter_)
+    extending_ = false;
+  if (!extending_) return goal;
+  return {s.position.x() + 10.0 * std::cos(s.yaw), s.position.y() + 10.0 * std::sin(s.yaw),
+          goal.z()};
+}
+
 double pid(const PidGains& g, PidState& state, double error, double rate, double dt) {
   if (g.ki > 0) {
     state.integral += error * dt;

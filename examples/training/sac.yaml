@@ -3,7 +3,7 @@
 suite: ../suites/train.yaml
 validation: {suite: ../suites/validation.yaml, episodes: 50}
 seed: 1
-total_env_steps: 500000
+total_env_steps: 600000
 parallel_envs: 16
 start_steps: 10000
 updates_per_step: 0.5

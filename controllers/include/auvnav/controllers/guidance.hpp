@@ -49,6 +49,22 @@ class SteepTargetGuard {
   double side_ = 1.0;
 };
 
+// A target inside the turning circle and well off the bow cannot be reached by turning toward
+// it: the hull orbits it at its turning radius for ever. The guard then runs straight on until
+// the target is far enough behind to be approached head-on, and aims at it again.
+class OrbitGuard {
+ public:
+  explicit OrbitGuard(double turning_diameter = 9.0) : diameter_(turning_diameter) {}
+  void reset() { extending_ = false; }
+  bool extending() const { return extending_; }
+  // The goal itself, or a point straight ahead at the goal's depth while extending.
+  Vec3 aim(const sim::VehicleState& s, const Vec3& goal);
+
+ private:
+  double diameter_;
+  bool extending_ = false;
+};
+
 struct PidGains {
   double kp = 0.0, ki = 0.0, kd = 0.0;
   double integral_limit = 0.0;  // |ki * integral| never exceeds this (anti-windup)

@@ -10,21 +10,22 @@ namespace auvnav::learning {
 
 struct RewardSettings {
   // The per-step terms are all penalties, so an episode that ends early looks good unless ending
-  // badly costs more than any timeout: the defaults keep the worst step near -0.5 (raw), 800 of
-  // them near -400, above the -1000 of a collision or divergence and far below the +1000 goal.
+  // badly costs more than any timeout: the worst step is about -2.7 (raw), 800 of them about
+  // -2200, above the -3000 of a collision or divergence. The LOS term is the strongest dense
+  // signal: it is what teaches the policy to point at the target before it ever reaches one.
   double scale = 0.01;            // k (eq. 38): returns of order 10
   double goal_bonus = 1000.0;     // r_g inside the capture radius (eq. 30)
-  double k1 = 0.001;              // r_g = -k1 d_g elsewhere, per m
-  double k21 = 0.02, k22 = 0.02;  // r_los = -k21 e_psi^2 - k22 e_theta^2 (eq. 33)
+  double k1 = 0.005;              // r_g = -k1 d_g elsewhere, per m
+  double k21 = 0.1, k22 = 0.1;    // r_los = -k21 e_psi^2 - k22 e_theta^2 (eq. 33)
   double k3 = 1.0;                // r_obs gain (eq. 34)
   double rho_o = 8.0;             // r_obs influence distance, m
   double obstacle_floor = -1000;  // r_obs is never below this (eq. 34's max)
   double k41 = 0.1, k42 = 0.1;    // r_q, r_r damping branch: -k q^2 (eq. 35-36)
-  double k_turn = 0.02;           // weight of the paper's -1/(|q| + 0.1) "turn now" branch
+  double k_turn = 0.05;           // weight of the paper's -1/(|q| + 0.1) "turn now" branch
   double turn_error = 1.0;        // rad: "large" pitch/heading error in eq. 35-36
   double k51 = 0.01, k52 = 0.01, k53 = 0.01;  // r_T, r_ds, r_dr per N and per degree (eq. 37)
   int tau1 = 5;                               // moving-average window of eq. 37, steps
-  double collision_penalty = -1000.0;  // added once on contact or divergence (the episode ends)
+  double collision_penalty = -3000.0;  // added once on contact or divergence (the episode ends)
 };
 
 struct RewardTerms {

@@ -1,0 +1,102 @@
+#include "plan_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include <auvnav/missions/mission.hpp>
+#include <auvnav/planners/benchmark.hpp>
+#include <auvnav/planners/planner.hpp>
+#include <auvnav/sim/files.hpp>
+
+namespace auvnav::apps {
+
+using sim::Vec3;
+
+void add_plan_command(CLI::App& app, PlanOptions& o) {
+  auto* plan = app.add_subcommand("plan",
+                                  "Plan a global path through a mission's targets (OMPL), "
+                                  "or benchmark planners with OMPL's tools");
+  plan->add_option("missions", o.missions, "Mission file(s)")->required();
+  plan->add_option("--planner", o.planner,
+                   "RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, PRMstar")
+      ->capture_default_str();
+  plan->add_option("--time", o.time, "Planning time per leg, s")->capture_default_str();
+  plan->add_option("--margin", o.margin, "Safety margin around the hull, m")->capture_default_str();
+  plan->add_flag("--benchmark", o.benchmark,
+                 "Run several planners with OMPL's Benchmark and write its log");
+  plan->add_option("--planners", o.planners, "Planners for --benchmark")->delimiter(',');
+  plan->add_option("--runs", o.runs, "Runs per planner and leg for --benchmark")
+      ->capture_default_str();
+  plan->add_option("--out", o.out, "Folder for waypoints CSV or the benchmark log")
+      ->capture_default_str();
+}
+
+int run_plan_command(const PlanOptions& o) {
+  std::filesystem::create_directories(o.out);
+  if (o.benchmark) {
+    std::vector<missions::Mission> ms;
+    for (const std::string& f : o.missions)
+      ms.push_back(missions::load_mission(f));
+    std::vector<std::unique_ptr<maps::WorldMap>> worlds;
+    std::vector<planners::BenchmarkExperiment> experiments;
+    for (const missions::Mission& m : ms) {
+      worlds.push_back(std::make_unique<maps::WorldMap>(m.world));
+      Vec3 a = m.start.position;
+      for (std::size_t i = 0; i < m.targets.size(); ++i) {
+        experiments.push_back({m.name + " leg " + std::to_string(i), worlds.back().get(), a,
+                               m.targets[i].target.position});
+        a = m.targets[i].target.position;
+      }
+    }
+    planners::BenchmarkSettings bs;
+    bs.planners = o.planners, bs.time_budget = o.time, bs.runs = o.runs,
+    bs.safety_margin = o.margin;
+    const std::vector<std::string> logs = planners::run_ompl_benchmark(experiments, bs, o.out);
+    std::printf(
+        "wrote %zu OMPL benchmark logs to %s (ompl_benchmark_statistics %s/*.log -d planners.db)\n",
+        logs.size(), o.out.c_str(), o.out.c_str());
+    return 0;
+  }
+  int failures = 0;
+  for (const std::string& file : o.missions) {
+    const missions::Mission m = missions::load_mission(file);
+    const maps::WorldMap world(m.world);
+    planners::OmplPlannerSettings s;
+    s.planner = o.planner;
+    s.safety_margin = o.margin;
+    s.seed = m.seed;
+    auto planner = planners::make_ompl_planner(world, s);
+    std::ostringstream csv;
+    csv << "leg,index,x_m,y_m,z_m\n";
+    Vec3 a = m.start.position;
+    double length = 0, straight = 0, clearance = 1e18, time = 0;
+    for (std::size_t i = 0; i < m.targets.size(); ++i) {
+      const Vec3 b = m.targets[i].target.position;
+      const planners::PlanResult r = planner->plan({a, b, o.time});
+      std::printf(
+          "%s leg %zu: %s, %.1f m (%.2f x straight, %.1f m before simplifying), min clearance %.2f "
+          "m, "
+          "first solution %.1f ms, planning %.1f ms, simplifying %.1f ms\n",
+          m.name.c_str(), i, planners::to_string(r.status), r.length, r.length / (b - a).norm(),
+          r.raw_length, r.min_clearance, 1e3 * r.first_solution_time, 1e3 * r.planning_time,
+          1e3 * r.simplify_time);
+      if (!r.ok()) ++failures;
+      for (std::size_t k = 0; k < r.waypoints.size(); ++k) {
+        csv << i << ',' << k << ',' << r.waypoints[k].x() << ',' << r.waypoints[k].y() << ','
+            << r.waypoints[k].z() << '\n';
+      }
+      length += r.length, straight += (b - a).norm(),
+          clearance = std::min(clearance, r.min_clearance);
+      time += r.planning_time + r.simplify_time;
+      a = b;
+    }
+    const std::string path = (std::filesystem::path(o.out) / (m.name + "-waypoints.csv")).string();
+    sim::write_file_atomically(path, csv.str());
+    std::printf("%s: %.1f m (%.2f x straight), min clearance %.2f m, %.1f ms; waypoints in %s\n",
+                m.name.c_str(), length, length / straight, clearance, 1e3 * time, path.c_str());
+  }
+  return failures ? 5 : 0;
+}
+
+}  // namespace auvnav::apps

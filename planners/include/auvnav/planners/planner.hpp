@@ -1,0 +1,72 @@
+// Global planning on the static world map behind one small interface. Expected outcomes ("no
+// path in time", "goal in collision") are statuses, never exceptions; misuse (an unknown planner
+// or parameter) is an exception at construction.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <auvnav/maps/world_map.hpp>
+
+namespace auvnav::planners {
+
+using sim::Vec3;
+
+enum class PlanStatus {
+  exact,            // a path that reaches the goal
+  approximate,      // the closest the planner got (the path does not reach the goal)
+  no_solution,      // nothing found within the time budget
+  invalid_start,    // the start is in collision or outside the bounds
+  invalid_goal,     // the goal is in collision or outside the bounds
+  invalid_request,  // e.g. a time budget that is not positive
+};
+const char* to_string(PlanStatus s);
+
+struct PlanRequest {
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();
+  double time_budget = 1.0;  // s of planning (simplification not included)
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_solution;
+  std::vector<Vec3> waypoints;     // start first, goal last, spaced for the vehicle
+  double first_solution_time = 0;  // s until the planner had a solution
+  double planning_time = 0;        // s in the planner
+  double simplify_time = 0;        // s shortcutting and smoothing
+  double length = 0;               // m of the final path
+  double raw_length = 0;           // m before simplification
+  double min_clearance = 0;        // m, sampled along the final path
+  bool ok() const { return status == PlanStatus::exact; }
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual PlanResult plan(const PlanRequest& request) = 0;
+};
+
+struct OmplPlannerSettings {
+  std::string planner =
+      "RRTConnect";  // RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, PRMstar
+  std::map<std::string, std::string> parameters;  // OMPL's own planner parameters (range, ...)
+  double safety_margin = 1.0;           // m of water kept around the hull (a 0.8 m sphere) as well
+  double max_flight_path_angle = 0.65;  // rad: no segment climbs or dives steeper (pitch limit 0.7)
+  double waypoint_spacing = 3.0;        // m between waypoints of the final path
+  bool simplify = true;                 // shortcut and smooth the planner's path
+  std::string objective = "length";     // length | clearance (maximize the minimum clearance)
+  std::uint64_t seed = 1;               // OMPL's random seed (planners are randomized)
+};
+
+// Throws std::invalid_argument for an unknown planner, parameter or objective, naming it and
+// listing what is known.
+std::unique_ptr<Planner> make_ompl_planner(const maps::WorldMap& world,
+                                           const OmplPlannerSettings& s);
+std::vector<std::string> ompl_planner_names();
+std::string ompl_version();  // of the OMPL this was built with
+
+// The radius of the ball standing for the vehicle when planning: half its length plus a margin.
+double planning_radius(double safety_margin);
+
+}  // namespace auvnav::planners

@@ -1,0 +1,57 @@
+#include <filesystem>
+#include <stdexcept>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include <auvnav/planners/benchmark.hpp>
+#include <auvnav/planners/planner.hpp>
+
+#include "ompl_setup.hpp"
+
+namespace auvnav::planners {
+
+std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperiment>& experiments,
+                                            const BenchmarkSettings& s,
+                                            const std::string& out_dir) {
+  using namespace detail;
+  for (const std::string& name : s.planners) {
+    if (!planner_table().count(name)) {
+      std::string known;
+      for (const auto& [n, f] : planner_table())
+        known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  std::filesystem::create_directories(out_dir);
+  std::vector<std::string> logs;
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const BenchmarkExperiment& x = experiments[e];
+    og::SimpleSetup setup(make_space(*x.world, e + 1));
+    configure(setup.getSpaceInformation(), *x.world, planning_radius(s.safety_margin),
+              s.max_flight_path_angle);
+    ob::ScopedState<> start(setup.getStateSpace()), goal(setup.getStateSpace());
+    set(start.get(), x.start);
+    set(goal.get(), x.goal);
+    setup.setStartAndGoalStates(start, goal);
+    setup.setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation()));
+    ompl::tools::Benchmark bench(setup, x.name);
+    for (const std::string& name : s.planners)
+      bench.addPlanner(planner_table().at(name)(setup.getSpaceInformation()));
+    ompl::tools::Benchmark::Request req(s.time_budget, 4096.0, static_cast<unsigned>(s.runs));
+    req.displayProgress = false;
+    bench.benchmark(req);
+    const std::string path =
+        (std::filesystem::path(out_dir) / ("experiment-" + std::to_string(e) + ".log")).string();
+    if (!bench.saveResultsToFile(path.c_str()))
+      throw std::runtime_error(path + ": cannot write the benchmark log");
+    logs.push_back(path);
+  }
+  return logs;
+}
+
+}  // namespace auvnav::planners

@@ -1,0 +1,156 @@
+// OMPL pieces shared by the planner and the benchmark: the state space over the world's bounds,
+// validity of the vehicle's ball, pitch-limited motions, seeded sampling, planners by name.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include <auvnav/maps/world_map.hpp>
+#include <auvnav/sim/rng.hpp>
+
+namespace auvnav::planners::detail {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using sim::Vec3;
+
+inline Vec3 to_vec(const ob::State* s) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  return {v->values[0], v->values[1], v->values[2]};
+}
+
+inline void set(ob::State* s, const Vec3& p) {
+  auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  v->values[0] = p.x(), v->values[1] = p.y(), v->values[2] = p.z();
+}
+
+// The vehicle as a ball of planning_radius, checked against the static world.
+class WorldValidity final : public ob::StateValidityChecker {
+ public:
+  WorldValidity(const ob::SpaceInformationPtr& si, const maps::WorldMap& world, double radius)
+      : ob::StateValidityChecker(si), world_(world), radius_(radius) {
+    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+  }
+  bool isValid(const ob::State* s) const override { return world_.is_valid(to_vec(s), radius_); }
+  double clearance(const ob::State* s) const override {
+    return world_.static_clearance(to_vec(s)) - radius_;
+  }
+
+ private:
+  const maps::WorldMap& world_;
+  double radius_;
+};
+
+// Segments steeper than the vehicle's flight-path limit are invalid motions.
+class PitchLimitedMotion final : public ob::DiscreteMotionValidator {
+ public:
+  PitchLimitedMotion(const ob::SpaceInformationPtr& si, double max_angle)
+      : ob::DiscreteMotionValidator(si), tan_max_(std::tan(max_angle)) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    return flyable(a, b) && ob::DiscreteMotionValidator::checkMotion(a, b);
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (!flyable(a, b)) {
+      last_valid.second = 0.0;
+      if (last_valid.first) si_->copyState(last_valid.first, a);
+      return false;
+    }
+    return ob::DiscreteMotionValidator::checkMotion(a, b, last_valid);
+  }
+
+ private:
+  bool flyable(const ob::State* a, const ob::State* b) const {
+    const Vec3 d = to_vec(b) - to_vec(a);
+    return std::abs(d.z()) <= tan_max_ * std::hypot(d.x(), d.y()) + 1e-9;
+  }
+  double tan_max_;
+};
+
+// Uniform sampling from auvnav's seeded generator, so that a plan is a function of its seed.
+class SeededSampler final : public ob::StateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint64_t seed)
+      : ob::StateSampler(space), rng_(seed) {}
+  void sampleUniform(ob::State* s) override {
+    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 3; ++i)
+      v->values[i] =
+          rng_.uniform(b.low[static_cast<std::size_t>(i)], b.high[static_cast<std::size_t>(i)]);
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    const auto* n = near->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 3; ++i)
+      v->values[i] = n->values[i] + rng_.uniform(-distance, distance);
+    space_->enforceBounds(s);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double stddev) override {
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    const auto* m = mean->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 3; ++i)
+      v->values[i] = m->values[i] + stddev * rng_.normal();
+    space_->enforceBounds(s);
+  }
+
+ private:
+  sim::Rng rng_;
+};
+
+using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+inline const std::map<std::string, PlannerFactory>& planner_table() {
+  static const std::map<std::string, PlannerFactory> table{
+      {"RRTConnect",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); }},
+      {"RRT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRT>(si); }},
+      {"RRTstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTstar>(si); }},
+      {"InformedRRTstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::InformedRRTstar>(si); }},
+      {"BITstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si); }},
+      {"PRMstar",
+       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRMstar>(si); }},
+  };
+  return table;
+}
+
+// The state space over the world's bounds, checked at the map's resolution (OMPL's default of
+// 1 % of the extent steps over thin obstacles), sampling from `seed`.
+inline ob::StateSpacePtr make_space(const maps::WorldMap& world, std::uint64_t seed) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(static_cast<unsigned>(i), world.bounds().min[i]);
+    bounds.setHigh(static_cast<unsigned>(i), world.bounds().max[i]);
+  }
+  space->setBounds(bounds);
+  space->setLongestValidSegmentFraction(world.resolution() / space->getMaximumExtent());
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* sp) { return std::make_shared<SeededSampler>(sp, seed); });
+  return space;
+}
+
+inline void configure(const ob::SpaceInformationPtr& si, const maps::WorldMap& world, double radius,
+                      double max_flight_path_angle) {
+  si->setStateValidityChecker(std::make_shared<WorldValidity>(si, world, radius));
+  si->setMotionValidator(std::make_shared<PitchLimitedMotion>(si, max_flight_path_angle));
+  si->setup();
+}
+
+}  // namespace auvnav::planners::detail
