@@ -119,7 +119,7 @@ TEST(Registry, UnknownControllersAndParametersAreNamed) {
     r.create("pid_afp", {});
     FAIL();
   } catch (const controllers::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown controller 'pid_afp' (known: los_pid, pid_apf"),
+    EXPECT_NE(std::string(e.what()).find("unknown controller 'pid_afp' (known: los_pid, ompl_los, pid_apf"),
               std::string::npos)
         << e.what();
   }
