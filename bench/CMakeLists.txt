@@ -15,3 +15,9 @@ target_link_libraries(bench_controllers PRIVATE auvnav::missions benchmark::benc
 target_compile_definitions(bench_controllers PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 auvnav_set_warnings(bench_controllers)
 set_target_properties(bench_controllers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(bench_planners bench_planners.cpp)
+target_link_libraries(bench_planners PRIVATE auvnav::missions benchmark::benchmark)
+target_compile_definitions(bench_planners PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+auvnav_set_warnings(bench_planners)
+set_target_properties(bench_planners PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

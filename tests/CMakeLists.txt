@@ -30,6 +30,7 @@ target_compile_definitions(test_paper_scenes PRIVATE AUVNAV_EXAMPLES_DIR="${PROJ
 auvnav_test(test_learning test_learning.cpp LIBS auvnav::learning)
 target_compile_definitions(test_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+auvnav_test(test_planners test_planners.cpp LIBS auvnav::planners)
 auvnav_test(test_toolchain test_toolchain.cpp LIBS auvnav::auvnav auvnav_dep::ompl fcl)
 # The third-party headers are not ours to keep warning-free.
 target_compile_options(test_toolchain PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
@@ -64,3 +65,12 @@ add_test(NAME cli_run_reports_bad_mission
 set_tests_properties(cli_run_reports_bad_mission PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_mission.yaml:4:[0-9]+: targets\\[0\\].capture_radius")
 set_tests_properties(cli_run_mission cli_run_reports_bad_mission PROPERTIES LABELS cli)
+
+add_test(NAME cli_plan_benchmark_log_parses
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_benchmark.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/missions/fig14_single_disturbance.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/plan_benchmark)
+add_test(NAME cli_plan_mission
+         COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/plan)
+set_tests_properties(cli_plan_benchmark_log_parses cli_plan_mission PROPERTIES LABELS cli)

@@ -123,7 +123,9 @@ inline const std::map<std::string, PlannerFactory>& planner_table() {
       {"InformedRRTstar",
        [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::InformedRRTstar>(si); }},
       {"BITstar",
-       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si); }},
+       [](const ob::SpaceInformationPtr& si) {
+         return std::make_shared<og::BITstar>(si, "kBITstar");
+       }},
       {"PRMstar",
        [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRMstar>(si); }},
   };

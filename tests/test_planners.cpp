@@ -1,0 +1,135 @@
+// OMPL planning on the world map: paths that avoid obstacles and respect the climb limit,
+// statuses for expected failures, errors for misuse, determinism.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/planners/planner.hpp>
+
+namespace auvnav::planners {
+namespace {
+
+maps::WorldSpec wall_world() {
+  maps::WorldSpec w;
+  w.bounds = {Vec3(-30, -30, -30), Vec3(30, 30, 30)};
+  w.resolution = 0.25;
+  // A thin wall (0.3 m) across the direct line, with room to go round its ends.
+  w.shapes.push_back(maps::Box{Vec3(0, 0, 0), Vec3(0.15, 15, 15), 0.0});
+  return w;
+}
+
+void expect_flyable(const maps::WorldMap& world, const PlanResult& r, double margin,
+                    double max_angle) {
+  ASSERT_GE(r.waypoints.size(), 2u);
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i) {
+    const Vec3 a = r.waypoints[i - 1], b = r.waypoints[i];
+    const Vec3 d = b - a;
+    EXPECT_LE(std::abs(d.z()), std::tan(max_angle) * std::hypot(d.x(), d.y()) + 1e-6)
+        << "segment " << i;
+    for (int k = 0; k <= 20; ++k) {
+      const Vec3 p = a + d * (k / 20.0);
+      ASSERT_TRUE(world.is_valid(p, planning_radius(margin) - 1e-6))
+          << "segment " << i << " at " << p.transpose();
+    }
+  }
+}
+
+TEST(OmplPlanner, GoesAroundAThinWallAtTheMapsResolution) {
+  const maps::WorldMap world(wall_world());
+  OmplPlannerSettings s;
+  auto planner = make_ompl_planner(world, s);
+  const PlanResult r = planner->plan({Vec3(-10, 0, 0), Vec3(10, 0, 0), 2.0});
+  ASSERT_EQ(r.status, PlanStatus::exact);
+  expect_flyable(world, r, s.safety_margin, s.max_flight_path_angle);
+  EXPECT_GT(r.length, 2 * std::hypot(10.0, 15.0 + planning_radius(1.0)) - 1.0);  // round an end
+  EXPECT_LE(r.length, r.raw_length + 1e-9);                                      // simplified
+  EXPECT_GT(r.min_clearance, planning_radius(1.0) - 1e-6);
+  EXPECT_EQ(r.waypoints.front(), Vec3(-10, 0, 0));
+  EXPECT_EQ(r.waypoints.back(), Vec3(10, 0, 0));
+}
+
+TEST(OmplPlanner, EveryNamedPlannerSolvesAnOpenScene) {
+  maps::WorldSpec w = wall_world();
+  w.shapes = {maps::Sphere{Vec3(0, 0, 0), 3.0}};
+  const maps::WorldMap world(w);
+  for (const std::string& name : ompl_planner_names()) {
+    OmplPlannerSettings s;
+    s.planner = name;
+    const PlanResult r = make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), 0.5});
+    EXPECT_EQ(r.status, PlanStatus::exact) << name;
+    if (r.ok()) expect_flyable(world, r, s.safety_margin, s.max_flight_path_angle);
+  }
+}
+
+TEST(OmplPlanner, ClimbsNoSteeperThanTheLimit) {
+  maps::WorldSpec w = wall_world();
+  w.shapes.clear();
+  const maps::WorldMap world(w);
+  OmplPlannerSettings s;
+  s.max_flight_path_angle = 0.4;
+  const PlanResult r = make_ompl_planner(world, s)->plan({Vec3(0, 0, 20), Vec3(3, 3, -20), 2.0});
+  ASSERT_EQ(r.status, PlanStatus::exact);  // 40 m up over 4 m: the path has to wind
+  expect_flyable(world, r, s.safety_margin, s.max_flight_path_angle);
+  EXPECT_GT(r.length, 40.0 / std::sin(0.4) - 1.0);
+}
+
+TEST(OmplPlanner, ExpectedFailuresAreStatuses) {
+  const maps::WorldMap world(wall_world());
+  auto planner = make_ompl_planner(world, {});
+  EXPECT_EQ(planner->plan({Vec3(0, 0, 0), Vec3(10, 0, 0), 1.0}).status, PlanStatus::invalid_start);
+  EXPECT_EQ(planner->plan({Vec3(-10, 0, 0), Vec3(0.5, 0, 0), 1.0}).status,
+            PlanStatus::invalid_goal);
+  EXPECT_EQ(planner->plan({Vec3(-10, 0, 0), Vec3(50, 0, 0), 1.0}).status, PlanStatus::invalid_goal);
+  EXPECT_EQ(planner->plan({Vec3(-10, 0, 0), Vec3(10, 0, 0), 0.0}).status,
+            PlanStatus::invalid_request);
+  EXPECT_EQ(planner->plan({Vec3(NAN, 0, 0), Vec3(10, 0, 0), 1.0}).status,
+            PlanStatus::invalid_request);
+  // A goal sealed inside a box: no path, and no silent straight line.
+  maps::WorldSpec sealed = wall_world();
+  sealed.shapes.clear();
+  for (double side : {-1.0, 1.0}) {
+    sealed.shapes.push_back(maps::Box{Vec3(10 + 4 * side, 0, 0), Vec3(0.2, 4.2, 4.2), 0});
+    sealed.shapes.push_back(maps::Box{Vec3(10, 4 * side, 0), Vec3(4.2, 0.2, 4.2), 0});
+    sealed.shapes.push_back(maps::Box{Vec3(10, 0, 4 * side), Vec3(4.2, 4.2, 0.2), 0});
+  }
+  const maps::WorldMap box(sealed);
+  const PlanResult r = make_ompl_planner(box, {})->plan({Vec3(-10, 0, 0), Vec3(10, 0, 0), 0.3});
+  EXPECT_NE(r.status, PlanStatus::exact);
+}
+
+TEST(OmplPlanner, MisuseIsRefusedByName) {
+  const maps::WorldMap world(wall_world());
+  OmplPlannerSettings s;
+  s.planner = "RRTStar";
+  try {
+    make_ompl_planner(world, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown planner 'RRTStar' (known: BITstar"),
+              std::string::npos)
+        << e.what();
+  }
+  OmplPlannerSettings p;
+  p.parameters["rnage"] = "5";
+  try {
+    make_ompl_planner(world, p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'rnage' (known: "), std::string::npos)
+        << e.what();
+  }
+  OmplPlannerSettings ok;
+  ok.parameters["range"] = "5";
+  EXPECT_NO_THROW(make_ompl_planner(world, ok));
+}
+
+TEST(OmplPlanner, SameSeedSamePath) {
+  const maps::WorldMap world(wall_world());
+  const PlanRequest req{Vec3(-10, 0, 0), Vec3(10, 0, 0), 2.0};
+  const PlanResult a = make_ompl_planner(world, {})->plan(req),
+                   b = make_ompl_planner(world, {})->plan(req);
+  EXPECT_EQ(a.waypoints, b.waypoints);
+}
+
+}  // namespace
+}  // namespace auvnav::planners
