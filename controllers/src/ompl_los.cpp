@@ -26,6 +26,7 @@ class OmplLos final : public Controller {
     settings_.waypoint_spacing =
         p.number_in("waypoint_spacing", settings_.waypoint_spacing, 0.1, 100.0);
     settings_.seed = static_cast<std::uint64_t>(p.number_in("plan_seed", 1, 0, 1e15));
+    settings_.parameters = p.passthrough("ompl.");
     const auto names = planners::ompl_planner_names();
     if (std::find(names.begin(), names.end(), settings_.planner) == names.end()) {
       std::string known;

@@ -73,6 +73,18 @@ std::vector<double> Parameters::numbers(const std::string& key,
   fail(key, "expected a list of numbers");
 }
 
+std::map<std::string, std::string> Parameters::passthrough(const std::string& prefix) const {
+  std::map<std::string, std::string> out;
+  for (const auto& [key, value] : values_) {
+    if (key.rfind(prefix, 0) != 0) continue;
+    used_.insert(key);
+    std::string text = to_string(value);
+    if (const auto* t = std::get_if<std::string>(&value)) text = *t;
+    out[key.substr(prefix.size())] = text;
+  }
+  return out;
+}
+
 void Parameters::require_all_used() const {
   std::vector<std::string> unknown;
   for (const auto& [key, value] : values_) {

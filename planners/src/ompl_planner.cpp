@@ -122,7 +122,7 @@ class OmplPlanner final : public Planner {
       pts.push_back(to_vec(path->getState(i)));
     out.raw_length = path_length(pts);
     const auto t1 = Clock::now();
-    if (s_.simplify) pts = simplify(*si, pts);
+    if (s_.simplify) pts = smooth(si, simplify(*si, pts));
     out.waypoints = resample(pts);
     out.simplify_time = std::chrono::duration<double>(Clock::now() - t1).count();
     out.length = path_length(out.waypoints);
@@ -176,6 +176,24 @@ class OmplPlanner final : public Planner {
       path = out;
     }
     return path;
+  }
+
+  // Rounds the corners left by string pulling with OMPL's B-spline smoothing, which keeps a change
+  // only where every new state and motion is valid (our pitch-limited validator included) and
+  // draws nothing at random.
+  std::vector<Vec3> smooth(const ob::SpaceInformationPtr& si, const std::vector<Vec3>& pts) const {
+    if (pts.size() < 3) return pts;
+    og::PathGeometric path(si);
+    for (const Vec3& p : pts) {
+      ob::ScopedState<> st(space_);
+      set(st.get(), p);
+      path.append(st.get());
+    }
+    og::PathSimplifier(si).smoothBSpline(path, 3);
+    std::vector<Vec3> out;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+      out.push_back(to_vec(path.getState(i)));
+    return path.check() ? out : pts;
   }
 
   std::vector<Vec3> resample(const std::vector<Vec3>& pts) const {

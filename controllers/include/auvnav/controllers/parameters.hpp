@@ -37,6 +37,11 @@ class Parameters {
   std::string text(const std::string& key, const std::string& fallback) const;
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) const;
 
+  // Every key that starts with `prefix`, with the prefix removed and the value as text (numbers
+  // printed exactly), marked as read: for settings passed through to another library (OMPL's
+  // planner parameters, "ompl.range: 5").
+  std::map<std::string, std::string> passthrough(const std::string& prefix) const;
+
   // Throws ConfigError listing every key that no accessor read (call after configuring).
   void require_all_used() const;
 
