@@ -339,6 +339,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     return previous_wall + std::chrono::duration<double>(Clock::now() - t0).count();
   };
   UpdateStats last;
+  RewardTerms term_sum;  // per-term sums since the last log line, for inspecting the shaping
+  long term_count = 0;
   long next_log = (result.env_steps / 5000 + 1) * 5000;
   long next_eval = (result.env_steps / c.eval_every + 1) * c.eval_every;
   long next_ckpt = (result.env_steps / c.checkpoint_every + 1) * c.checkpoint_every;
@@ -368,6 +370,11 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                  st.terminated);
       s.actions.push_back(a);
       s.episode_return += st.reward;
+      const RewardTerms& t = st.terms;
+      term_sum.goal += t.goal, term_sum.los += t.los, term_sum.obstacle += t.obstacle;
+      term_sum.pitch_rate += t.pitch_rate, term_sum.yaw_rate += t.yaw_rate;
+      term_sum.thrust += t.thrust + t.stern + t.rudder, term_sum.collision += t.collision;
+      ++term_count;
       s.obs = st.observation;
       if (st.terminated || st.truncated) {
         recent_returns.push_back(s.episode_return);
@@ -398,15 +405,23 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                                                         recent_success.size();
     if (result.env_steps >= next_log) {
       next_log += 5000;
-      char row[512];
-      std::snprintf(row, sizeof row, "%ld,%ld,%ld,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.1f",
-                    result.env_steps, result.updates, result.episodes, mean_return, success,
-                    last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
-                    result.wall_seconds);
+      const double n_terms = static_cast<double>(std::max<long>(term_count, 1));
+      char row[768];
+      std::snprintf(
+          row, sizeof row,
+          "%ld,%ld,%ld,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f",
+          result.env_steps, result.updates, result.episodes, mean_return, success, last.critic_loss,
+          last.actor_loss, last.alpha, last.q_mean, last.entropy, result.wall_seconds,
+          term_sum.goal / n_terms, term_sum.los / n_terms, term_sum.obstacle / n_terms,
+          term_sum.pitch_rate / n_terms, term_sum.yaw_rate / n_terms, term_sum.thrust / n_terms,
+          term_sum.collision / n_terms);
+      // Raw reward terms (before the scale k), averaged over the steps since the last line.
       append(out / "train.csv",
              "env_steps,updates,episodes,return_mean100,success_mean100,critic_loss,actor_loss,"
-             "alpha,q_mean,entropy,wall_s",
+             "alpha,q_mean,entropy,wall_s,r_goal,r_los,r_obs,r_q,r_r,r_smooth,r_collision",
              row);
+      term_sum = {};
+      term_count = 0;
       if (tty) {
         const double rate = (result.env_steps - steps_at_start) /
                             std::max(1e-9, result.wall_seconds - wall_at_start);
