@@ -104,7 +104,9 @@ TEST(MissionFile, TargetInsideAnObstacleAndStartInContactAreRefused) {
     check_mission_geometry(m, world, sim::Remus100Parameters{});
     FAIL();
   } catch (const MissionError& e) {
-    EXPECT_TRUE(mentions(e.problems(), "targets[0].position lies inside a static obstacle"));
+    EXPECT_TRUE(
+        mentions(e.problems(), "good.yaml:6:5: targets[0].position lies inside a static obstacle"))
+        << ::testing::PrintToString(e.problems());
     EXPECT_TRUE(
         mentions(e.problems(), "start: the hull at the start position touches an obstacle"));
   }
@@ -119,7 +121,8 @@ TEST(Registry, UnknownControllersAndParametersAreNamed) {
     r.create("pid_afp", {});
     FAIL();
   } catch (const controllers::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown controller 'pid_afp' (known: los_pid, ompl_los, pid_apf"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "unknown controller 'pid_afp' (known: los_pid, ompl_los, pid_apf"),
               std::string::npos)
         << e.what();
   }

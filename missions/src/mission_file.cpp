@@ -265,6 +265,14 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
     if (auto s = r.number(l, "max_steps", "limits", false, 1, 1e8))
       m.limits.max_steps = static_cast<int>(*s);
   }
+  auto mark = [&](const YAML::Node& n) {
+    return source_name + (n.IsDefined() ? ":" + std::to_string(n.Mark().line + 1) + ":" +
+                                              std::to_string(n.Mark().column + 1)
+                                        : std::string());
+  };
+  m.start_at = mark(root["start"]);
+  for (std::size_t i = 0; i < m.targets.size(); ++i)
+    m.targets_at.push_back(mark(root["targets"][i]));
   for (std::size_t i = 0; i < m.targets.size(); ++i) {
     if (!m.world.bounds.contains(m.targets[i].target.position)) {
       r.problem(root["targets"][i], "targets[" + std::to_string(i) + "].position",
@@ -292,7 +300,8 @@ void check_mission_geometry(const Mission& mission, const maps::WorldMap& world,
   for (std::size_t i = 0; i < mission.targets.size(); ++i) {
     const Vec3& p = mission.targets[i].target.position;
     if (world.static_clearance(p) < 0) {
-      problems.push_back(mission.source + ": targets[" + std::to_string(i) +
+      const std::string at = i < mission.targets_at.size() ? mission.targets_at[i] : mission.source;
+      problems.push_back(at + ": targets[" + std::to_string(i) +
                          "].position lies inside a static obstacle");
     }
   }

@@ -50,6 +50,9 @@ struct Mission {
   ControllerChoice controller;
   MissionLimits limits;
   std::uint64_t seed = 0;
+  // Where the start and each target were written ("file:line:column"), for later messages.
+  std::string start_at;
+  std::vector<std::string> targets_at;
 
   std::vector<controllers::Target> target_list() const;
 };
