@@ -21,3 +21,11 @@ target_link_libraries(bench_planners PRIVATE auvnav::missions benchmark::benchma
 target_compile_definitions(bench_planners PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 auvnav_set_warnings(bench_planners)
 set_target_properties(bench_planners PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(bench_learning bench_learning.cpp)
+target_link_libraries(bench_learning PRIVATE auvnav::learning benchmark::benchmark)
+target_compile_definitions(bench_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                  AUVNAV_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(bench_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+auvnav_set_warnings(bench_learning)
+set_target_properties(bench_learning PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
