@@ -18,7 +18,8 @@ class OmplLos final : public Controller {
       : tracker_(p),
         plan_time_(p.number_in("plan_time", 0.5, 0.001, 600.0)),
         carrot_(p.number_in("carrot_distance", 6.0, 0.5, 100.0)),
-        stray_(p.number_in("stray_distance", 8.0, 1.0, 1000.0)) {
+        stray_(p.number_in("stray_distance", 8.0, 1.0, 1000.0)),
+        handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)) {
     settings_.planner = p.text("planner", settings_.planner);
     settings_.safety_margin = p.number_in("plan_margin", settings_.safety_margin, 0.0, 50.0);
     settings_.max_flight_path_angle =
@@ -58,6 +59,11 @@ class OmplLos final : public Controller {
 
   sim::ActuatorCommand act(const Perception& p) override {
     const Vec3& here = p.vehicle->position;
+    // Close to the target the path has done its work: the local layer takes the vehicle in, as
+    // pid_apf does, and manoeuvres there (extending past the target) are not strays to replan.
+    if (!path_.empty() && (p.target->position - here).norm() < handover_) {
+      return tracker_.track(p, p.target->position, true, p.target->speed);
+    }
     if (path_.empty() || distance_to_path(here) > stray_) plan_from(here, p.target_index);
     advance(here, p.target_index);
     const Vec3 aim = carrot(here, p.target_index);
@@ -121,7 +127,7 @@ class OmplLos final : public Controller {
 
   ApfTracker tracker_;
   planners::OmplPlannerSettings settings_;
-  double plan_time_, carrot_, stray_;
+  double plan_time_, carrot_, stray_, handover_;
   MissionContext context_;
   std::unique_ptr<planners::Planner> planner_;
   std::vector<Vec3> path_;
