@@ -6,6 +6,7 @@
 include(CMakeFindDependencyMacro)
 
 find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(Threads)
 find_dependency(octomap)
 find_dependency(dynamicEDT3D)
 find_dependency(fcl)

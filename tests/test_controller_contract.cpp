@@ -1,9 +1,8 @@
 // One contract for every registered controller: the same small missions, the same invariants.
 #include <cmath>
 #include <filesystem>
-
-#include <unistd.h>
 #include <memory>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <auvnav/controllers/registry.hpp>
+#include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
@@ -275,7 +276,7 @@ TEST(Suite, MissionsAreReproducibleIndependentAndPlacedAsAsked) {
   EXPECT_EQ(a.world.moving.size(), 3u);
   EXPECT_GE((a.targets[0].target.position - a.start.position).norm(), 20.0);
   // Two spheres on the line: most missions have their straight line blocked.
-  EXPECT_GE(count_blocked_lines(f), 15);
+  EXPECT_GE(count_blocked_lines(f), 17);
   for (int i = 0; i < f.episodes; ++i) {
     const Mission m = generate_mission(f, i);
     const maps::WorldMap world(m.world);
@@ -290,6 +291,59 @@ TEST(Suite, BadSuitesAreRefusedWithTheKey) {
   } catch (const MissionError& e) {
     EXPECT_TRUE(mentions(e.problems(), "episodes: 0 is out of range"));
   }
+}
+
+}  // namespace
+}  // namespace auvnav::missions
+
+namespace auvnav::missions {
+namespace {
+
+bool same_outcome(const EpisodeSummary& a, const EpisodeSummary& b) {
+  return a.status == b.status && a.steps == b.steps && a.path_length == b.path_length &&
+         a.min_clearance == b.min_clearance && a.targets_reached == b.targets_reached;
+}
+
+TEST(Compare, ParallelAndShardedRunsEqualTheSerialRun) {
+  const ScenarioFamily f = parse_suite(kSuite, "tiny.yaml");
+  controllers::Registry r;
+  controllers::register_builtin_controllers(r);
+  auto make = [&](const std::string& name) { return r.create(name, {}); };
+  CompareSettings s;
+  s.controllers = {"pid_apf", "los_pid"};
+  s.episodes = 12;
+  s.threads = 1;
+  s.progress = false;
+  const auto serial = run_comparison(f, s, make);
+  s.threads = 3;
+  const auto parallel = run_comparison(f, s, make);
+  ASSERT_EQ(serial.size(), 24u);
+  ASSERT_EQ(parallel.size(), serial.size());
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(serial[i].task, parallel[i].task);
+    EXPECT_TRUE(same_outcome(serial[i].summary, parallel[i].summary)) << i;
+  }
+  std::vector<EpisodeRecord> merged;
+  for (int k = 0; k < 3; ++k) {
+    s.shard = {k, 3};
+    const auto part = run_comparison(f, s, make);
+    merged.insert(merged.end(), part.begin(), part.end());
+  }
+  ASSERT_EQ(merged.size(), serial.size());
+  for (const EpisodeRecord& m : merged) {
+    const auto it = std::find_if(serial.begin(), serial.end(), [&](const EpisodeRecord& x) {
+      return x.task == m.task && x.controller == m.controller;
+    });
+    ASSERT_NE(it, serial.end());
+    EXPECT_TRUE(same_outcome(it->summary, m.summary));
+  }
+  const auto stats = summarize(serial, s.controllers);
+  EXPECT_EQ(stats[0].episodes, 12);
+  EXPECT_LE(stats[0].success_ci_low, stats[0].success_rate);
+  EXPECT_GE(stats[0].success_ci_high, stats[0].success_rate);
+  const auto wins = paired_wins(serial, s.controllers);
+  EXPECT_EQ(wins[0][0], 0);
+  EXPECT_EQ(stats[0].successes - wins[0][1], stats[1].successes - wins[1][0]);  // both succeeded
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include <auvnav/planners/planner.hpp>
 
+#include "compare_command.hpp"
 #include "learning_commands.hpp"
 #include "output.hpp"
 #include "plan_command.hpp"
@@ -122,6 +123,8 @@ int main(int argc, char** argv) {
   add_trial_command(app, trial_options, out_dir, current, current_sigma, disturbance);
   auvnav::apps::RunOptions run_options;
   auvnav::apps::add_run_command(app, run_options);
+  auvnav::apps::CompareOptions compare_options;
+  auvnav::apps::add_compare_command(app, compare_options);
   auvnav::apps::PlanOptions plan_options;
   auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
@@ -137,12 +140,13 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
-    if (app.got_subcommand("train-sac")) {
-      std::string command_line;
-      for (int i = 0; i < argc; ++i)
-        command_line += (i ? " " : "") + std::string(argv[i]);
+    std::string command_line;
+    for (int i = 0; i < argc; ++i)
+      command_line += (i ? " " : "") + std::string(argv[i]);
+    if (app.got_subcommand("compare"))
+      return auvnav::apps::run_compare_command(compare_options, command_line);
+    if (app.got_subcommand("train-sac"))
       return auvnav::apps::run_train_sac(train_options, command_line);
-    }
     if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {

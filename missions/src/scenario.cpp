@@ -39,13 +39,13 @@ bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
   return true;
 }
 
-// A point on one of the straight legs, between 25 % and 75 % of its length, plus a small offset.
+// A point on one of the straight legs, between 35 % and 65 % of its length, plus a small offset.
 Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
   const int leg = static_cast<int>(rng.uniform() * static_cast<double>(m.targets.size()));
   const Vec3 a =
       leg == 0 ? m.start.position : m.targets[static_cast<std::size_t>(leg - 1)].target.position;
   const Vec3 b = m.targets[static_cast<std::size_t>(leg)].target.position;
-  return a + rng.uniform(0.25, 0.75) * (b - a) + offset * random_unit(rng);
+  return a + rng.uniform(0.35, 0.65) * (b - a) + offset * random_unit(rng);
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
     const double r = f.static_radius.draw(rng);
     Vec3 c;
     for (int tries = 0; tries < 200; ++tries) {
-      c = i < f.static_on_path ? point_on_legs(m, rng, 0.5 * r) : uniform_in(m.world.bounds, rng);
+      c = i < f.static_on_path ? point_on_legs(m, rng, 0.0) : uniform_in(m.world.bounds, rng);
       if (placeable(m, c, r, f.keep_clear)) break;
     }
     if (placeable(m, c, r, f.keep_clear)) m.world.shapes.push_back(maps::Sphere{c, r});

@@ -1,0 +1,25 @@
+// `auvnav compare`: controllers over the same seeded suite, tables and results files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace auvnav::apps {
+
+struct CompareOptions {
+  std::string suite;
+  std::vector<std::string> controllers{"pid_apf", "ompl_los", "los_pid"};
+  std::vector<std::string> plugins;
+  int episodes = 0;     // 0: the suite's own count
+  long long seed = -1;  // -1: the suite's own seed
+  int threads = 2;
+  std::string shard = "0/1";
+  std::string out = "out/compare";
+};
+
+void add_compare_command(CLI::App& app, CompareOptions& options);
+int run_compare_command(const CompareOptions& options, const std::string& command_line);
+
+}  // namespace auvnav::apps

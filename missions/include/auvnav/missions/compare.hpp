@@ -1,0 +1,70 @@
+// Planner-vs-learner comparisons: every controller over the same seeded missions of a suite, in
+// parallel, with results identical to a serial run (each job owns its mission, world, controller
+// and random streams; results are stored by job index, not by finishing order).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/missions/episode.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+namespace auvnav::missions {
+
+struct Shard {
+  int index = 0, count = 1;  // this process flies tasks t with t % count == index
+};
+
+struct CompareSettings {
+  std::vector<std::string> controllers;
+  int episodes = 100;  // tasks 0..episodes-1 of the suite
+  int threads = 2;
+  Shard shard;
+  bool progress = true;  // a progress line on a terminal (never when piped)
+};
+
+struct EpisodeRecord {
+  int task = 0;
+  std::string controller;
+  EpisodeSummary summary;
+};
+
+// Builds a configured controller by name; called once per job, from any thread.
+using ControllerMaker = std::function<std::unique_ptr<controllers::Controller>(const std::string&)>;
+
+std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite,
+                                          const CompareSettings& settings,
+                                          const ControllerMaker& make);
+
+struct Spread {
+  double median = 0, q25 = 0, q75 = 0;
+};
+
+struct ControllerStats {
+  std::string controller;
+  int episodes = 0, successes = 0, collisions = 0, timeouts = 0, diverged = 0, errors = 0;
+  double success_rate = 0, success_ci_low = 0, success_ci_high = 0;  // Wilson 95 %
+  Spread min_clearance, path_length, path_ratio, steps, sim_time, us_per_step;
+};
+
+std::vector<ControllerStats> summarize(const std::vector<EpisodeRecord>& records,
+                                       const std::vector<std::string>& controllers);
+
+// paired[a][b]: tasks on which controller a succeeded and controller b did not.
+std::vector<std::vector<int>> paired_wins(const std::vector<EpisodeRecord>& records,
+                                          const std::vector<std::string>& controllers);
+
+// Writes episodes.csv, summary.csv and summary.json into `dir` (atomically, each).
+void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
+                      const std::vector<std::string>& controllers, const nlohmann::json& about);
+
+// The terminal table.
+std::string comparison_table(const std::vector<ControllerStats>& stats,
+                             const std::vector<std::vector<int>>& paired,
+                             const std::vector<std::string>& controllers);
+
+}  // namespace auvnav::missions

@@ -1,0 +1,248 @@
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include <auvnav/missions/compare.hpp>
+#include <auvnav/sim/files.hpp>
+
+namespace auvnav::missions {
+namespace {
+
+Spread spread(std::vector<double> v) {
+  Spread s;
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) {
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const auto hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  };
+  s.median = at(0.5), s.q25 = at(0.25), s.q75 = at(0.75);
+  return s;
+}
+
+// Wilson score interval for a binomial proportion at 95 %.
+std::pair<double, double> wilson(int k, int n) {
+  if (n == 0) return {0, 0};
+  const double z = 1.959964, p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n)) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+}  // namespace
+
+std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const CompareSettings& s,
+                                          const ControllerMaker& make) {
+  struct Job {
+    int task;
+    std::size_t controller;
+  };
+  std::vector<Job> jobs;
+  for (int t = 0; t < s.episodes; ++t) {
+    if (t % s.shard.count != s.shard.index) continue;
+    for (std::size_t c = 0; c < s.controllers.size(); ++c)
+      jobs.push_back({t, c});
+  }
+  std::vector<EpisodeRecord> out(jobs.size());
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex error_mutex;
+  std::string first_error;
+  auto worker = [&] {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      const Job& job = jobs[j];
+      EpisodeRecord& rec = out[j];
+      rec.task = job.task;
+      rec.controller = s.controllers[job.controller];
+      try {
+        const Mission m = generate_mission(suite, job.task);
+        const maps::WorldMap world(m.world);
+        auto controller = make(rec.controller);
+        rec.summary = run_episode(m, *controller, vehicle, world, {false}).summary;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (first_error.empty())
+          first_error = rec.controller + " on task " + std::to_string(job.task) + ": " + e.what();
+      }
+      ++done;
+    }
+  };
+  const bool tty = s.progress && ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int i = 0; i < std::max(1, s.threads); ++i)
+    pool.emplace_back(worker);
+  while (tty && done < jobs.size()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = static_cast<double>(done) / std::max(secs, 1e-9);
+    std::fprintf(stderr, "\r[compare] %zu/%zu episodes  %.1f episodes/s  ETA %.0f s   ",
+                 done.load(), jobs.size(), rate,
+                 rate > 0 ? static_cast<double>(jobs.size() - done) / rate : 0.0);
+  }
+  for (std::thread& t : pool)
+    t.join();
+  if (tty) std::fprintf(stderr, "\n");
+  if (!first_error.empty()) throw std::runtime_error(first_error);
+  return out;
+}
+
+std::vector<ControllerStats> summarize(const std::vector<EpisodeRecord>& records,
+                                       const std::vector<std::string>& controllers) {
+  std::vector<ControllerStats> out;
+  for (const std::string& name : controllers) {
+    ControllerStats st;
+    st.controller = name;
+    std::vector<double> clearance, length, ratio, steps, time, us;
+    for (const EpisodeRecord& r : records) {
+      if (r.controller != name) continue;
+      const EpisodeSummary& s = r.summary;
+      ++st.episodes;
+      st.successes += s.status == EpisodeStatus::success;
+      st.collisions += s.status == EpisodeStatus::collision;
+      st.timeouts += s.status == EpisodeStatus::timeout;
+      st.diverged += s.status == EpisodeStatus::diverged;
+      st.errors += s.status == EpisodeStatus::controller_error;
+      clearance.push_back(s.min_clearance);
+      length.push_back(s.path_length);
+      ratio.push_back(s.straight_line > 0 ? s.path_length / s.straight_line : 0.0);
+      steps.push_back(s.steps);
+      time.push_back(s.sim_time);
+      us.push_back(s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0);
+    }
+    st.success_rate = st.episodes ? static_cast<double>(st.successes) / st.episodes : 0.0;
+    std::tie(st.success_ci_low, st.success_ci_high) = wilson(st.successes, st.episodes);
+    st.min_clearance = spread(clearance), st.path_length = spread(length),
+    st.path_ratio = spread(ratio);
+    st.steps = spread(steps), st.sim_time = spread(time), st.us_per_step = spread(us);
+    out.push_back(st);
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> paired_wins(const std::vector<EpisodeRecord>& records,
+                                          const std::vector<std::string>& controllers) {
+  const std::size_t n = controllers.size();
+  std::map<int, std::vector<int>> success;  // task -> per controller: 1 success, 0 not, -1 absent
+  for (const EpisodeRecord& r : records) {
+    auto& row = success[r.task];
+    row.resize(n, -1);
+    const auto c = static_cast<std::size_t>(
+        std::find(controllers.begin(), controllers.end(), r.controller) - controllers.begin());
+    if (c < n) row[c] = r.summary.status == EpisodeStatus::success ? 1 : 0;
+  }
+  std::vector<std::vector<int>> wins(n, std::vector<int>(n, 0));
+  for (const auto& [task, row] : success) {
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b)
+        wins[a][b] += row[a] == 1 && row[b] == 0;
+  }
+  return wins;
+}
+
+void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
+                      const std::vector<std::string>& controllers, const nlohmann::json& about) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream ep;
+  ep.precision(9);
+  ep << "task,controller,status,targets_reached,targets,min_clearance_m,path_length_m,straight_"
+        "line_m,"
+        "path_ratio,steps,sim_time_s,controller_us_per_step\n";
+  for (const EpisodeRecord& r : records) {
+    const EpisodeSummary& s = r.summary;
+    ep << r.task << ',' << r.controller << ',' << to_string(s.status) << ',' << s.targets_reached
+       << ',' << s.target_count << ',' << s.min_clearance << ',' << s.path_length << ','
+       << s.straight_line << ',' << (s.straight_line > 0 ? s.path_length / s.straight_line : 0.0)
+       << ',' << s.steps << ',' << s.sim_time << ','
+       << (s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0) << '\n';
+  }
+  sim::write_file_atomically(std::filesystem::path(dir) / "episodes.csv", ep.str());
+  const std::vector<ControllerStats> stats = summarize(records, controllers);
+  std::ostringstream sc;
+  sc.precision(6);
+  sc << "controller,episodes,success_rate,success_ci_low,success_ci_high,collision_rate,timeout_"
+        "rate,"
+        "diverged,min_clearance_median_m,path_length_median_m,path_ratio_median,steps_median,"
+        "controller_us_per_step_median\n";
+  nlohmann::json js = about;
+  js["controllers"] = nlohmann::json::array();
+  for (const ControllerStats& s : stats) {
+    const double n = std::max(1, s.episodes);
+    sc << s.controller << ',' << s.episodes << ',' << s.success_rate << ',' << s.success_ci_low
+       << ',' << s.success_ci_high << ',' << s.collisions / n << ',' << s.timeouts / n << ','
+       << s.diverged << ',' << s.min_clearance.median << ',' << s.path_length.median << ','
+       << s.path_ratio.median << ',' << s.steps.median << ',' << s.us_per_step.median << '\n';
+    auto sp = [](const Spread& x) {
+      return nlohmann::json{{"median", x.median}, {"q25", x.q25}, {"q75", x.q75}};
+    };
+    js["controllers"].push_back({{"controller", s.controller},
+                                 {"episodes", s.episodes},
+                                 {"successes", s.successes},
+                                 {"success_rate", s.success_rate},
+                                 {"success_ci95", {s.success_ci_low, s.success_ci_high}},
+                                 {"collisions", s.collisions},
+                                 {"timeouts", s.timeouts},
+                                 {"diverged", s.diverged},
+                                 {"controller_errors", s.errors},
+                                 {"min_clearance_m", sp(s.min_clearance)},
+                                 {"path_length_m", sp(s.path_length)},
+                                 {"path_ratio", sp(s.path_ratio)},
+                                 {"steps", sp(s.steps)},
+                                 {"sim_time_s", sp(s.sim_time)},
+                                 {"controller_us_per_step", sp(s.us_per_step)}});
+  }
+  js["paired_wins"] = paired_wins(records, controllers);
+  sim::write_file_atomically(std::filesystem::path(dir) / "summary.csv", sc.str());
+  sim::write_file_atomically(std::filesystem::path(dir) / "summary.json", js.dump(2) + "\n");
+}
+
+std::string comparison_table(const std::vector<ControllerStats>& stats,
+                             const std::vector<std::vector<int>>& paired,
+                             const std::vector<std::string>& controllers) {
+  std::ostringstream t;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %4s %17s %8s %8s %9s %10s %8s %8s\n", "controller", "n",
+                "success [95% CI]", "collide", "timeout", "clear(m)", "path(m)", "x line",
+                "us/step");
+  t << line;
+  for (const ControllerStats& s : stats) {
+    const double n = std::max(1, s.episodes);
+    std::snprintf(line, sizeof line,
+                  "%-10s %4d %4.0f%% [%3.0f,%3.0f] %7.0f%% %7.0f%% %9.2f %10.1f %8.2f %8.1f\n",
+                  s.controller.c_str(), s.episodes, 100 * s.success_rate, 100 * s.success_ci_low,
+                  100 * s.success_ci_high, 100 * s.collisions / n, 100 * s.timeouts / n,
+                  s.min_clearance.median, s.path_length.median, s.path_ratio.median,
+                  s.us_per_step.median);
+    t << line;
+  }
+  t << "paired: row succeeded where column did not\n" << std::string(11, ' ');
+  for (const std::string& c : controllers) {
+    std::snprintf(line, sizeof line, "%9s", c.c_str());
+    t << line;
+  }
+  t << '\n';
+  for (std::size_t a = 0; a < controllers.size(); ++a) {
+    std::snprintf(line, sizeof line, "%-11s", controllers[a].c_str());
+    t << line;
+    for (std::size_t b = 0; b < controllers.size(); ++b) {
+      std::snprintf(line, sizeof line, "%9d", paired[a][b]);
+      t << line;
+    }
+    t << '\n';
+  }
+  return t.str();
+}
+
+}  // namespace auvnav::missions
