@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# The main job of the README: set-up, build, then a mission run. Until the comparison tool lands
-# this is the paper's dynamic scene (Fig. 10/11: three static and three moving obstacles) flown
-# by the PID-APF baseline; it prints the summary and writes the trajectory and its figure to
-# out/main/.
+# The main job of the README: set-up, build, then the paper's 100-task dynamic-obstacle benchmark
+# (examples/suites/dynamic100.yaml) flown by every controller that ships today (pid_apf, ompl_los,
+# los_pid; the learned sac and cql join when their policies ship in models/), with the table on
+# the terminal and the results in out/main/compare/; then one task of the paper's dynamic scene
+# (Fig. 10/11) flown by pid_apf, drawn to out/main/trajectory.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh release >/dev/null
-build/release/bin/auvnav run examples/missions/fig10_dynamic.yaml --out out/main "$@"
+build/release/bin/auvnav compare --suite examples/suites/dynamic100.yaml \
+  --controllers pid_apf,ompl_los,los_pid --out out/main/compare "$@"
+build/release/bin/auvnav run examples/missions/fig10_dynamic.yaml --out out/main
 /usr/bin/python3 apps/plot/plot_trajectory.py out/main/trajectory.csv
