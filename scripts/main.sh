@@ -2,12 +2,14 @@
 # The main job of the README: set-up, build, then the paper's 100-task dynamic-obstacle benchmark
 # (examples/suites/dynamic100.yaml) flown by every controller that ships today (pid_apf, ompl_los,
 # los_pid; the learned sac and cql join when their policies ship in models/), with the table on
-# the terminal and the results in out/main/compare/; then one task of the paper's dynamic scene
-# (Fig. 10/11) flown by pid_apf, drawn to out/main/trajectory.png.
+# the terminal, the results and figures (success rates, clearance per task, the tracks of every
+# controller through task 0) in out/main/compare/; then the paper's dynamic scene (Fig. 10/11)
+# flown by pid_apf, drawn to out/main/trajectory.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh release >/dev/null
 build/release/bin/auvnav compare --suite examples/suites/dynamic100.yaml \
-  --controllers pid_apf,ompl_los,los_pid --out out/main/compare "$@"
+  --controllers pid_apf,ompl_los,los_pid --trajectories 0 --out out/main/compare "$@"
+/usr/bin/python3 apps/plot/plot_compare.py out/main/compare
 build/release/bin/auvnav run examples/missions/fig10_dynamic.yaml --out out/main
 /usr/bin/python3 apps/plot/plot_trajectory.py out/main/trajectory.csv

@@ -74,3 +74,9 @@ add_test(NAME cli_plan_mission
          COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/plan)
 set_tests_properties(cli_plan_benchmark_log_parses cli_plan_mission PROPERTIES LABELS cli)
+
+add_test(NAME cli_compare_and_figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_compare_plots.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
+                 ${PROJECT_SOURCE_DIR}/apps/plot/plot_compare.py ${CMAKE_CURRENT_BINARY_DIR}/compare_figures)
+set_tests_properties(cli_compare_and_figures PROPERTIES LABELS cli)

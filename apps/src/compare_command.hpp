@@ -17,6 +17,7 @@ struct CompareOptions {
   int threads = 2;
   std::string shard = "0/1";
   std::string out = "out/compare";
+  int trajectory_task = -1;  // also record this task's flights (trajectories/) for the figures
 };
 
 void add_compare_command(CLI::App& app, CompareOptions& options);

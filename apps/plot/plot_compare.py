@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Figures of an `auvnav compare` results folder, as PNG and SVG beside the data:
+  success.png     success rate of each controller with its 95 % interval (Wilson)
+  clearance.png   minimum clearance per task for every controller (the paper's Fig. 12)
+  trajectories.png  3D tracks of every controller through one task's obstacles, and clearance
+                  over time (when compare ran with --trajectories K)
+
+usage: apps/plot/plot_compare.py RESULTS_DIR
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def save(fig, stem):
+    for ext in ("png", "svg"):
+        tmp = f"{stem}.tmp.{ext}"
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, f"{stem}.{ext}")
+    plt.close(fig)
+
+
+def success_figure(summary, out):
+    cs = summary["controllers"]
+    names = [c["controller"] for c in cs]
+    rate = [100 * c["success_rate"] for c in cs]
+    lo = [max(0.0, 100 * (c["success_rate"] - c["success_ci95"][0])) for c in cs]
+    hi = [max(0.0, 100 * (c["success_ci95"][1] - c["success_rate"])) for c in cs]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.bar(names, rate, yerr=[lo, hi], capsize=6, color="#4c72b0")
+    ax.set(ylabel="success (%)", ylim=(0, 100), title=f"{os.path.basename(summary['suite'])}: {summary['episodes']} tasks, 95 % intervals")
+    ax.grid(axis="y", alpha=0.3)
+    save(fig, os.path.join(out, "success"))
+
+
+def clearance_figure(episodes, out):
+    by = {}
+    for r in episodes:
+        by.setdefault(r["controller"], []).append((int(r["task"]), float(r["min_clearance_m"])))
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for name, pts in by.items():
+        pts.sort()
+        ax.plot([p[0] for p in pts], [max(min(p[1], 20), -2) for p in pts], "o", ms=4, alpha=0.8, label=name)
+    ax.axhline(0, color="k", lw=1)
+    ax.set(xlabel="task", ylabel="minimum clearance (m)", title="minimum hull clearance per task (below 0: contact)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    save(fig, os.path.join(out, "clearance"))
+
+
+def sphere(ax, c, r, color, alpha):
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+    ax.plot_surface(c[0] + r * np.cos(u) * np.sin(v), c[1] + r * np.sin(u) * np.sin(v), c[2] + r * np.cos(v),
+                    color=color, alpha=alpha, linewidth=0)
+
+
+def trajectory_figure(folder, out):
+    scene = json.load(open(os.path.join(folder, "scene.json")))
+    tracks = {}
+    for f in sorted(os.listdir(folder)):
+        if f.endswith(".csv"):
+            with open(os.path.join(folder, f), newline="") as h:
+                tracks[f[:-4]] = list(csv.DictReader(h))
+    fig = plt.figure(figsize=(13, 5.5))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    for s in scene["spheres"]:
+        sphere(ax, s[:3], s[3], "grey", 0.35)
+    for m in scene["moving"]:
+        sphere(ax, m["start"], m["radius"], "tab:red", 0.15)
+        ax.plot([m["a"][0], m["b"][0]], [m["a"][1], m["b"][1]], [m["a"][2], m["b"][2]], "r--", lw=1)
+    for name, rows in tracks.items():
+        ax.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], [float(r["z_m"]) for r in rows], label=name)
+    st = scene["start"]
+    ax.scatter([st[0]], [st[1]], [st[2]], marker="s", color="b", s=40, label="start")
+    for t in scene["targets"]:
+        ax.scatter([t[0]], [t[1]], [t[2]], marker="^", color="g", s=60)
+    ax.set(xlabel="north (m)", ylabel="east (m)", zlabel="depth (m)")
+    ax.set_box_aspect([ax.get_xlim3d()[1] - ax.get_xlim3d()[0], ax.get_ylim3d()[1] - ax.get_ylim3d()[0],
+                       ax.get_zlim3d()[1] - ax.get_zlim3d()[0]])
+    ax.invert_zaxis()
+    ax.legend(loc="upper left", fontsize=8)
+    ax2 = fig.add_subplot(1, 2, 2)
+    for name, rows in tracks.items():
+        ax2.plot([float(r["time_s"]) for r in rows], [min(float(r["clearance_m"]), 20) for r in rows], label=name)
+    ax2.axhline(0, color="k", lw=1)
+    ax2.set(xlabel="time (s)", ylabel="clearance (m)", title="hull clearance over time")
+    ax2.grid(alpha=0.3)
+    ax2.legend()
+    fig.tight_layout()
+    save(fig, os.path.join(out, "trajectories"))
+
+
+def main(folder):
+    try:
+        summary = json.load(open(os.path.join(folder, "summary.json")))
+        with open(os.path.join(folder, "episodes.csv"), newline="") as h:
+            episodes = list(csv.DictReader(h))
+    except (OSError, ValueError) as e:
+        sys.exit(f"plot_compare: {folder}: expected the results of auvnav compare ({e})")
+    success_figure(summary, folder)
+    clearance_figure(episodes, folder)
+    made = ["success", "clearance"]
+    if os.path.isdir(os.path.join(folder, "trajectories")):
+        trajectory_figure(os.path.join(folder, "trajectories"), folder)
+        made.append("trajectories")
+    print("wrote " + ", ".join(f"{folder}/{m}.png" for m in made) + " (and .svg)")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

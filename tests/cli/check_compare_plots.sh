@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# `auvnav compare` on a few tasks with one recorded task, then every figure kind rendered from it
+# and checked to be a real PNG and SVG.
+set -euo pipefail
+auvnav=$1 suite=$2 plot=$3 work=$4
+rm -rf "$work"
+"$auvnav" compare --suite "$suite" --episodes 4 --controllers pid_apf,los_pid --trajectories 0 --out "$work" >/dev/null
+/usr/bin/python3 "$plot" "$work" >/dev/null
+for f in success clearance trajectories; do
+  head -c 8 "$work/$f.png" | od -An -tx1 | grep -q "89 50 4e 47 0d 0a 1a 0a" || { echo "$f.png is not a PNG"; exit 1; }
+  grep -q "<svg" "$work/$f.svg" || { echo "$f.svg is not an SVG"; exit 1; }
+  [ "$(stat -c %s "$work/$f.png")" -gt 10000 ] || { echo "$f.png is suspiciously small"; exit 1; }
+done
+python3 -c "import json,sys; s=json.load(open('$work/summary.json')); assert [c['controller'] for c in s['controllers']]==['pid_apf','los_pid']"
