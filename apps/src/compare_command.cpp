@@ -38,32 +38,41 @@ namespace {
 nlohmann::json scene_json(const missions::Mission& m) {
   nlohmann::json j;
   j["start"] = {m.start.position.x(), m.start.position.y(), m.start.position.z()};
-  for (const auto& t : m.targets) j["targets"].push_back({t.target.position.x(), t.target.position.y(), t.target.position.z()});
+  for (const auto& t : m.targets)
+    j["targets"].push_back({t.target.position.x(), t.target.position.y(), t.target.position.z()});
   j["spheres"] = nlohmann::json::array();
   for (const maps::Shape& s : m.world.shapes) {
-    if (const auto* sp = std::get_if<maps::Sphere>(&s)) j["spheres"].push_back({sp->center.x(), sp->center.y(), sp->center.z(), sp->radius});
+    if (const auto* sp = std::get_if<maps::Sphere>(&s))
+      j["spheres"].push_back({sp->center.x(), sp->center.y(), sp->center.z(), sp->radius});
   }
   j["moving"] = nlohmann::json::array();
   for (const maps::MovingSphere& ms : m.world.moving) {
     if (const auto* tr = dynamic_cast<const maps::BackAndForth*>(ms.motion.get())) {
-      j["moving"].push_back({{"a", {tr->a().x(), tr->a().y(), tr->a().z()}}, {"b", {tr->b().x(), tr->b().y(), tr->b().z()}},
-                             {"radius", ms.radius}, {"start", {ms.motion->position(0).x(), ms.motion->position(0).y(), ms.motion->position(0).z()}}});
+      j["moving"].push_back(
+          {{"a", {tr->a().x(), tr->a().y(), tr->a().z()}},
+           {"b", {tr->b().x(), tr->b().y(), tr->b().z()}},
+           {"radius", ms.radius},
+           {"start",
+            {ms.motion->position(0).x(), ms.motion->position(0).y(), ms.motion->position(0).z()}}});
     }
   }
   return j;
 }
 
-void record_task(const missions::ScenarioFamily& suite, int task, const std::vector<std::string>& names,
-                 const controllers::Registry& registry, const std::string& dir) {
+void record_task(const missions::ScenarioFamily& suite, int task,
+                 const std::vector<std::string>& names, const controllers::Registry& registry,
+                 const std::string& dir) {
   const missions::Mission m = missions::generate_mission(suite, task);
   const maps::WorldMap world(m.world);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::filesystem::create_directories(dir);
-  sim::write_file_atomically(std::filesystem::path(dir) / "scene.json", scene_json(m).dump(1) + "\n");
+  sim::write_file_atomically(std::filesystem::path(dir) / "scene.json",
+                             scene_json(m).dump(1) + "\n");
   for (const std::string& name : names) {
     auto c = registry.create(name, {});
     const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
-    sim::write_file_atomically(std::filesystem::path(dir) / (name + ".csv"), missions::trajectory_csv(r));
+    sim::write_file_atomically(std::filesystem::path(dir) / (name + ".csv"),
+                               missions::trajectory_csv(r));
   }
 }
 
@@ -120,7 +129,8 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
   std::printf("wrote %s/episodes.csv, summary.csv, summary.json\n", o.out.c_str());
   if (o.trajectory_task >= 0) {
     record_task(suite, o.trajectory_task, s.controllers, registry, o.out + "/trajectories");
-    std::printf("recorded task %d of every controller in %s/trajectories\n", o.trajectory_task, o.out.c_str());
+    std::printf("recorded task %d of every controller in %s/trajectories\n", o.trajectory_task,
+                o.out.c_str());
   }
   return 0;
 }

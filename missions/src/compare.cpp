@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -152,6 +153,74 @@ std::vector<std::vector<int>> paired_wins(const std::vector<EpisodeRecord>& reco
   return wins;
 }
 
+std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
+                               const std::vector<std::string>& controllers,
+                               const nlohmann::json& about) {
+  // OMPL's benchmark log grammar (OMPL doc/markdown/benchmark.md), with controllers as the
+  // "planners", tasks as the runs, and a mission-status enum of its own name.
+  std::ostringstream log;
+  log.precision(9);
+  const auto text = [&](const char* key, const std::string& fallback) {
+    return about.contains(key)
+               ? (about[key].is_string() ? about[key].get<std::string>() : about[key].dump())
+               : fallback;
+  };
+  char host[256] = "localhost";
+  ::gethostname(host, sizeof host - 1);
+  const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::gmtime(&now));
+  log << "auvnav version 0.1.0\n"
+      << "Experiment " << text("suite", "comparison") << "\n"
+      << "Running on " << host << "\n"
+      << "Starting at " << date << "\n"
+      << "<<<|\n"
+      << about.dump(1) << "\n|>>>\n"
+      << text("seed", "0") << " is the random seed\n"
+      << 0.0 << " seconds per run\n"
+      << 0.0 << " MB per run\n"
+      << text("wall_seconds", "0") << " seconds spent to collect the data\n"
+      << "1 enum type\n"
+      << "mission_status|success|collision|timeout|diverged|controller_error\n"
+      << controllers.size() << " planners\n";
+  const auto status_index = [](EpisodeStatus st) {
+    switch (st) {
+      case EpisodeStatus::success:
+        return 0;
+      case EpisodeStatus::collision:
+        return 1;
+      case EpisodeStatus::timeout:
+        return 2;
+      case EpisodeStatus::diverged:
+        return 3;
+      default:
+        return 4;
+    }
+  };
+  for (const std::string& c : controllers) {
+    log << "controller_" << c << "\n0 common properties\n"
+        << "10 properties for each run\n"
+        << "mission_status ENUM\nsolved BOOLEAN\ntargets_reached INTEGER\nmin_clearance REAL\n"
+        << "path_length REAL\npath_ratio REAL\nsteps INTEGER\nsim_time REAL\n"
+        << "controller_time_per_step REAL\ntime REAL\n";
+    std::vector<const EpisodeRecord*> mine;
+    for (const EpisodeRecord& r : records) {
+      if (r.controller == c) mine.push_back(&r);
+    }
+    log << mine.size() << " runs\n";
+    for (const EpisodeRecord* r : mine) {
+      const EpisodeSummary& s = r->summary;
+      log << status_index(s.status) << "; " << (s.status == EpisodeStatus::success ? 1 : 0) << "; "
+          << s.targets_reached << "; " << s.min_clearance << "; " << s.path_length << "; "
+          << (s.straight_line > 0 ? s.path_length / s.straight_line : 0.0) << "; " << s.steps
+          << "; " << s.sim_time << "; " << (s.steps ? s.controller_seconds / s.steps : 0.0) << "; "
+          << s.controller_seconds << "; \n";
+    }
+    log << ".\n";
+  }
+  return log.str();
+}
+
 void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
                       const std::vector<std::string>& controllers, const nlohmann::json& about) {
   std::filesystem::create_directories(dir);
@@ -206,6 +275,8 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
   js["paired_wins"] = paired_wins(records, controllers);
   sim::write_file_atomically(std::filesystem::path(dir) / "summary.csv", sc.str());
   sim::write_file_atomically(std::filesystem::path(dir) / "summary.json", js.dump(2) + "\n");
+  sim::write_file_atomically(std::filesystem::path(dir) / "comparison.log",
+                             ompl_benchmark_log(records, controllers, about));
 }
 
 std::string comparison_table(const std::vector<ControllerStats>& stats,

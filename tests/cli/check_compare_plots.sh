@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `auvnav compare` on a few tasks with one recorded task, then every figure kind rendered from it
-# and checked to be a real PNG and SVG.
+# and checked to be a real PNG and SVG; the OMPL-format log parsed by ompl_benchmark_statistics.
 set -euo pipefail
 auvnav=$1 suite=$2 plot=$3 work=$4
 rm -rf "$work"
@@ -12,3 +12,13 @@ for f in success clearance trajectories; do
   [ "$(stat -c %s "$work/$f.png")" -gt 10000 ] || { echo "$f.png is suspiciously small"; exit 1; }
 done
 python3 -c "import json,sys; s=json.load(open('$work/summary.json')); assert [c['controller'] for c in s['controllers']]==['pid_apf','los_pid']"
+ompl_benchmark_statistics "$work/comparison.log" -d "$work/arena.db" >/dev/null
+/usr/bin/python3 - "$work/arena.db" <<'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+names = sorted(r[0] for r in db.execute("select name from plannerConfigs"))
+assert names == ["controller_los_pid", "controller_pid_apf"], names
+assert db.execute("select count(*) from runs").fetchone()[0] == 8
+statuses = [r[0] for r in db.execute("select description from enums where name = 'mission_status' order by value")]
+assert statuses[0] == "success" and len(statuses) == 5, statuses
+PY

@@ -58,7 +58,13 @@ std::vector<ControllerStats> summarize(const std::vector<EpisodeRecord>& records
 std::vector<std::vector<int>> paired_wins(const std::vector<EpisodeRecord>& records,
                                           const std::vector<std::string>& controllers);
 
-// Writes episodes.csv, summary.csv and summary.json into `dir` (atomically, each).
+// The comparison as an OMPL benchmark log (controllers as planners, tasks as runs, a
+// mission_status enum), which ompl_benchmark_statistics turns into a Planner Arena database.
+std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
+                               const std::vector<std::string>& controllers,
+                               const nlohmann::json& about);
+
+// Writes episodes.csv, summary.csv, summary.json and comparison.log into `dir` (atomically, each).
 void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
                       const std::vector<std::string>& controllers, const nlohmann::json& about);
 
