@@ -9,7 +9,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh release >/dev/null
 build/release/bin/auvnav compare --suite examples/suites/dynamic100.yaml \
-  --controllers pid_apf,ompl_los,los_pid --trajectories 0 --out out/main/compare "$@"
-/usr/bin/python3 apps/plot/plot_compare.py out/main/compare
+  --controllers pid_apf,ompl_los,los_pid --plots --out out/main/compare "$@"
 build/release/bin/auvnav run examples/missions/fig10_dynamic.yaml --out out/main
 /usr/bin/python3 apps/plot/plot_trajectory.py out/main/trajectory.csv

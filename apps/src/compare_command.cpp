@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/missions/compare.hpp>
@@ -27,6 +28,8 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   c->add_option("--shard", o.shard, "K/N: fly tasks t with t % N == K")->capture_default_str();
   c->add_option("--out", o.out, "Folder for episodes.csv, summary.csv, summary.json")
       ->capture_default_str();
+  c->add_flag("--plots", o.plots,
+              "Draw the figures when done (implies --trajectories 0 unless given)");
   c->add_option("--trajectories", o.trajectory_task,
                 "Also record task K of every controller (trajectories/) for the figures");
 }
@@ -127,12 +130,26 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
                  .c_str(),
              stdout);
   std::printf("wrote %s/episodes.csv, summary.csv, summary.json\n", o.out.c_str());
-  if (o.trajectory_task >= 0) {
-    record_task(suite, o.trajectory_task, s.controllers, registry, o.out + "/trajectories");
-    std::printf("recorded task %d of every controller in %s/trajectories\n", o.trajectory_task,
-                o.out.c_str());
+  const int record = o.trajectory_task >= 0 ? o.trajectory_task : (o.plots ? 0 : -1);
+  if (record >= 0) {
+    record_task(suite, record, s.controllers, registry, o.out + "/trajectories");
+    std::printf("recorded task %d of every controller in %s/trajectories\n", record, o.out.c_str());
   }
+  if (o.plots) return run_plot_command(o.out);
   return 0;
+}
+
+void add_plot_command(CLI::App& app, std::string& dir) {
+  auto* p = app.add_subcommand("plot", "Draw the figures of an auvnav compare results folder");
+  p->add_option("dir", dir, "Results folder of auvnav compare")->required();
+}
+
+int run_plot_command(const std::string& dir) {
+  const std::string cmd =
+      "/usr/bin/python3 '" AUVNAV_SOURCE_DIR "/apps/plot/plot_compare.py' '" + dir + "'";
+  std::fflush(stdout);  // our lines first, then the plotting script's
+  const int rc = std::system(cmd.c_str());
+  return rc == 0 ? 0 : 6;
 }
 
 }  // namespace auvnav::apps

@@ -18,9 +18,15 @@ struct CompareOptions {
   std::string shard = "0/1";
   std::string out = "out/compare";
   int trajectory_task = -1;  // also record this task's flights (trajectories/) for the figures
+  bool plots = false;        // draw the figures (apps/plot/plot_compare.py) when done
 };
 
 void add_compare_command(CLI::App& app, CompareOptions& options);
 int run_compare_command(const CompareOptions& options, const std::string& command_line);
+
+// `auvnav plot DIR`: the figures of a compare results folder (PNG and SVG), through Debian's
+// matplotlib. Returns the plotting script's exit status.
+void add_plot_command(CLI::App& app, std::string& dir);
+int run_plot_command(const std::string& dir);
 
 }  // namespace auvnav::apps

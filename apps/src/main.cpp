@@ -125,6 +125,8 @@ int main(int argc, char** argv) {
   auvnav::apps::add_run_command(app, run_options);
   auvnav::apps::CompareOptions compare_options;
   auvnav::apps::add_compare_command(app, compare_options);
+  std::string plot_dir;
+  auvnav::apps::add_plot_command(app, plot_dir);
   auvnav::apps::PlanOptions plan_options;
   auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
@@ -140,6 +142,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
+    if (app.got_subcommand("plot")) return auvnav::apps::run_plot_command(plot_dir);
     std::string command_line;
     for (int i = 0; i < argc; ++i)
       command_line += (i ? " " : "") + std::string(argv[i]);
