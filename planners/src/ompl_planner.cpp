@@ -109,7 +109,12 @@ class OmplPlanner final : public Planner {
       planner->params().setParam(key, value);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(r.time_budget);
+    const ob::PlannerTerminationCondition ptc =
+        s_.stop_at_first_solution
+            ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(r.time_budget),
+                                                ob::exactSolnPlannerTerminationCondition(pdef))
+            : ob::timedPlannerTerminationCondition(r.time_budget);
+    const ob::PlannerStatus status = planner->solve(ptc);
     out.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
     out.first_solution_time = first >= 0 ? first : out.planning_time;
     if (status != ob::PlannerStatus::EXACT_SOLUTION &&

@@ -57,6 +57,7 @@ struct OmplPlannerSettings {
   bool simplify = true;                 // shortcut and smooth the planner's path
   std::string objective = "length";     // length | clearance (maximize the minimum clearance)
   std::uint64_t seed = 1;               // OMPL's random seed (planners are randomized)
+  bool stop_at_first_solution = false;  // optimizing planners otherwise use the whole budget
 };
 
 // Throws std::invalid_argument for an unknown planner, parameter or objective, naming it and
