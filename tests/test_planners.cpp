@@ -55,7 +55,7 @@ TEST(OmplPlanner, EveryNamedPlannerSolvesAnOpenScene) {
   for (const std::string& name : ompl_planner_names()) {
     OmplPlannerSettings s;
     s.planner = name;
-    s.stop_at_first_solution = true;  // a generous budget, without waiting it out on a busy machine
+    s.stop_at_first_solution = true;  // a generous budget, not waited out (PRMstar waits anyway)
     const PlanResult r =
         make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), 10.0});
     EXPECT_EQ(r.status, PlanStatus::exact) << name;

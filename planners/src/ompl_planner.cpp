@@ -109,11 +109,14 @@ class OmplPlanner final : public Planner {
       planner->params().setParam(key, value);
     planner->setProblemDefinition(pdef);
     planner->setup();
+    // Optimizing planners report solutions through the intermediate-solution callback and add
+    // them to the problem only when they return, so "first solution" watches the callback.
+    const ob::PlannerTerminationCondition found(
+        [&] { return first >= 0 || pdef->hasExactSolution(); });
     const ob::PlannerTerminationCondition ptc =
-        s_.stop_at_first_solution
-            ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(r.time_budget),
-                                                ob::exactSolnPlannerTerminationCondition(pdef))
-            : ob::timedPlannerTerminationCondition(r.time_budget);
+        s_.stop_at_first_solution ? ob::plannerOrTerminationCondition(
+                                        ob::timedPlannerTerminationCondition(r.time_budget), found)
+                                  : ob::timedPlannerTerminationCondition(r.time_budget);
     const ob::PlannerStatus status = planner->solve(ptc);
     out.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
     out.first_solution_time = first >= 0 ? first : out.planning_time;
