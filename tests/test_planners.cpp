@@ -57,7 +57,7 @@ TEST(OmplPlanner, EveryNamedPlannerSolvesAnOpenScene) {
     s.planner = name;
     s.stop_at_first_solution = true;  // a generous budget, not waited out (PRMstar waits anyway)
     const PlanResult r =
-        make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), 10.0});
+        make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), 3.0});
     EXPECT_EQ(r.status, PlanStatus::exact) << name;
     if (r.ok()) expect_flyable(world, r, s.safety_margin, s.max_flight_path_angle);
   }
