@@ -237,13 +237,7 @@ std::vector<controllers::Target> Mission::target_list() const {
 Mission parse_mission(const std::string& yaml_text, const std::string& source_name,
                       const std::string& base_dir) {
   YamlReader r(source_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw MissionError({source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                        std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
-  }
+  const YAML::Node root = detail::parse_yaml(yaml_text, source_name);
   Mission m;
   m.source = source_name;
   if (!r.expect_map(
@@ -287,11 +281,8 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
 }
 
 Mission load_mission(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MissionError({path + ": cannot open the mission file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_mission(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parse_mission(detail::read_text_file(path, "mission file"), path,
+                       std::filesystem::path(path).parent_path().string());
 }
 
 void check_mission_geometry(const Mission& mission, const maps::WorldMap& world,

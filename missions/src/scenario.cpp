@@ -136,13 +136,7 @@ int count_blocked_lines(const ScenarioFamily& family) {
 ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& source_name,
                            const std::string& base_dir) {
   YamlReader r(source_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw MissionError(
-        {source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg});
-  }
+  const YAML::Node root = detail::parse_yaml(yaml_text, source_name);
   ScenarioFamily f;
   f.source = source_name;
   if (!r.expect_map(root, "", {"suite", "episodes", "seed", "template", "generate"})) {
@@ -239,11 +233,8 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
 }
 
 ScenarioFamily load_suite(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MissionError({path + ": cannot open the suite file"});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_suite(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return parse_suite(detail::read_text_file(path, "suite file"), path,
+                     std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace auvnav::missions

@@ -1,12 +1,32 @@
 #include "yaml_reader.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
+
+#include <auvnav/missions/mission.hpp>
 
 namespace auvnav::missions::detail {
 
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw MissionError({source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                        std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg});
+  }
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw MissionError({path + ": cannot open the " + what});
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string YamlReader::where(const YAML::Node& at) const {

@@ -45,4 +45,10 @@ class YamlReader {
 
 std::string join(const std::string& path, const std::string& key);
 
+// Parses YAML text; a syntax error is a MissionError at its file, line and column.
+YAML::Node parse_yaml(const std::string& text, const std::string& source);
+
+// The whole file as text; a MissionError naming it (and what it should have been) if unreadable.
+std::string read_text_file(const std::string& path, const std::string& what);
+
 }  // namespace auvnav::missions::detail
