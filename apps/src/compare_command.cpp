@@ -4,10 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/results.hpp>
 #include <auvnav/sim/files.hpp>
+
+#include "all_controllers.hpp"
 
 namespace auvnav::apps {
 
@@ -92,11 +93,7 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
       s.shard.count < 1 || s.shard.index < 0 || s.shard.index >= s.shard.count) {
     throw std::runtime_error("--shard " + o.shard + ": expected K/N with 0 <= K < N");
   }
-  controllers::Registry registry;
-  controllers::register_builtin_controllers(registry);
-  learning::register_learning_controllers(registry);
-  for (const std::string& lib : o.plugins)
-    registry.load_plugin(lib);
+  const controllers::Registry registry = all_controllers(o.plugins);
   for (const std::string& name : s.controllers)
     registry.create(name, {});  // fail before flying
   const auto t0 = std::chrono::steady_clock::now();

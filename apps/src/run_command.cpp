@@ -5,9 +5,10 @@
 #include <memory>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/results.hpp>
+
+#include "all_controllers.hpp"
 
 namespace auvnav::apps {
 
@@ -25,13 +26,9 @@ void add_run_command(CLI::App& app, RunOptions& o) {
 
 int run_mission_command(const RunOptions& o) {
   missions::Mission mission = missions::load_mission(o.mission);
-  controllers::Registry registry;
-  controllers::register_builtin_controllers(registry);
-  learning::register_learning_controllers(registry);
   std::vector<std::string> plugins = o.plugins;
   if (!mission.controller.plugin.empty()) plugins.push_back(mission.controller.plugin);
-  for (const std::string& lib : plugins)
-    registry.load_plugin(lib);
+  const controllers::Registry registry = all_controllers(plugins);
 
   controllers::Parameters params = mission.controller.parameters;
   std::string name = mission.controller.name;
