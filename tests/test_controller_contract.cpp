@@ -36,10 +36,13 @@ std::vector<Mission> contract_missions() {
 }
 
 // An untrained actor, so that the learned controllers run the contract without a shipped model.
+// One folder per process: ctest runs these tests in parallel processes, and a shared folder let
+// one process replace the actor between the two loads of another (CI saw that race).
 const std::string& untrained_policy() {
   static const std::string dir = [] {
-    const std::string d =
-        (std::filesystem::temp_directory_path() / "auvnav_contract_policy").string();
+    const std::string d = (std::filesystem::temp_directory_path() /
+                           ("auvnav_contract_policy_" + std::to_string(::getpid())))
+                              .string();
     learning::SacConfig c;
     learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, c.hidden, c.layers);
     learning::save_actor(actor, c, {{"purpose", "contract test"}}, d);
