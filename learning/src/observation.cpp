@@ -53,6 +53,10 @@ Observation encode_observation(const controllers::Perception& p) {
   o[i++] = f((s.actuators.thrust - 4.5) / 1.5);
   o[i++] = f(s.actuators.stern_plane / sim::deg_to_rad(30));
   o[i++] = f(s.actuators.rudder / sim::deg_to_rad(30));
+  // A diverged state still encodes finite numbers: its transition is terminal, but NaN * 0 is
+  // NaN in a Bellman target, and datasets refuse non-finite values.
+  for (float& x : o)
+    if (!std::isfinite(x)) x = 0.f;
   return o;
 }
 

@@ -16,12 +16,38 @@ double rate_term(double error, double rate, double k, double k_turn, double larg
 
 }  // namespace
 
+nlohmann::json to_json(const RewardSettings& s) {
+  return {{"scale", s.scale},
+          {"goal_bonus", s.goal_bonus},
+          {"k1", s.k1},
+          {"k21", s.k21},
+          {"k22", s.k22},
+          {"k3", s.k3},
+          {"rho_o", s.rho_o},
+          {"obstacle_floor", s.obstacle_floor},
+          {"k41", s.k41},
+          {"k42", s.k42},
+          {"k_turn", s.k_turn},
+          {"turn_error", s.turn_error},
+          {"k51", s.k51},
+          {"k52", s.k52},
+          {"k53", s.k53},
+          {"tau1", s.tau1},
+          {"collision_penalty", s.collision_penalty},
+          {"k_progress", s.k_progress}};
+}
+
 RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool reached,
                                        bool failed) {
   const sim::VehicleState& s = *p.vehicle;
   RewardTerms t;
   const controllers::LosAngles los = controllers::los_angles(s, p.target->position);
   t.goal = reached ? s_.goal_bonus : -s_.k1 * los.distance;
+  // Progress only toward the same target: after a capture the distance jumps to the next one.
+  if (!reached && previous_distance_ >= 0 && previous_target_ == p.target_index)
+    t.progress = s_.k_progress * (previous_distance_ - los.distance);
+  previous_distance_ = los.distance;
+  previous_target_ = p.target_index;
   const double e_psi = sim::wrap_angle(los.heading - s.yaw);
   const double e_theta = los.elevation - s.pitch;
   t.los = -s_.k21 * e_psi * e_psi - s_.k22 * e_theta * e_theta;
@@ -52,8 +78,8 @@ RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool re
   history_.push_back(now);
   if (static_cast<int>(history_.size()) > s_.tau1) history_.pop_front();
   t.collision = failed ? s_.collision_penalty : 0.0;
-  t.total = s_.scale * (t.goal + t.los + t.obstacle + t.pitch_rate + t.yaw_rate + t.thrust +
-                        t.stern + t.rudder + t.collision);
+  t.total = s_.scale * (t.goal + t.progress + t.los + t.obstacle + t.pitch_rate + t.yaw_rate +
+                        t.thrust + t.stern + t.rudder + t.collision);
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <dlfcn.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <unistd.h>
@@ -78,6 +79,25 @@ std::string fmt_duration(double s) {
   return buf;
 }
 
+RewardSettings read_reward(const YAML::Node& r, const std::string& path) {
+  check_keys(
+      r,
+      {"scale", "goal_bonus", "k1", "k21", "k22", "k3", "rho_o", "obstacle_floor", "k41", "k42",
+       "k_turn", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty", "k_progress"},
+      path, "reward");
+  RewardSettings w;
+  read(r, "scale", w.scale, path), read(r, "goal_bonus", w.goal_bonus, path),
+      read(r, "k1", w.k1, path);
+  read(r, "k21", w.k21, path), read(r, "k22", w.k22, path), read(r, "k3", w.k3, path);
+  read(r, "rho_o", w.rho_o, path), read(r, "obstacle_floor", w.obstacle_floor, path);
+  read(r, "k41", w.k41, path), read(r, "k42", w.k42, path),
+      read(r, "turn_error", w.turn_error, path);
+  read(r, "k_turn", w.k_turn, path), read(r, "k_progress", w.k_progress, path);
+  read(r, "k51", w.k51, path), read(r, "k52", w.k52, path), read(r, "k53", w.k53, path);
+  read(r, "tau1", w.tau1, path), read(r, "collision_penalty", w.collision_penalty, path);
+  return w;
+}
+
 }  // namespace
 
 void set_compute_threads(int threads) {
@@ -87,6 +107,18 @@ void set_compute_threads(int threads) {
   using SetThreads = void (*)(int);
   if (auto f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
     f(threads);
+}
+
+RewardSettings load_reward_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.msg);
+  }
+  if (!root["reward"].IsDefined())
+    throw std::runtime_error(path + ": no reward: section (expected the reward constants)");
+  return read_reward(root["reward"], path);
 }
 
 TrainSacConfig load_train_sac_config(const std::string& path) {
@@ -103,8 +135,8 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
   c.source = path;
   check_keys(root,
              {"suite", "validation", "seed", "total_env_steps", "parallel_envs", "start_steps",
-              "updates_per_step", "eval_every", "checkpoint_every", "replay_capacity", "threads",
-              "sac", "reward"},
+              "warmup_hold", "updates_per_step", "eval_every", "checkpoint_every",
+              "replay_capacity", "threads", "sac", "reward", "curriculum"},
              path, "");
   const fs::path base = fs::path(path).parent_path();
   std::string suite;
@@ -120,17 +152,35 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
     read(v, "episodes", c.validation_episodes, path);
   }
   if (c.validation_suite.empty()) c.validation_suite = c.suite;
+  if (const YAML::Node cur = root["curriculum"]; cur.IsDefined()) {
+    if (!cur.IsSequence())
+      throw std::runtime_error(path + ": curriculum: expected a list of {suite, episodes}");
+    for (std::size_t i = 0; i < cur.size(); ++i) {
+      const std::string where = "curriculum[" + std::to_string(i) + "]";
+      check_keys(cur[i], {"suite", "episodes"}, path, where);
+      CurriculumStage stage;
+      std::string file;
+      read(cur[i], "suite", file, path);
+      read(cur[i], "episodes", stage.episodes, path);
+      if (file.empty() || stage.episodes < 1)
+        throw std::runtime_error(path + ": " + where + ": needs a suite and episodes >= 1");
+      stage.suite = (base / file).string();
+      missions::load_suite(stage.suite);
+      c.curriculum.push_back(stage);
+    }
+  }
   read(root, "seed", c.seed, path);
   read(root, "total_env_steps", c.total_env_steps, path);
   read(root, "parallel_envs", c.parallel_envs, path);
   read(root, "start_steps", c.start_steps, path);
+  read(root, "warmup_hold", c.warmup_hold, path);
   read(root, "updates_per_step", c.updates_per_step, path);
   read(root, "eval_every", c.eval_every, path);
   read(root, "checkpoint_every", c.checkpoint_every, path);
   read(root, "replay_capacity", c.replay_capacity, path);
   read(root, "threads", c.threads, path);
   if (c.parallel_envs < 1 || c.total_env_steps < 1 || c.eval_every < 1 || c.checkpoint_every < 1 ||
-      c.replay_capacity < 1 || c.threads < 1 || c.updates_per_step < 0) {
+      c.replay_capacity < 1 || c.threads < 1 || c.warmup_hold < 1 || c.updates_per_step < 0) {
     throw std::runtime_error(path + ": counts must be >= 1 and updates_per_step >= 0");
   }
   if (const YAML::Node s = root["sac"]; s.IsDefined()) {
@@ -143,21 +193,7 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
       j[kv.first.as<std::string>()] = kv.second.as<double>();
     c.sac = SacConfig::from_json(j);
   }
-  if (const YAML::Node r = root["reward"]; r.IsDefined()) {
-    check_keys(r,
-               {"scale", "goal_bonus", "k1", "k21", "k22", "k3", "rho_o", "obstacle_floor", "k41",
-                "k42", "k_turn", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty"},
-               path, "reward");
-    RewardSettings& w = c.reward;
-    read(r, "scale", w.scale, path), read(r, "goal_bonus", w.goal_bonus, path),
-        read(r, "k1", w.k1, path);
-    read(r, "k21", w.k21, path), read(r, "k22", w.k22, path), read(r, "k3", w.k3, path);
-    read(r, "rho_o", w.rho_o, path), read(r, "obstacle_floor", w.obstacle_floor, path);
-    read(r, "k41", w.k41, path), read(r, "k42", w.k42, path),
-        read(r, "turn_error", w.turn_error, path);
-    read(r, "k51", w.k51, path), read(r, "k52", w.k52, path), read(r, "k53", w.k53, path);
-    read(r, "tau1", w.tau1, path), read(r, "collision_penalty", w.collision_penalty, path);
-  }
+  if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);
   missions::load_suite(c.suite);  // fail now, not an hour in
   missions::load_suite(c.validation_suite);
   return c;
@@ -210,7 +246,21 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   set_compute_threads(c.threads);
   const fs::path out(out_dir);
   fs::create_directories(out / "checkpoints");
-  const missions::ScenarioFamily family = missions::load_suite(c.suite);
+  // Mission index -> family: the curriculum's stages first, then the training suite. The index
+  // alone decides, so a resumed episode is regenerated from the same family.
+  std::vector<std::pair<long, missions::ScenarioFamily>> families;
+  long stage_end = 0;
+  for (const CurriculumStage& stage : c.curriculum)
+    families.emplace_back(stage_end += stage.episodes, missions::load_suite(stage.suite));
+  families.emplace_back(std::numeric_limits<long>::max(), missions::load_suite(c.suite));
+  auto mission_at = [&](long index) {
+    long first = 0;
+    for (const auto& [end, family] : families) {
+      if (index < end) return missions::generate_mission(family, static_cast<int>(index - first));
+      first = end;
+    }
+    throw std::logic_error("mission index beyond every family");
+  };
   auto vehicle = std::make_shared<const sim::Remus100>();
   SacAgent agent(c.sac, c.seed);
   ReplayBuffer replay(c.replay_capacity);
@@ -226,7 +276,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     slot.mission_index = index;
     slot.actions.clear();
     slot.episode_return = 0;
-    slot.obs = slot.env->reset(missions::generate_mission(family, static_cast<int>(index)));
+    slot.obs = slot.env->reset(mission_at(index));
   };
   for (EnvSlot& slot : slots)
     slot.env = std::make_unique<Environment>(vehicle, c.reward);
@@ -351,10 +401,18 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     const long n = static_cast<long>(slots.size());
     torch::Tensor actions;
     if (result.env_steps < c.start_steps) {
+      // Each random action is held for warmup_hold steps: an increment drawn afresh every step
+      // only random-walks the fins (about 6 deg in 100 steps), a held one sweeps them. The draw
+      // depends only on (seed, env, block), so a resumed run needs no extra state.
       actions = torch::empty({n, kActionWidth});
       float* p = actions.data_ptr<float>();
-      for (long i = 0; i < n * kActionWidth; ++i)
-        p[i] = static_cast<float>(rng.uniform(-1, 1));
+      const long block = result.env_steps / n / c.warmup_hold;
+      for (long i = 0; i < n; ++i) {
+        sim::Rng draw(sim::mix_seed(sim::mix_seed(c.seed, 1000 + static_cast<std::uint64_t>(i)),
+                                    static_cast<std::uint64_t>(block)));
+        for (long k = 0; k < kActionWidth; ++k)
+          p[i * kActionWidth + k] = static_cast<float>(draw.uniform(-1, 1));
+      }
     } else {
       torch::Tensor in = torch::empty({n, kObservationWidth});
       for (long i = 0; i < n; ++i)
@@ -371,7 +429,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       s.actions.push_back(a);
       s.episode_return += st.reward;
       const RewardTerms& t = st.terms;
-      term_sum.goal += t.goal, term_sum.los += t.los, term_sum.obstacle += t.obstacle;
+      term_sum.goal += t.goal, term_sum.progress += t.progress, term_sum.los += t.los,
+          term_sum.obstacle += t.obstacle;
       term_sum.pitch_rate += t.pitch_rate, term_sum.yaw_rate += t.yaw_rate;
       term_sum.thrust += t.thrust + t.stern + t.rudder, term_sum.collision += t.collision;
       ++term_count;
@@ -407,19 +466,21 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       next_log += 5000;
       const double n_terms = static_cast<double>(std::max<long>(term_count, 1));
       char row[768];
-      std::snprintf(
-          row, sizeof row,
-          "%ld,%ld,%ld,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f",
-          result.env_steps, result.updates, result.episodes, mean_return, success, last.critic_loss,
-          last.actor_loss, last.alpha, last.q_mean, last.entropy, result.wall_seconds,
-          term_sum.goal / n_terms, term_sum.los / n_terms, term_sum.obstacle / n_terms,
-          term_sum.pitch_rate / n_terms, term_sum.yaw_rate / n_terms, term_sum.thrust / n_terms,
-          term_sum.collision / n_terms);
+      std::snprintf(row, sizeof row,
+                    "%ld,%ld,%ld,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.1f,%.5f,%.5f,%.5f,%.5f,%.5f,%"
+                    ".5f,%.5f,%.5f",
+                    result.env_steps, result.updates, result.episodes, mean_return, success,
+                    last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
+                    result.wall_seconds, term_sum.goal / n_terms, term_sum.progress / n_terms,
+                    term_sum.los / n_terms, term_sum.obstacle / n_terms,
+                    term_sum.pitch_rate / n_terms, term_sum.yaw_rate / n_terms,
+                    term_sum.thrust / n_terms, term_sum.collision / n_terms);
       // Raw reward terms (before the scale k), averaged over the steps since the last line.
-      append(out / "train.csv",
-             "env_steps,updates,episodes,return_mean100,success_mean100,critic_loss,actor_loss,"
-             "alpha,q_mean,entropy,wall_s,r_goal,r_los,r_obs,r_q,r_r,r_smooth,r_collision",
-             row);
+      append(
+          out / "train.csv",
+          "env_steps,updates,episodes,return_mean100,success_mean100,critic_loss,actor_loss,"
+          "alpha,q_mean,entropy,wall_s,r_goal,r_progress,r_los,r_obs,r_q,r_r,r_smooth,r_collision",
+          row);
       term_sum = {};
       term_count = 0;
       if (tty) {

@@ -4,6 +4,8 @@
 
 #include <deque>
 
+#include <nlohmann/json.hpp>
+
 #include <auvnav/controllers/controller.hpp>
 
 namespace auvnav::learning {
@@ -26,11 +28,19 @@ struct RewardSettings {
   double k51 = 0.01, k52 = 0.01, k53 = 0.01;  // r_T, r_ds, r_dr per N and per degree (eq. 37)
   int tau1 = 5;                               // moving-average window of eq. 37, steps
   double collision_penalty = -3000.0;  // added once on contact or divergence (the episode ends)
+  // Not in the paper: potential-based progress shaping, k_progress per metre closed on the
+  // current target (Ng, Harada, Russell 1999: it leaves the optimal policy unchanged). The
+  // paper's -k1 d_g says where the target is but barely changes from one step to the next;
+  // this term is what made the policy learn to fly at the target (docs/learning.md). 0 = paper.
+  double k_progress = 20.0;
 };
 
+// Every constant by name, as configs spell them (for datasets' and policies' metadata).
+nlohmann::json to_json(const RewardSettings& s);
+
 struct RewardTerms {
-  double goal = 0, los = 0, obstacle = 0, pitch_rate = 0, yaw_rate = 0, thrust = 0, stern = 0,
-         rudder = 0, collision = 0;
+  double goal = 0, progress = 0, los = 0, obstacle = 0, pitch_rate = 0, yaw_rate = 0, thrust = 0,
+         stern = 0, rudder = 0, collision = 0;
   double total = 0;  // scale * sum
 };
 
@@ -38,7 +48,10 @@ struct RewardTerms {
 class RewardFunction {
  public:
   explicit RewardFunction(const RewardSettings& s = {}) : s_(s) {}
-  void reset() { history_.clear(); }
+  void reset() {
+    history_.clear();
+    previous_distance_ = -1;
+  }
   const RewardSettings& settings() const { return s_; }
 
   // The reward of arriving in `p` (after the step) with the actuators it shows, `reached` when a
@@ -48,6 +61,8 @@ class RewardFunction {
  private:
   RewardSettings s_;
   std::deque<sim::ActuatorCommand> history_;
+  double previous_distance_ = -1;  // to the same target one step before; < 0 when none
+  int previous_target_ = -1;
 };
 
 }  // namespace auvnav::learning

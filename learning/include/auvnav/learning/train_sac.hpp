@@ -5,21 +5,30 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <auvnav/learning/reward.hpp>
 #include <auvnav/learning/sac.hpp>
 
 namespace auvnav::learning {
 
+// The first `episodes` training missions come from `suite` (stages follow one another).
+struct CurriculumStage {
+  std::string suite;
+  long episodes = 0;
+};
+
 struct TrainSacConfig {
-  std::string source;            // the config file, for messages and provenance
-  std::string suite;             // training scenario family (suite file)
-  std::string validation_suite;  // evaluation family (suite file)
+  std::string source;                       // the config file, for messages and provenance
+  std::string suite;                        // training scenario family (suite file)
+  std::string validation_suite;             // evaluation family (suite file)
+  std::vector<CurriculumStage> curriculum;  // before `suite`
   int validation_episodes = 50;
   std::uint64_t seed = 1;
   long total_env_steps = 300000;
   int parallel_envs = 16;
   long start_steps = 10000;  // uniform random actions before the policy acts
+  long warmup_hold = 20;     // steps each random warm-up action is held
   double updates_per_step = 1.0;
   long eval_every = 25000;
   long checkpoint_every = 25000;
@@ -31,6 +40,9 @@ struct TrainSacConfig {
 
 // Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too.
 void set_compute_threads(int threads);
+
+// The reward: section of a config file (a training config, or a file with only that section).
+RewardSettings load_reward_config(const std::string& path);
 
 // Reads a training config (docs/learning.md); throws std::runtime_error naming the key.
 TrainSacConfig load_train_sac_config(const std::string& path);
