@@ -14,6 +14,9 @@ find_dependency(ompl)
 find_dependency(yaml-cpp)
 find_dependency(nlohmann_json 3)
 find_dependency(Torch)
+# HDF5: CMake's FindHDF5 needs the C language enabled, so take Debian's pkg-config file instead.
+find_dependency(PkgConfig)
+pkg_check_modules(AUVNAV_HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 # auvnav_wrap_dependency(name INCLUDES ... LIBRARIES ...): an imported interface target
 # auvnav_dep::<name> over a package's variables.
@@ -29,6 +32,7 @@ endfunction()
 auvnav_wrap_dependency(octomap INCLUDES ${OCTOMAP_INCLUDE_DIRS} LIBRARIES ${OCTOMAP_LIBRARIES})
 auvnav_wrap_dependency(dynamicedt3d INCLUDES ${DYNAMICEDT3D_INCLUDE_DIRS} LIBRARIES ${DYNAMICEDT3D_LIBRARIES})
 auvnav_wrap_dependency(ompl INCLUDES ${OMPL_INCLUDE_DIRS} LIBRARIES ${OMPL_LIBRARIES})
+auvnav_wrap_dependency(hdf5 LIBRARIES PkgConfig::AUVNAV_HDF5)
 
 if(NOT TARGET auvnav_dep::torch)
   add_library(auvnav_dep::torch INTERFACE IMPORTED)

@@ -80,3 +80,12 @@ add_test(NAME cli_compare_and_figures
                  ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
                  ${PROJECT_SOURCE_DIR}/apps/plot/plot_compare.py ${CMAKE_CURRENT_BINARY_DIR}/compare_figures)
 set_tests_properties(cli_compare_and_figures PROPERTIES LABELS cli)
+auvnav_test(test_dataset test_dataset.cpp LIBS auvnav::learning auvnav_dep::hdf5)
+target_compile_definitions(test_dataset PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_options(test_dataset PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+# collect -> shards -> merge -> dataset info, and the file read back with Python's h5py.
+add_test(NAME cli_collect_dataset_h5py
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_collect.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/collect)
+set_tests_properties(cli_collect_dataset_h5py PROPERTIES LABELS cli)

@@ -89,10 +89,7 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
   s.controllers = o.controllers;
   s.episodes = o.episodes > 0 ? o.episodes : suite.episodes;
   s.threads = o.threads;
-  if (std::sscanf(o.shard.c_str(), "%d/%d", &s.shard.index, &s.shard.count) != 2 ||
-      s.shard.count < 1 || s.shard.index < 0 || s.shard.index >= s.shard.count) {
-    throw std::runtime_error("--shard " + o.shard + ": expected K/N with 0 <= K < N");
-  }
+  s.shard = missions::parse_shard(o.shard, "--shard");
   const controllers::Registry registry = all_controllers(o.plugins);
   for (const std::string& name : s.controllers)
     registry.create(name, {});  // fail before flying

@@ -13,6 +13,7 @@
 #include <auvnav/planners/planner.hpp>
 
 #include "compare_command.hpp"
+#include "dataset_commands.hpp"
 #include "learning_commands.hpp"
 #include "output.hpp"
 #include "plan_command.hpp"
@@ -132,6 +133,9 @@ int main(int argc, char** argv) {
   auvnav::apps::TrainOptions train_options;
   auvnav::apps::EvaluateOptions evaluate_options;
   auvnav::apps::add_learning_commands(app, train_options, evaluate_options);
+  auvnav::apps::CollectOptions collect_options;
+  auvnav::apps::DatasetOptions dataset_options;
+  auvnav::apps::add_dataset_commands(app, collect_options, dataset_options);
   auto* version = app.add_subcommand("version", "Print the versions of auvnav and its libraries");
   CLI11_PARSE(app, argc, argv);
 
@@ -150,6 +154,10 @@ int main(int argc, char** argv) {
       return auvnav::apps::run_compare_command(compare_options, command_line);
     if (app.got_subcommand("train-sac"))
       return auvnav::apps::run_train_sac(train_options, command_line);
+    if (const int rc = auvnav::apps::run_dataset_commands(app, collect_options, dataset_options,
+                                                          command_line);
+        rc >= 0)
+      return rc;
     if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {

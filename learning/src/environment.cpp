@@ -24,6 +24,15 @@ Action action_between(const sim::ActuatorCommand& held, const sim::ActuatorComma
           unit(applied.rudder - held.rudder, s.rudder)};
 }
 
+EndFlags end_flags(missions::EpisodeStatus status) {
+  using missions::EpisodeStatus;
+  EndFlags f;
+  f.failed = status == EpisodeStatus::collision || status == EpisodeStatus::diverged;
+  f.terminated = f.failed || status == EpisodeStatus::success;
+  f.truncated = status == EpisodeStatus::timeout;
+  return f;
+}
+
 Environment::Environment(std::shared_ptr<const sim::Remus100> vehicle, const RewardSettings& reward)
     : vehicle_(std::move(vehicle)), reward_(reward) {}
 
@@ -52,15 +61,14 @@ EnvStep Environment::step(const Action& action) {
   const int reached_before = episode_->summary().targets_reached;
   episode_->step(apply_action(episode_->vehicle().actuators, action));
   const missions::EpisodeSummary& s = episode_->summary();
+  const EndFlags end = end_flags(s.status);
   out.status = s.status;
-  const bool collided = s.status == missions::EpisodeStatus::collision;
   const controllers::Perception& p = episode_->perceive(false);
   out.observation = encode_observation(p);
-  const bool diverged = s.status == missions::EpisodeStatus::diverged;
-  out.terms = reward_(p, s.targets_reached > reached_before, collided || diverged);
+  out.terms = reward_(p, s.targets_reached > reached_before, end.failed);
   out.reward = out.terms.total;
-  out.terminated = s.status == missions::EpisodeStatus::success || collided || diverged;
-  out.truncated = s.status == missions::EpisodeStatus::timeout;
+  out.terminated = end.terminated;
+  out.truncated = end.truncated;
   return out;
 }
 

@@ -1,17 +1,15 @@
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 #include <unistd.h>
 
 #include <auvnav/missions/compare.hpp>
+#include <auvnav/missions/parallel.hpp>
 #include <auvnav/sim/files.hpp>
 
 namespace auvnav::missions {
@@ -43,6 +41,15 @@ std::pair<double, double> wilson(int k, int n) {
 
 }  // namespace
 
+Shard parse_shard(const std::string& text, const std::string& what) {
+  Shard s;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &s.index, &s.count, &tail) != 2 || s.count < 1 ||
+      s.index < 0 || s.index >= s.count)
+    throw std::runtime_error(what + " " + text + ": expected K/N with 0 <= K < N");
+  return s;
+}
+
 std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const CompareSettings& s,
                                           const ControllerMaker& make) {
   struct Job {
@@ -57,46 +64,21 @@ std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const Com
   }
   std::vector<EpisodeRecord> out(jobs.size());
   auto vehicle = std::make_shared<const sim::Remus100>();
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex error_mutex;
-  std::string first_error;
-  auto worker = [&] {
-    for (std::size_t j = next++; j < jobs.size(); j = next++) {
-      const Job& job = jobs[j];
-      EpisodeRecord& rec = out[j];
-      rec.task = job.task;
-      rec.controller = s.controllers[job.controller];
-      try {
-        const Mission m = generate_mission(suite, job.task);
-        const maps::WorldMap world(m.world);
-        auto controller = make(rec.controller);
-        rec.summary = run_episode(m, *controller, vehicle, world, {false}).summary;
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (first_error.empty())
-          first_error = rec.controller + " on task " + std::to_string(job.task) + ": " + e.what();
-      }
-      ++done;
+  run_parallel(jobs.size(), {s.threads, "compare", "episodes", s.progress}, [&](std::size_t j) {
+    const Job& job = jobs[j];
+    EpisodeRecord& rec = out[j];
+    rec.task = job.task;
+    rec.controller = s.controllers[job.controller];
+    try {
+      const Mission m = generate_mission(suite, job.task);
+      const maps::WorldMap world(m.world);
+      auto controller = make(rec.controller);
+      rec.summary = run_episode(m, *controller, vehicle, world, {false}).summary;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(rec.controller + " on task " + std::to_string(job.task) + ": " +
+                               e.what());
     }
-  };
-  const bool tty = s.progress && ::isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> pool;
-  for (int i = 0; i < std::max(1, s.threads); ++i)
-    pool.emplace_back(worker);
-  while (tty && done < jobs.size()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = static_cast<double>(done) / std::max(secs, 1e-9);
-    std::fprintf(stderr, "\r[compare] %zu/%zu episodes  %.1f episodes/s  ETA %.0f s   ",
-                 done.load(), jobs.size(), rate,
-                 rate > 0 ? static_cast<double>(jobs.size() - done) / rate : 0.0);
-  }
-  for (std::thread& t : pool)
-    t.join();
-  if (tty) std::fprintf(stderr, "\n");
-  if (!first_error.empty()) throw std::runtime_error(first_error);
+  });
   return out;
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -133,7 +134,8 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
                           std::shared_ptr<const sim::Remus100> vehicle, const maps::WorldMap& world,
                           const RunOptions& options) {
   const controllers::Capabilities caps = controller.capabilities();
-  Episode episode(mission, std::move(vehicle), world, caps.nearest_obstacles);
+  Episode episode(mission, std::move(vehicle), world,
+                  std::max(caps.nearest_obstacles, options.min_nearest_obstacles));
   EpisodeResult result;
   controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world()};
   try {
@@ -155,8 +157,10 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
       break;
     }
     result.summary.controller_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (options.observer) options.observer->before_step(p);
     const StepRecord& rec = episode.step(command);
     if (options.record) result.trajectory.push_back(rec);
+    if (options.observer) options.observer->after_step(episode, rec);
     if (!episode.done() && episode.target_index() != target) {
       target = episode.target_index();
       try {

@@ -29,6 +29,13 @@ sim::ActuatorCommand apply_action(const sim::ActuatorCommand& held, const Action
 Action action_between(const sim::ActuatorCommand& held, const sim::ActuatorCommand& applied,
                       const ActionScale& scale = {});
 
+// How an episode status ends a transition: terminated (success, contact, divergence: no
+// bootstrapping past it), truncated (step limit or leg timeout), and whether it failed.
+struct EndFlags {
+  bool terminated = false, truncated = false, failed = false;
+};
+EndFlags end_flags(missions::EpisodeStatus status);
+
 struct EnvStep {
   Observation observation{};
   double reward = 0.0;

@@ -18,6 +18,8 @@ namespace auvnav::missions {
 struct Shard {
   int index = 0, count = 1;  // this process flies tasks t with t % count == index
 };
+// "K/N" with 0 <= K < N; throws std::runtime_error naming `what` (e.g. "--shard") otherwise.
+Shard parse_shard(const std::string& text, const std::string& what);
 
 struct CompareSettings {
   std::vector<std::string> controllers;

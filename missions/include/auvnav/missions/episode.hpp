@@ -78,8 +78,21 @@ class Episode {
   EpisodeSummary summary_;
 };
 
+// Sees every step of run_episode as it happens (dataset collection records transitions with
+// it), so that recording needs no second episode loop.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // What the controller is about to act on (valid only during the call).
+  virtual void before_step(const controllers::Perception& now) = 0;
+  // The step just taken; the episode may be perceived again from here.
+  virtual void after_step(Episode& episode, const StepRecord& record) = 0;
+};
+
 struct RunOptions {
-  bool record = true;  // keep every step's record
+  bool record = true;             // keep every step's record
+  int min_nearest_obstacles = 0;  // perceive at least this many, whatever the controller needs
+  StepObserver* observer = nullptr;
 };
 
 struct EpisodeResult {

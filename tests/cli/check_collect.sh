@@ -1,0 +1,44 @@
+#!/bin/sh
+# auvnav collect in two shards, merged, equals one unsharded run; h5py reads the D4RL keys.
+set -eu
+AUVNAV=$1 SUITE=$2 OUT=$3
+rm -rf "$OUT" && mkdir -p "$OUT"
+"$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,los_pid --episodes 6 --out "$OUT/all.h5"
+"$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,los_pid --episodes 6 --shard 0/2 \
+  --out "$OUT/s0.h5" > /dev/null
+"$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,los_pid --episodes 6 --shard 1/2 \
+  --out "$OUT/s1.h5" > /dev/null
+"$AUVNAV" dataset merge "$OUT/s1.h5" "$OUT/s0.h5" --out "$OUT/merged.h5" > /dev/null
+"$AUVNAV" dataset info "$OUT/merged.h5" | grep -q "12 episodes"
+if "$AUVNAV" collect --suite "$SUITE" --controllers pid_apf --shard 2/2 --out "$OUT/x.h5" 2> "$OUT/err"; then
+  echo "a bad --shard was accepted"; exit 1
+fi
+grep -q "expected K/N" "$OUT/err"
+/usr/bin/python3 - "$OUT" <<'PY'
+import json, sys
+import h5py
+import numpy as np
+out = sys.argv[1]
+with h5py.File(f"{out}/all.h5", "r") as a, h5py.File(f"{out}/merged.h5", "r") as m:
+    n = a["rewards"].shape[0]
+    assert n > 100, n
+    assert a["observations"].shape == (n, 30) and a["observations"].dtype == np.float32
+    assert a["next_observations"].shape == (n, 30)
+    assert a["actions"].shape == (n, 3) and a["actions"].dtype == np.float32
+    assert a["rewards"].dtype == np.float32
+    assert a["terminals"].dtype == np.bool_ and a["timeouts"].dtype == np.bool_
+    assert np.abs(a["actions"][()]).max() <= 1.0
+    ends = a["terminals"][()] | a["timeouts"][()]
+    assert ends.sum() == 12 == a["episodes/id"].shape[0], ends.sum()
+    # Within an episode, a step's next observation is the next step's observation.
+    ids = a["infos/episode_id"][()]
+    same = ids[1:] == ids[:-1]
+    assert np.array_equal(a["next_observations"][:-1][same], a["observations"][1:][same])
+    meta = json.loads(a["metadata/auvnav"][()])
+    assert meta["observation_layout"] == "auvnav-paper" and meta["observation_width"] == 30
+    assert meta["controllers"] == ["pid_apf", "los_pid"] and "k1" in meta["reward"]
+    for key in ("observations", "actions", "rewards", "next_observations", "terminals",
+                "timeouts", "infos/episode_id", "infos/source", "episodes/return"):
+        assert np.array_equal(a[key][()], m[key][()]), key
+print("h5py: D4RL keys, shapes and dtypes as expected; merged shards equal the whole")
+PY

@@ -1,0 +1,214 @@
+// Offline datasets: the HDF5 round trip, shards that merge back into the unsharded collection,
+// and bad files refused with a message that names the key.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/collect.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_file(const std::string& name) {
+  return (fs::temp_directory_path() / ("auvnav_ds_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+missions::ScenarioFamily small_suite() {
+  return missions::load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml");
+}
+
+Dataset collect(const std::vector<std::string>& controllers, int episodes, missions::Shard shard,
+                int threads) {
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  CollectSettings s;
+  s.controllers = controllers;
+  s.episodes = episodes;
+  s.shard = shard;
+  s.threads = threads;
+  s.progress = false;
+  return collect_dataset(small_suite(), s,
+                         [&](const std::string& n) { return registry.create(n, {}); },
+                         {{"suite", "dynamic100.yaml"}});
+}
+
+void expect_same(const Dataset& a, const Dataset& b) {
+  EXPECT_EQ(a.observations, b.observations);
+  EXPECT_EQ(a.next_observations, b.next_observations);
+  EXPECT_EQ(a.actions, b.actions);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.terminals, b.terminals);
+  EXPECT_EQ(a.timeouts, b.timeouts);
+  EXPECT_EQ(a.episode_ids, b.episode_ids);
+  EXPECT_EQ(a.step_sources, b.step_sources);
+  EXPECT_EQ(a.sources, b.sources);
+  ASSERT_EQ(a.episodes.size(), b.episodes.size());
+  for (std::size_t i = 0; i < a.episodes.size(); ++i) {
+    EXPECT_EQ(a.episodes[i].id, b.episodes[i].id);
+    EXPECT_EQ(a.episodes[i].steps, b.episodes[i].steps);
+    EXPECT_EQ(a.episodes[i].episode_return, b.episodes[i].episode_return);
+  }
+}
+
+TEST(Collect, TransitionsChainWithinEpisodesAndActionsAreTheAppliedIncrements) {
+  const Dataset d = collect({"pid_apf", "los_pid"}, 3, {}, 2);
+  ASSERT_EQ(d.episodes.size(), 6u);
+  EXPECT_EQ(d.episodes[1].id, 1);  // task 0, los_pid
+  EXPECT_EQ(d.episodes[2].task, 1);
+  for (const DatasetEpisode& e : d.episodes) {
+    const auto first = static_cast<std::size_t>(e.first);
+    const auto last = first + static_cast<std::size_t>(e.steps) - 1;
+    for (std::size_t i = first; i < last; ++i) {
+      // next_observation of one step is the observation of the next.
+      for (int k = 0; k < kObservationWidth; ++k)
+        ASSERT_EQ(d.next_observations[i * kObservationWidth + k],
+                  d.observations[(i + 1) * kObservationWidth + k]);
+      ASSERT_FALSE(d.terminals[i] || d.timeouts[i]);
+      // The previous-command part of the observation moves by exactly the recorded action.
+      const float rudder_before = d.observations[i * kObservationWidth + 29];
+      const float rudder_after = d.next_observations[i * kObservationWidth + 29];
+      ASSERT_NEAR((rudder_after - rudder_before) * 30.0f, d.actions[i * kActionWidth + 2], 1e-4);
+    }
+    EXPECT_TRUE(d.terminals[last] || d.timeouts[last]);
+    EXPECT_EQ(d.terminals[last] != 0, e.status != 3) << "timeouts are not terminal";
+  }
+  for (float a : d.actions)
+    ASSERT_LE(std::abs(a), 1.0f);
+}
+
+TEST(Collect, ShardsMergeIntoTheUnshardedCollectionAndThreadsChangeNothing) {
+  const Dataset whole = collect({"pid_apf", "los_pid"}, 5, {}, 1);
+  const Dataset parallel = collect({"pid_apf", "los_pid"}, 5, {}, 2);
+  expect_same(whole, parallel);
+  const Dataset s0 = collect({"pid_apf", "los_pid"}, 5, {0, 2}, 2);
+  const Dataset s1 = collect({"pid_apf", "los_pid"}, 5, {1, 2}, 2);
+  const Dataset merged = merge_datasets({s1, s0}, {"s1", "s0"});
+  expect_same(whole, merged);
+  EXPECT_THROW(merge_datasets({s0, s0}, {"s0", "s0 again"}), std::runtime_error);
+}
+
+TEST(Dataset, RoundTripsThroughHdf5) {
+  const Dataset d = collect({"pid_apf"}, 2, {}, 2);
+  const std::string path = temp_file("roundtrip.h5");
+  write_dataset(path, d);
+  const Dataset back = read_dataset(path);
+  expect_same(d, back);
+  EXPECT_EQ(back.metadata.at("controllers"), nlohmann::json({"pid_apf"}));
+  EXPECT_EQ(back.metadata.at("observation_layout"), "auvnav-paper");
+  const auto summary = summarize_dataset(back);
+  ASSERT_EQ(summary.size(), 1u);
+  EXPECT_EQ(summary[0].episodes, 2);
+  EXPECT_EQ(summary[0].steps, static_cast<long>(d.size()));
+  fs::remove(path);
+}
+
+TEST(Dataset, MergesDifferentCollectionsByRenumbering) {
+  const Dataset a = collect({"pid_apf"}, 2, {}, 2);
+  const Dataset b = collect({"los_pid"}, 2, {}, 2);
+  const Dataset m = merge_datasets({a, b}, {"a", "b"});
+  ASSERT_EQ(m.episodes.size(), 4u);
+  EXPECT_EQ(m.sources, (std::vector<std::string>{"pid_apf", "los_pid"}));
+  EXPECT_EQ(m.episodes[2].id, 2);
+  EXPECT_EQ(m.episodes[2].source, 1);
+  EXPECT_EQ(m.size(), a.size() + b.size());
+}
+
+// Rewrites one key of a good file through the HDF5 C API, as a damaged or foreign file would.
+void replace_key(const std::string& path, const std::string& key, const std::vector<float>& v,
+                 hsize_t rows, hsize_t width) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, key.c_str(), H5P_DEFAULT);
+  if (rows > 0) {
+    const hsize_t dims[2] = {rows, width};
+    const hid_t space = H5Screate_simple(width ? 2 : 1, dims, nullptr);
+    const hid_t set =
+        H5Dcreate2(f, key.c_str(), H5T_NATIVE_FLOAT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Dclose(set);
+    H5Sclose(space);
+  }
+  H5Fclose(f);
+}
+
+void expect_refused(const std::string& path, const std::string& words) {
+  try {
+    read_dataset(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(Dataset, RefusesMissingKeysWrongShapesNanRewardsAndOtherLayouts) {
+  const Dataset d = collect({"pid_apf"}, 1, {}, 1);
+  const std::string path = temp_file("bad.h5");
+  const auto n = static_cast<hsize_t>(d.size());
+
+  write_dataset(path, d);
+  replace_key(path, "rewards", {}, 0, 0);
+  expect_refused(path, "missing key 'rewards'");
+
+  write_dataset(path, d);
+  replace_key(path, "actions", std::vector<float>(n * 2, 0.f), n, 2);
+  expect_refused(path, "key 'actions' has shape (" + std::to_string(n) + ", 2), expected (N, 3)");
+
+  write_dataset(path, d);
+  std::vector<float> rewards = d.rewards;
+  rewards[3] = std::nanf("");
+  replace_key(path, "rewards", rewards, n, 0);
+  expect_refused(path, "key 'rewards' row 3 is not finite");
+
+  write_dataset(path, d);
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "metadata/auvnav", H5P_DEFAULT);
+    nlohmann::json meta = d.metadata;
+    meta["sources"] = d.sources;
+    meta["observation_layout"] = "someone-else";
+    meta["observation_version"] = 3;
+    meta["observation_width"] = 30;
+    const std::string text = meta.dump();
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, text.size());
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t set =
+        H5Dcreate2(f, "metadata/auvnav", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str());
+    H5Dclose(set), H5Sclose(space), H5Tclose(type), H5Fclose(f);
+  }
+  expect_refused(path, "observation layout someone-else v3");
+
+  std::ofstream(path) << "not a dataset\n";
+  expect_refused(path, "not an HDF5 file");
+  fs::remove(path);
+}
+
+TEST(Dataset, AFailedWriteLeavesTheOldFileAndNoTemporary) {
+  const Dataset d = collect({"pid_apf"}, 1, {}, 1);
+  const std::string path = temp_file("keep.h5");
+  write_dataset(path, d);
+  const auto size_before = fs::file_size(path);
+  EXPECT_NO_THROW(read_dataset(path));
+  // A directory where the file should go makes the rename fail after the temporary is written.
+  const std::string blocked = temp_file("blocked.h5");
+  fs::create_directories(blocked + "/x");
+  EXPECT_THROW(write_dataset(blocked, d), std::runtime_error);
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(entry.path().string().find(blocked + ".tmp"), std::string::npos) << entry.path();
+  EXPECT_EQ(fs::file_size(path), size_before);
+  fs::remove_all(blocked);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace auvnav::learning
