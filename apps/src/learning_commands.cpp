@@ -31,7 +31,8 @@ int run_train_sac(const TrainOptions& o, const std::string& command_line) {
 
 int run_evaluate(const EvaluateOptions& o) {
   learning::Actor actor = learning::load_actor(o.model);
-  const learning::EvalResult r = learning::evaluate_policy(actor, o.suite, o.episodes, {});
+  const learning::EvalResult r = learning::evaluate_policy(actor, o.suite, o.episodes, {},
+                                                             learning::load_action_repeat(o.model));
   std::printf(
       "%s on %s (%d missions): success %d, collisions %d, timeouts %d, mean path %.1f m, "
       "mean min clearance %.2f m\n",

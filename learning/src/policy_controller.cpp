@@ -9,7 +9,8 @@ namespace {
 
 class PolicyController final : public controllers::Controller {
  public:
-  explicit PolicyController(const std::string& dir) : actor_(load_actor(dir)) {
+  explicit PolicyController(const std::string& dir)
+      : actor_(load_actor(dir)), repeat_(load_action_repeat(dir)) {
     torch::NoGradGuard guard;
     input_ = torch::zeros({1, kObservationWidth});
   }
@@ -21,19 +22,25 @@ class PolicyController final : public controllers::Controller {
     return c;
   }
 
-  void reset(const controllers::MissionContext&) override {}
+  void reset(const controllers::MissionContext&) override { steps_ = 0; }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
-    const Observation o = encode_observation(p);
-    torch::NoGradGuard guard;
-    std::copy(o.begin(), o.end(), input_.data_ptr<float>());
-    const torch::Tensor a = actor_->greedy(input_);
-    const float* v = a.data_ptr<float>();
-    return apply_action(p.vehicle->actuators, {v[0], v[1], v[2]});
+    if (steps_++ % repeat_ == 0) {  // decide; in between, hold the increment as in training
+      const Observation o = encode_observation(p);
+      torch::NoGradGuard guard;
+      std::copy(o.begin(), o.end(), input_.data_ptr<float>());
+      const torch::Tensor a = actor_->greedy(input_);
+      const float* v = a.data_ptr<float>();
+      held_ = {v[0], v[1], v[2]};
+    }
+    return apply_action(p.vehicle->actuators, held_);
   }
 
  private:
   Actor actor_;
+  int repeat_ = 1;
+  long steps_ = 0;
+  Action held_{};
   torch::Tensor input_;
 };
 

@@ -44,7 +44,8 @@ nlohmann::json SacConfig::to_json() const {
           {"tau", tau},
           {"target_entropy", target_entropy},
           {"initial_alpha", initial_alpha},
-          {"batch", batch}};
+          {"batch", batch},
+          {"action_repeat", action_repeat}};
 }
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) {
@@ -71,14 +72,51 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
       c.initial_alpha = value.get<double>();
     else if (key == "batch")
       c.batch = value.get<int>();
+    else if (key == "action_repeat")
+      c.action_repeat = value.get<int>();
     else
       throw std::runtime_error("sac." + key + ": unknown key");
   }
-  if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.gamma <= 0 || c.gamma >= 1 || c.tau <= 0 ||
-      c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 || c.alpha_lr <= 0 || c.initial_alpha <= 0) {
+  if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.action_repeat < 1 || c.gamma <= 0 ||
+      c.gamma >= 1 || c.tau <= 0 || c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 ||
+      c.alpha_lr <= 0 || c.initial_alpha <= 0) {
     throw std::runtime_error(
         "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0");
   }
+  return c;
+}
+
+nlohmann::json CqlConfig::to_json() const {
+  return {{"weight", weight},
+          {"sampled_actions", sampled_actions},
+          {"lagrange", lagrange},
+          {"target_gap", target_gap},
+          {"backup_entropy", backup_entropy}};
+}
+
+CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
+  CqlConfig c;
+  c.enabled = true;
+  for (const auto& [key, value] : j.items()) {
+    const bool flag = key == "lagrange" || key == "backup_entropy";
+    if (flag ? !value.is_boolean() : !value.is_number())
+      throw std::runtime_error("cql." + key +
+                               (flag ? ": expected true or false" : ": expected a number"));
+    if (key == "weight")
+      c.weight = value.get<double>();
+    else if (key == "sampled_actions")
+      c.sampled_actions = value.get<int>();
+    else if (key == "lagrange")
+      c.lagrange = value.get<bool>();
+    else if (key == "target_gap")
+      c.target_gap = value.get<double>();
+    else if (key == "backup_entropy")
+      c.backup_entropy = value.get<bool>();
+    else
+      throw std::runtime_error("cql." + key + ": unknown key");
+  }
+  if (c.weight <= 0 || c.sampled_actions < 1)
+    throw std::runtime_error("cql: weight must be > 0 and sampled_actions >= 1");
   return c;
 }
 
@@ -90,8 +128,9 @@ torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng) {
   return t;
 }
 
-SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed)
+SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
     : config_(c),
+      cql_(cql),
       actor_([&] {
         torch::manual_seed(seed);  // initial weights only; every later draw is our Rng's
         return Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
@@ -104,6 +143,59 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed)
                                                      torch::optim::AdamOptions(c.critic_lr));
   alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
                                                     torch::optim::AdamOptions(c.alpha_lr));
+  log_cql_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
+  cql_weight_opt_ = std::make_unique<torch::optim::Adam>(
+      std::vector<torch::Tensor>{log_cql_weight_}, torch::optim::AdamOptions(c.critic_lr));
+}
+
+// The CQL(H) term for both critics, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
+// Each sampled action enters the log-sum-exp divided by its proposal density (uniform: 0.5^3,
+// policy: pi(a|.)), so the sum estimates log of the integral of exp Q over the action box.
+torch::Tensor SacAgent::conservative_penalty(const Batch& b, const torch::Tensor& q_data,
+                                             sim::Rng& rng, UpdateStats& stats) {
+  const long n = b.obs.size(0), k = cql_.sampled_actions;
+  const torch::Tensor obs_k = b.obs.repeat_interleave(k, 0);        // [B k, 30]
+  const torch::Tensor next_k = b.next_obs.repeat_interleave(k, 0);  // [B k, 30]
+  torch::Tensor uniform = torch::empty({n * k, kActionWidth});
+  {
+    float* p = uniform.data_ptr<float>();
+    for (long i = 0; i < n * k * kActionWidth; ++i)
+      p[i] = static_cast<float>(rng.uniform(-1, 1));
+  }
+  torch::Tensor a_now, logp_now, a_next, logp_next;
+  {
+    torch::NoGradGuard guard;  // the penalty trains the critics, not the actor
+    std::tie(a_now, logp_now) = actor_->sample(obs_k, normal_noise(n * k, kActionWidth, rng));
+    std::tie(a_next, logp_next) = actor_->sample(next_k, normal_noise(n * k, kActionWidth, rng));
+  }
+  // All 3k actions of a state through the critics at once: [E, 3 B k, 1].
+  const torch::Tensor q_all =
+      critics_.q(torch::cat({obs_k, obs_k, obs_k}, 0), torch::cat({uniform, a_now, a_next}, 0));
+  const double log_uniform = kActionWidth * std::log(0.5);
+  const long e = q_all.size(0);
+  auto per_state = [&](const torch::Tensor& q, const torch::Tensor& log_density) {
+    return (q - log_density).view({e, n, k});  // [E, B, k]
+  };
+  const auto parts = q_all.split(n * k, 1);
+  const torch::Tensor lse = torch::cat({per_state(parts[0], torch::full({1}, log_uniform)),
+                                        per_state(parts[1], logp_now.view({1, n * k, 1})),
+                                        per_state(parts[2], logp_next.view({1, n * k, 1}))},
+                                       2)
+                                .logsumexp(2);                  // [E, B]
+  const torch::Tensor gap = (lse - q_data.squeeze(2)).mean(1);  // [E]
+  stats.cql_gap = gap.mean().item<double>();
+  if (!cql_.lagrange) {
+    stats.cql_weight = cql_.weight;
+    return cql_.weight * gap.sum();
+  }
+  // Lagrange: the weight grows while the gap exceeds its target and shrinks below it.
+  const torch::Tensor weight = log_cql_weight_.exp().clamp(0.0, 1e6);
+  const torch::Tensor weight_loss = -(weight * (gap.detach() - cql_.target_gap)).sum();
+  cql_weight_opt_->zero_grad();
+  weight_loss.backward();
+  cql_weight_opt_->step();
+  stats.cql_weight = weight.item<double>();
+  return weight.detach() * (gap - cql_.target_gap).sum();
 }
 
 UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
@@ -119,10 +211,13 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
     torch::NoGradGuard guard;
     const auto [next_action, next_logp] = actor_->sample(b.next_obs, noise_next);
     const torch::Tensor next_q = std::get<0>(critics_.q_target(b.next_obs, next_action).min(0));
-    target = b.reward + config_.gamma * (1.0 - b.done) * (next_q - alpha * next_logp);
+    const bool entropy = !cql_.enabled || cql_.backup_entropy;
+    target =
+        b.reward + config_.gamma * (1.0 - b.done) * (entropy ? next_q - alpha * next_logp : next_q);
   }
   const torch::Tensor q = critics_.q(b.obs, b.act);  // [2, B, 1]
-  const torch::Tensor critic_loss = 0.5 * (q - target.unsqueeze(0)).pow(2).mean(1).sum();
+  torch::Tensor critic_loss = 0.5 * (q - target.unsqueeze(0)).pow(2).mean(1).sum();
+  if (cql_.enabled) critic_loss = critic_loss + conservative_penalty(b, q, rng, stats);
   critic_opt_->zero_grad();
   critic_loss.backward();
   critic_opt_->step();
@@ -173,6 +268,10 @@ void SacAgent::save(const std::string& dir) const {
   save_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
   save_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
   save_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+  if (cql_.enabled) {
+    save_atomically(log_cql_weight_, fs::path(dir) / "log_cql_weight.pt");
+    save_optimizer(*cql_weight_opt_, fs::path(dir) / "cql_weight_opt.pt");
+  }
 }
 
 void SacAgent::load(const std::string& dir) {
@@ -190,6 +289,13 @@ void SacAgent::load(const std::string& dir) {
   load_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
   load_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
   load_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+  if (cql_.enabled) {
+    torch::Tensor w;
+    torch::load(w, (fs::path(dir) / "log_cql_weight.pt").string());
+    torch::NoGradGuard guard;
+    log_cql_weight_.copy_(w);
+    load_optimizer(*cql_weight_opt_, fs::path(dir) / "cql_weight_opt.pt");
+  }
 }
 
 void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
@@ -202,8 +308,19 @@ void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& pro
                          {"action_width", kActionWidth},
                          {"hidden", config.hidden},
                          {"layers", config.layers},
+                         {"action_repeat", config.action_repeat},
                          {"provenance", provenance}};
   sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
+}
+
+int load_action_repeat(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "actor.json");
+  if (!in) return 1;
+  try {
+    return nlohmann::json::parse(in).value("action_repeat", 1);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(dir + "/actor.json: " + e.what());
+  }
 }
 
 Actor load_actor(const std::string& dir) {

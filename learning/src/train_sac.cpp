@@ -18,66 +18,11 @@
 #include <auvnav/missions/scenario.hpp>
 #include <auvnav/sim/files.hpp>
 
+#include "training_common.hpp"
+
 namespace auvnav::learning {
-namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-std::atomic<bool> g_interrupted{false};
-void on_sigint(int) {
-  g_interrupted = true;
-}
-
-// Reads `key` into `out` if present; throws naming the file, line and key on a bad value.
-template <class T>
-void read(const YAML::Node& n, const char* key, T& out, const std::string& where) {
-  const YAML::Node v = n[key];
-  if (!v.IsDefined()) return;
-  try {
-    out = v.as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::runtime_error(where + ":" + std::to_string(v.Mark().line + 1) + ": " + key + ": '" +
-                             (v.IsScalar() ? v.Scalar() : "") + "' has the wrong type");
-  }
-}
-
-void check_keys(const YAML::Node& n, const std::set<std::string>& known, const std::string& where,
-                const std::string& section) {
-  if (!n.IsMap()) throw std::runtime_error(where + ": " + section + ": expected a mapping");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) {
-      throw std::runtime_error(where + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
-                               (section.empty() ? "" : section + ".") + k + ": unknown key");
-    }
-  }
-}
-
-struct EnvSlot {
-  std::unique_ptr<Environment> env;
-  long mission_index = 0;
-  std::vector<Action> actions;  // of the current episode: replayed on resume
-  Observation obs{};
-  double episode_return = 0;
-};
-
-std::string hostname_free_time() {
-  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-std::string fmt_duration(double s) {
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600),
-                  static_cast<int>(s / 60) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
-  return buf;
-}
+namespace detail {
 
 RewardSettings read_reward(const YAML::Node& r, const std::string& path) {
   check_keys(
@@ -97,6 +42,28 @@ RewardSettings read_reward(const YAML::Node& r, const std::string& path) {
   read(r, "tau1", w.tau1, path), read(r, "collision_penalty", w.collision_penalty, path);
   return w;
 }
+
+}  // namespace detail
+
+using namespace detail;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct EnvSlot {
+  std::unique_ptr<Environment> env;
+  long mission_index = 0;
+  std::vector<Action> actions;  // of the current episode: replayed on resume
+  Observation obs{};
+  double episode_return = 0;
+  // Action repeat: the decision being held, the observation it was taken on, the reward since.
+  Observation decision_obs{};
+  Action held{};
+  int repeat_left = 0;
+  double decision_reward = 0;
+};
 
 }  // namespace
 
@@ -187,7 +154,7 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
     nlohmann::json j = nlohmann::json::object();
     check_keys(s,
                {"hidden", "layers", "actor_lr", "critic_lr", "alpha_lr", "gamma", "tau",
-                "target_entropy", "initial_alpha", "batch"},
+                "target_entropy", "initial_alpha", "batch", "action_repeat"},
                path, "sac");
     for (const auto& kv : s)
       j[kv.first.as<std::string>()] = kv.second.as<double>();
@@ -200,7 +167,7 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
 }
 
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
-                           const RewardSettings& reward) {
+                           const RewardSettings& reward, int action_repeat) {
   const missions::ScenarioFamily family = missions::load_suite(suite);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::vector<std::unique_ptr<Environment>> envs;
@@ -212,11 +179,14 @@ EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
   }
   std::vector<bool> done(static_cast<std::size_t>(episodes), false);
   torch::NoGradGuard guard;
-  for (int remaining = episodes; remaining > 0;) {
-    torch::Tensor in = torch::empty({episodes, kObservationWidth});
-    for (int i = 0; i < episodes; ++i)
-      std::copy(obs[i].begin(), obs[i].end(), in[i].data_ptr<float>());
-    const torch::Tensor a = actor->greedy(in).contiguous();
+  torch::Tensor a;
+  for (int step = 0, remaining = episodes; remaining > 0; ++step) {
+    if (step % action_repeat == 0) {  // every episode starts together, so decide together
+      torch::Tensor in = torch::empty({episodes, kObservationWidth});
+      for (int i = 0; i < episodes; ++i)
+        std::copy(obs[i].begin(), obs[i].end(), in[i].data_ptr<float>());
+      a = actor->greedy(in).contiguous();
+    }
     const float* av = a.data_ptr<float>();
     for (int i = 0; i < episodes; ++i) {
       if (done[static_cast<std::size_t>(i)]) continue;
@@ -313,6 +283,10 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
         slots[i].obs = slots[i].env->step(act).observation;
         slots[i].actions.push_back(act);
       }
+      slots[i].decision_obs = envs[i].at("decision_obs").get<Observation>();
+      slots[i].held = envs[i].at("held").get<Action>();
+      slots[i].repeat_left = envs[i].at("repeat_left");
+      slots[i].decision_reward = envs[i].at("decision_reward");
     }
     std::fprintf(stderr, "resumed from %s at %ld env steps\n", dir.c_str(), result.env_steps);
   } else {
@@ -330,8 +304,13 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       nlohmann::json acts = nlohmann::json::array();
       for (const Action& a : s.actions)
         acts.push_back({a[0], a[1], a[2]});
-      envs.push_back(
-          {{"mission", s.mission_index}, {"return", s.episode_return}, {"actions", acts}});
+      envs.push_back({{"mission", s.mission_index},
+                      {"return", s.episode_return},
+                      {"actions", acts},
+                      {"decision_obs", s.decision_obs},
+                      {"held", s.held},
+                      {"repeat_left", s.repeat_left},
+                      {"decision_reward", s.decision_reward}});
     }
     const nlohmann::json st = {{"env_steps", result.env_steps},
                                {"updates", result.updates},
@@ -422,12 +401,22 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     const float* av = actions.data_ptr<float>();
     for (long i = 0; i < n; ++i) {
       EnvSlot& s = slots[static_cast<std::size_t>(i)];
-      const Action a{av[3 * i], av[3 * i + 1], av[3 * i + 2]};
-      const EnvStep st = s.env->step(a);
-      replay.add(s.obs.data(), a.data(), static_cast<float>(st.reward), st.observation.data(),
-                 st.terminated);
-      s.actions.push_back(a);
+      if (s.repeat_left == 0) {  // a decision is due: take this step's action
+        s.held = {av[3 * i], av[3 * i + 1], av[3 * i + 2]};
+        s.decision_obs = s.obs;
+        s.decision_reward = 0;
+        s.repeat_left = c.sac.action_repeat;
+      }
+      const EnvStep st = s.env->step(s.held);
+      s.actions.push_back(s.held);
       s.episode_return += st.reward;
+      s.decision_reward += st.reward;
+      if (--s.repeat_left == 0 || st.terminated || st.truncated) {
+        // One transition per decision: the reward summed over the steps it was held.
+        replay.add(s.decision_obs.data(), s.held.data(), static_cast<float>(s.decision_reward),
+                   st.observation.data(), st.terminated);
+        s.repeat_left = 0;
+      }
       const RewardTerms& t = st.terms;
       term_sum.goal += t.goal, term_sum.progress += t.progress, term_sum.los += t.los,
           term_sum.obstacle += t.obstacle;
@@ -497,8 +486,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     }
     if (result.env_steps >= next_eval) {
       next_eval += c.eval_every;
-      const EvalResult e =
-          evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes, c.reward);
+      const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
+                                           c.reward, c.sac.action_repeat);
       result.validation_success = static_cast<double>(e.successes) / e.episodes;
       result.validation_collision = static_cast<double>(e.collisions) / e.episodes;
       char row[256];
@@ -522,8 +511,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   result.interrupted = g_interrupted;
   result.wall_seconds = wall();
   save_checkpoint();
-  const EvalResult e =
-      evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes, c.reward);
+  const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
+                                       c.reward, c.sac.action_repeat);
   result.validation_success = static_cast<double>(e.successes) / e.episodes;
   result.validation_collision = static_cast<double>(e.collisions) / e.episodes;
   export_policy(&e);

@@ -18,18 +18,38 @@ struct SacConfig {
   double target_entropy = -3.0;
   double initial_alpha = 1.0;
   int batch = 256;
+  // Not in the paper: each decision is held for this many 0.1 s steps (an increment a step,
+  // as in eq. 23-24), so one action moves a fin up to this many degrees and the credit of a
+  // decision is not lost in the noise of a single step. 1 = the paper. Stored in actor.json.
+  int action_repeat = 1;
 
   nlohmann::json to_json() const;
   static SacConfig from_json(const nlohmann::json& j);  // throws naming a bad key
 };
 
+// CQL(H) (Kumar et al. 2020, the paper's eq. 22) on top of SAC: the critics also minimize
+// weight * (log sum_a exp Q(s, a) - Q(s, a_data)), the log-sum-exp estimated by importance
+// sampling over uniform actions and actions of the current policy at s and at s'.
+struct CqlConfig {
+  bool enabled = false;
+  double weight = 5.0;          // beta (the paper's Table 2)
+  int sampled_actions = 10;     // of each kind: uniform, pi(s), pi(s')
+  bool lagrange = false;        // learn the weight so that the gap stays near target_gap
+  double target_gap = 10.0;     // Lagrange variant only
+  bool backup_entropy = false;  // subtract alpha log pi in the Bellman target (SAC's backup)
+
+  nlohmann::json to_json() const;
+  static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
+};
+
 struct UpdateStats {
   double critic_loss = 0, actor_loss = 0, alpha = 0, q_mean = 0, entropy = 0;
+  double cql_gap = 0, cql_weight = 0;  // CQL only: log-sum-exp minus data Q, and beta
 };
 
 class SacAgent {
  public:
-  explicit SacAgent(const SacConfig& config, std::uint64_t seed);
+  explicit SacAgent(const SacConfig& config, std::uint64_t seed, const CqlConfig& cql = {});
 
   // One gradient step on each of critics, actor and temperature, then the target update.
   // All sampling noise comes from `rng`, so a run is reproducible and resumable.
@@ -48,11 +68,16 @@ class SacAgent {
   void load(const std::string& dir);
 
  private:
+  torch::Tensor conservative_penalty(const Batch& b, const torch::Tensor& q_data, sim::Rng& rng,
+                                     UpdateStats& stats);
+
   SacConfig config_;
+  CqlConfig cql_;
   Actor actor_;
   Critics critics_;
   torch::Tensor log_alpha_;
-  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_;
+  torch::Tensor log_cql_weight_;  // Lagrange variant
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
 };
 
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
@@ -63,5 +88,7 @@ torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
 void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
                 const std::string& dir);
 Actor load_actor(const std::string& dir);
+// The action repeat a shipped policy was trained with (1 when actor.json does not say).
+int load_action_repeat(const std::string& dir);
 
 }  // namespace auvnav::learning

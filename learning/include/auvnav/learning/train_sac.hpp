@@ -66,7 +66,8 @@ struct EvalResult {
 
 // Flies the greedy policy over missions [0, episodes) of a suite file, all environments stepped
 // together (one batched forward a step).
+// `action_repeat` as the policy was trained with (actor.json).
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
-                           const RewardSettings& reward);
+                           const RewardSettings& reward, int action_repeat = 1);
 
 }  // namespace auvnav::learning

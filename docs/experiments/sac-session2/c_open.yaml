@@ -1,0 +1,12 @@
+suite: /work/main/examples/suites/train_open.yaml
+validation: {suite: /work/main/examples/suites/train_open.yaml, episodes: 50}
+seed: 1
+total_env_steps: 150000
+parallel_envs: 16
+start_steps: 10000
+updates_per_step: 0.5
+eval_every: 25000
+checkpoint_every: 50000
+threads: 1
+sac: {initial_alpha: 0.02}
+reward: {scale: 0.05}

@@ -1,0 +1,89 @@
+// What both trainers (train_sac.cpp, train_cql.cpp) share: reading configs with messages that
+// name the file, line and key; timestamps; Ctrl-C; the checkpoint pointer. Private to learning.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include <auvnav/learning/reward.hpp>
+#include <auvnav/sim/files.hpp>
+
+namespace auvnav::learning::detail {
+
+inline std::atomic<bool> g_interrupted{false};
+inline void on_sigint(int) {
+  g_interrupted = true;
+}
+
+// Reads `key` into `out` if present; throws naming the file, line and key on a bad value.
+template <class T>
+inline void read(const YAML::Node& n, const char* key, T& out, const std::string& where) {
+  const YAML::Node v = n[key];
+  if (!v.IsDefined()) return;
+  try {
+    out = v.as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(where + ":" + std::to_string(v.Mark().line + 1) + ": " + key + ": '" +
+                             (v.IsScalar() ? v.Scalar() : "") + "' has the wrong type");
+  }
+}
+
+inline void check_keys(const YAML::Node& n, const std::set<std::string>& known,
+                       const std::string& where, const std::string& section) {
+  if (!n.IsMap()) throw std::runtime_error(where + ": " + section + ": expected a mapping");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k)) {
+      throw std::runtime_error(where + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
+                               (section.empty() ? "" : section + ".") + k + ": unknown key");
+    }
+  }
+}
+
+inline std::string hostname_free_time() {
+  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+inline std::string fmt_duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  return buf;
+}
+
+RewardSettings read_reward(const YAML::Node& r, const std::string& path);
+
+// The checkpoint folder named by out/checkpoints/latest, or empty when there is none.
+inline std::string latest_checkpoint(const std::filesystem::path& out) {
+  std::ifstream in(out / "checkpoints" / "latest");
+  std::string name;
+  std::getline(in, name);
+  return name;
+}
+
+// Makes checkpoints/<name> the latest (written last: a checkpoint is complete once `latest`
+// names it) and removes the previous one.
+inline void commit_checkpoint(const std::filesystem::path& out, const std::string& name) {
+  const std::string previous = latest_checkpoint(out);
+  sim::write_file_atomically(out / "checkpoints" / "latest", name + "\n");
+  if (!previous.empty() && previous != name)
+    std::filesystem::remove_all(out / "checkpoints" / previous);
+}
+
+}  // namespace auvnav::learning::detail
