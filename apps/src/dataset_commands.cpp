@@ -75,6 +75,9 @@ int run_collect(const CollectOptions& o, const std::string& command_line) {
   std::printf("collected %zu transitions in %.1f s (%.0f steps/s, %d threads)\n", d.size(), wall,
               static_cast<double>(d.size()) / wall, s.threads);
   print_info(o.out, d);
+  if (const auto& skipped = d.metadata.at("skipped_episodes"); !skipped.empty())
+    std::printf("skipped %zu episodes that ended before their first step: %s\n", skipped.size(),
+                skipped.dump().c_str());
   return 0;
 }
 

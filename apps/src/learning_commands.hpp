@@ -12,12 +12,19 @@ struct TrainOptions {
   bool resume = false;
 };
 
+struct TrainCqlOptions {
+  std::string config, dataset, out;
+  bool resume = false;
+};
+
 struct EvaluateOptions {
   std::string model, suite;
   int episodes = 100;
 };
 
-void add_learning_commands(CLI::App& app, TrainOptions& train, EvaluateOptions& evaluate);
+void add_learning_commands(CLI::App& app, TrainOptions& train, TrainCqlOptions& cql,
+                           EvaluateOptions& evaluate);
+int run_train_cql(const TrainCqlOptions& o, const std::string& command_line);
 int run_train_sac(const TrainOptions& o, const std::string& command_line);
 int run_evaluate(const EvaluateOptions& o);
 

@@ -132,7 +132,8 @@ int main(int argc, char** argv) {
   auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
   auvnav::apps::EvaluateOptions evaluate_options;
-  auvnav::apps::add_learning_commands(app, train_options, evaluate_options);
+  auvnav::apps::TrainCqlOptions cql_options;
+  auvnav::apps::add_learning_commands(app, train_options, cql_options, evaluate_options);
   auvnav::apps::CollectOptions collect_options;
   auvnav::apps::DatasetOptions dataset_options;
   auvnav::apps::add_dataset_commands(app, collect_options, dataset_options);
@@ -154,10 +155,12 @@ int main(int argc, char** argv) {
       return auvnav::apps::run_compare_command(compare_options, command_line);
     if (app.got_subcommand("train-sac"))
       return auvnav::apps::run_train_sac(train_options, command_line);
-    if (const int rc = auvnav::apps::run_dataset_commands(app, collect_options, dataset_options,
-                                                          command_line);
+    if (const int rc =
+            auvnav::apps::run_dataset_commands(app, collect_options, dataset_options, command_line);
         rc >= 0)
       return rc;
+    if (app.got_subcommand("train-cql"))
+      return auvnav::apps::run_train_cql(cql_options, command_line);
     if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {

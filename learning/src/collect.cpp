@@ -75,8 +75,7 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
           options.observer = &recorder;
           const missions::EpisodeSummary summary =
               missions::run_episode(m, *controller, vehicle, world, options).summary;
-          if (part.size() == 0)
-            throw std::runtime_error("ended before its first step: " + summary.detail);
+          if (part.size() == 0) return;  // ended before its first step (e.g. starts in contact)
           // An episode the controller broke ends without a terminal state: a truncation.
           if (summary.status == missions::EpisodeStatus::controller_error) part.timeouts.back() = 1;
           DatasetEpisode e;
@@ -96,8 +95,14 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
       });
   Dataset out;
   out.sources = s.controllers;
-  for (const Dataset& part : parts)
-    out.append_episode(part, part.episodes.front());
+  nlohmann::json skipped = nlohmann::json::array();
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    if (parts[j].episodes.empty())
+      skipped.push_back(
+          {{"task", jobs[j].task}, {"controller", s.controllers[jobs[j].controller]}});
+    else
+      out.append_episode(parts[j], parts[j].episodes.front());
+  }
   out.metadata = about;
   out.metadata["controllers"] = s.controllers;
   out.metadata["episodes"] = s.episodes;
@@ -112,6 +117,9 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
   for (int i = 0; i <= static_cast<int>(missions::EpisodeStatus::controller_error); ++i)
     status_names.push_back(missions::to_string(static_cast<missions::EpisodeStatus>(i)));
   out.metadata["status_names"] = status_names;
+  // Episodes that ended before a first step (the mission starts the hull in contact) hold no
+  // transition; they are listed, not silently dropped.
+  out.metadata["skipped_episodes"] = skipped;
   if (s.shard.count > 1) out.metadata["shard"] = {s.shard.index, s.shard.count};
   return out;
 }

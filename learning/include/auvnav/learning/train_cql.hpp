@@ -1,0 +1,34 @@
+// Offline CQL training from a dataset (learning/dataset.hpp): no environment in the loop except
+// for periodic evaluation in the simulator, which never feeds the learner. Checkpoints and
+// --resume as for SAC: the same result as an uninterrupted run.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/train_sac.hpp>
+
+namespace auvnav::learning {
+
+struct TrainCqlConfig {
+  std::string source;            // the config file ("" for the defaults)
+  std::string validation_suite;  // evaluation only
+  int validation_episodes = 50;
+  std::uint64_t seed = 1;
+  long total_updates = 100000;
+  long eval_every = 10000;
+  long checkpoint_every = 10000;
+  int threads = 1;
+  SacConfig sac;  // action_repeat stays 1: datasets hold one transition per 0.1 s step
+  CqlConfig cql;  // enabled
+};
+
+// Reads a CQL config (docs/learning.md); an empty path gives the defaults (Table 2, beta 5).
+TrainCqlConfig load_train_cql_config(const std::string& path);
+
+// Trains into out_dir (checkpoints/, train.csv, eval.csv, policy/).
+TrainResult train_cql(const TrainCqlConfig& config, const std::string& dataset,
+                      const std::string& out_dir, bool resume, const std::string& command_line);
+
+}  // namespace auvnav::learning

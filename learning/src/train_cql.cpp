@@ -1,0 +1,215 @@
+#include <cmath>
+#include <deque>
+#include <unistd.h>
+
+#include <auvnav/learning/dataset.hpp>
+#include <auvnav/learning/replay.hpp>
+#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+#include "training_common.hpp"
+
+namespace auvnav::learning {
+
+using namespace detail;
+namespace fs = std::filesystem;
+
+TrainCqlConfig load_train_cql_config(const std::string& path) {
+  TrainCqlConfig c;
+  c.cql.enabled = true;
+  c.validation_suite = AUVNAV_DATA_DIR "/examples/suites/validation.yaml";
+  if (path.empty()) return c;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open the training config");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": not valid YAML: " + e.msg);
+  }
+  c.source = path;
+  check_keys(root,
+             {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
+              "sac", "cql"},
+             path, "");
+  const fs::path base = fs::path(path).parent_path();
+  if (const YAML::Node v = root["validation"]; v.IsDefined()) {
+    check_keys(v, {"suite", "episodes"}, path, "validation");
+    std::string vs;
+    read(v, "suite", vs, path);
+    if (!vs.empty()) c.validation_suite = (base / vs).string();
+    read(v, "episodes", c.validation_episodes, path);
+  }
+  read(root, "seed", c.seed, path);
+  read(root, "total_updates", c.total_updates, path);
+  read(root, "eval_every", c.eval_every, path);
+  read(root, "checkpoint_every", c.checkpoint_every, path);
+  read(root, "threads", c.threads, path);
+  if (c.total_updates < 1 || c.eval_every < 1 || c.checkpoint_every < 1 || c.threads < 1)
+    throw std::runtime_error(path + ": counts must be >= 1");
+  auto section = [&](const char* name) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : root[name]) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string text = kv.second.Scalar();
+      if (text == "true" || text == "false")
+        j[key] = text == "true";
+      else
+        try {
+          j[key] = kv.second.as<double>();
+        } catch (const YAML::Exception&) {
+          throw std::runtime_error(path + ":" + std::to_string(kv.second.Mark().line + 1) + ": " +
+                                   name + "." + key + ": '" + text + "' is not a number");
+        }
+    }
+    return j;
+  };
+  try {
+    if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(section("sac"));
+    if (root["cql"].IsDefined()) c.cql = CqlConfig::from_json(section("cql"));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (c.sac.action_repeat != 1)
+    throw std::runtime_error(path +
+                             ": sac.action_repeat: datasets hold one transition a step, "
+                             "so CQL trains with 1");
+  missions::load_suite(c.validation_suite);  // fail now, not an hour in
+  return c;
+}
+
+TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
+                      const std::string& out_dir, bool resume, const std::string& command_line) {
+  set_compute_threads(c.threads);
+  const fs::path out(out_dir);
+  fs::create_directories(out / "checkpoints");
+  const Dataset data = read_dataset(dataset_path);  // validated before anything trains
+  if (data.size() < static_cast<std::size_t>(c.sac.batch))
+    throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
+                             " transitions, fewer than one batch");
+  ReplayBuffer replay(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i)
+    replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
+               data.rewards[i], &data.next_observations[i * kObservationWidth],
+               data.terminals[i] != 0);
+
+  SacAgent agent(c.sac, c.seed, c.cql);
+  sim::Rng rng(sim::mix_seed(c.seed, 7));
+  TrainResult result;
+  double previous_wall = 0;
+  if (const std::string name = latest_checkpoint(out); resume && !name.empty()) {
+    const fs::path dir = out / "checkpoints" / name;
+    agent.load(dir.string());
+    std::ifstream in(dir / "state.json");
+    const nlohmann::json st = nlohmann::json::parse(in);
+    if (st.at("dataset_transitions").get<std::size_t>() != data.size())
+      throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
+                               " transitions, but the checkpoint was trained on " +
+                               st.at("dataset_transitions").dump());
+    result.updates = st.at("updates");
+    previous_wall = st.at("wall_seconds");
+    rng.set_state(st.at("rng"));
+    std::fprintf(stderr, "resumed from %s at %ld updates\n", dir.c_str(), result.updates);
+  } else if (!resume) {
+    fs::remove(out / "train.csv");
+    fs::remove(out / "eval.csv");
+  }
+
+  std::signal(SIGINT, on_sigint);
+  g_interrupted = false;
+  const bool tty = ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto wall = [&] {
+    return previous_wall +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const long updates_at_start = result.updates;
+  auto append = [&](const fs::path& file, const std::string& header, const std::string& row) {
+    const bool fresh = !fs::exists(file);
+    std::ofstream f(file, std::ios::app);
+    if (fresh) f << header << "\n";
+    f << row << "\n";
+  };
+  auto save_checkpoint = [&] {
+    const std::string name = "update-" + std::to_string(result.updates);
+    const fs::path dir = out / "checkpoints" / name;
+    agent.save(dir.string());
+    const nlohmann::json st = {{"updates", result.updates},
+                               {"wall_seconds", wall()},
+                               {"rng", rng.state()},
+                               {"dataset_transitions", data.size()}};
+    sim::write_file_atomically(dir / "state.json", st.dump() + "\n");
+    commit_checkpoint(out, name);
+  };
+  auto export_policy = [&](const EvalResult& eval) {
+    const nlohmann::json prov = {
+        {"algorithm", "cql"},
+        {"config", c.source},
+        {"cql", c.cql.to_json()},
+        {"seed", c.seed},
+        {"command", command_line},
+        {"dataset", dataset_path},
+        {"dataset_command", data.metadata.value("command", "")},
+        {"dataset_merge_command", data.metadata.value("merge_command", "")},
+        {"dataset_transitions", data.size()},
+        {"updates", result.updates},
+        {"wall_seconds", wall()},
+        {"written", hostname_free_time()},
+        {"validation",
+         {{"episodes", eval.episodes},
+          {"success", eval.successes},
+          {"collisions", eval.collisions}}}};
+    save_actor(agent.actor(), c.sac, prov, (out / "policy").string());
+  };
+
+  UpdateStats last;
+  while (result.updates < c.total_updates && !g_interrupted) {
+    last = agent.update(replay.sample(static_cast<std::size_t>(c.sac.batch), rng), rng);
+    ++result.updates;
+    result.wall_seconds = wall();
+    if (result.updates % 1000 == 0) {
+      char row[256];
+      std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.1f", result.updates,
+                    last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
+                    last.cql_gap, last.cql_weight, result.wall_seconds);
+      append(out / "train.csv",
+             "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,wall_s", row);
+      if (tty) {
+        const double rate = (result.updates - updates_at_start) /
+                            std::max(1e-9, result.wall_seconds - previous_wall);
+        std::fprintf(
+            stderr, "\r[train-cql] %ld/%ld updates  %.1f updates/s  Q %.2f  gap %.2f  ETA %s   ",
+            result.updates, c.total_updates, rate, last.q_mean, last.cql_gap,
+            fmt_duration((c.total_updates - result.updates) / std::max(rate, 1e-9)).c_str());
+      }
+    }
+    if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
+      const EvalResult e =
+          evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes, {});
+      char row[256];
+      std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
+                    e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,
+                    e.mean_min_clearance, e.mean_return, wall());
+      append(out / "eval.csv",
+             "updates,episodes,successes,collisions,timeouts,mean_path_m,mean_min_clearance_m,"
+             "mean_return,wall_s",
+             row);
+      result.validation_success = static_cast<double>(e.successes) / e.episodes;
+      result.validation_collision = static_cast<double>(e.collisions) / e.episodes;
+      export_policy(e);
+    }
+    if (result.updates % c.checkpoint_every == 0) save_checkpoint();
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  if (g_interrupted) {
+    save_checkpoint();
+    result.interrupted = true;
+  }
+  result.wall_seconds = wall();
+  return result;
+}
+
+}  // namespace auvnav::learning
