@@ -17,6 +17,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-h5py
+  # The TorchScript test scripts a tiny policy in Python, as users of other RL libraries would.
+  python3-torch
   # ompl_benchmark_statistics, which turns OMPL benchmark logs into Planner Arena databases.
   ompl-demos
 )

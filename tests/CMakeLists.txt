@@ -89,3 +89,11 @@ add_test(NAME cli_collect_dataset_h5py
                  ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/collect)
 set_tests_properties(cli_collect_dataset_h5py PROPERTIES LABELS cli)
+add_test(NAME cli_torchscript_policies
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_torchscript.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/missions/fig10_dynamic.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/torchscript ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_sac.yaml)
+set_tests_properties(cli_torchscript_policies PROPERTIES LABELS cli)
+auvnav_test(test_cql test_cql.cpp LIBS auvnav::learning)
+target_compile_definitions(test_cql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_options(test_cql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

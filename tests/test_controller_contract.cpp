@@ -9,6 +9,7 @@
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/torchscript.hpp>
 #include <auvnav/missions/episode.hpp>
 
 namespace auvnav::missions {
@@ -46,6 +47,7 @@ const std::string& untrained_policy() {
     learning::SacConfig c;
     learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, c.hidden, c.layers);
     learning::save_actor(actor, c, {{"purpose", "contract test"}}, d);
+    learning::export_torchscript(actor, 1, {{"purpose", "contract test"}}, d + "/policy.ts.pt");
     return d;
   }();
   return dir;
@@ -63,6 +65,7 @@ class ControllerContract : public ::testing::TestWithParam<std::string> {
     controllers::Parameters p;
     if (GetParam() == "sac" || GetParam() == "cql" || GetParam() == "policy")
       p.set("model", untrained_policy());
+    if (GetParam() == "torchscript") p.set("model", untrained_policy() + "/policy.ts.pt");
     return registry_.create(GetParam(), p);
   }
   controllers::Registry registry_;

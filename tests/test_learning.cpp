@@ -204,6 +204,8 @@ TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.checkpoint_every = 100000;
   c.replay_capacity = 5000;
   c.sac = tiny();
+  c.sac.action_repeat = 3;  // the checkpoint at 800 steps falls inside a held decision
+  c.curriculum = {{AUVNAV_EXAMPLES_DIR "/suites/train_open.yaml", 6}};
   const fs::path root = fs::temp_directory_path() / "auvnav_test_resume";
   fs::remove_all(root);
   train_sac(c, (root / "straight").string(), false, "test");

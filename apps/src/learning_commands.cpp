@@ -1,13 +1,20 @@
 #include "learning_commands.hpp"
 
 #include <cstdio>
+#include <fstream>
 
+#include <auvnav/learning/torchscript.hpp>
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/learning/train_sac.hpp>
 
 namespace auvnav::apps {
 
-void add_learning_commands(CLI::App& app, TrainOptions& t, TrainCqlOptions& q, EvaluateOptions& e) {
+void add_learning_commands(CLI::App& app, TrainOptions& t, TrainCqlOptions& q, ExportOptions& x,
+                           EvaluateOptions& e) {
+  auto* exp = app.add_subcommand(
+      "export", "Write a policy as TorchScript (observation -> action), for Python's torch.jit");
+  exp->add_option("model", x.model, "Policy folder (actor.json, actor.pt)")->required();
+  exp->add_option("--out", x.out, "TorchScript file (default: MODEL/policy.ts.pt)");
   auto* train = app.add_subcommand("train-sac", "Train a SAC policy online over a scenario family");
   train->add_option("config", t.config, "Training config (YAML, docs/learning.md)")->required();
   train->add_option("--out", t.out, "Folder for checkpoints, curves and the policy")->required();
@@ -44,6 +51,19 @@ int run_train_cql(const TrainCqlOptions& o, const std::string& command_line) {
       "policy in %s/policy\n",
       r.updates, r.wall_seconds, r.interrupted ? " (interrupted, checkpoint saved)" : "",
       100 * r.validation_success, 100 * r.validation_collision, o.out.c_str());
+  return 0;
+}
+
+int run_export(const ExportOptions& o) {
+  learning::Actor actor = learning::load_actor(o.model);
+  const std::string out = o.out.empty() ? o.model + "/policy.ts.pt" : o.out;
+  std::ifstream in(o.model + "/actor.json");
+  const nlohmann::json meta = nlohmann::json::parse(in);
+  learning::export_torchscript(actor, learning::load_action_repeat(o.model),
+                               {{"source", o.model}, {"actor", meta}}, out);
+  std::printf("wrote %s: observation [B, %d] (%s v%d) -> action [B, %d] in [-1, 1]\n", out.c_str(),
+              learning::kObservationWidth, learning::kPaperLayout.name,
+              learning::kPaperLayout.version, learning::kActionWidth);
   return 0;
 }
 

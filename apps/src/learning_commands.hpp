@@ -17,13 +17,18 @@ struct TrainCqlOptions {
   bool resume = false;
 };
 
+struct ExportOptions {
+  std::string model, out;
+};
+
 struct EvaluateOptions {
   std::string model, suite;
   int episodes = 100;
 };
 
 void add_learning_commands(CLI::App& app, TrainOptions& train, TrainCqlOptions& cql,
-                           EvaluateOptions& evaluate);
+                           ExportOptions& export_options, EvaluateOptions& evaluate);
+int run_export(const ExportOptions& o);
 int run_train_cql(const TrainCqlOptions& o, const std::string& command_line);
 int run_train_sac(const TrainOptions& o, const std::string& command_line);
 int run_evaluate(const EvaluateOptions& o);

@@ -133,7 +133,9 @@ int main(int argc, char** argv) {
   auvnav::apps::TrainOptions train_options;
   auvnav::apps::EvaluateOptions evaluate_options;
   auvnav::apps::TrainCqlOptions cql_options;
-  auvnav::apps::add_learning_commands(app, train_options, cql_options, evaluate_options);
+  auvnav::apps::ExportOptions export_options;
+  auvnav::apps::add_learning_commands(app, train_options, cql_options, export_options,
+                                      evaluate_options);
   auvnav::apps::CollectOptions collect_options;
   auvnav::apps::DatasetOptions dataset_options;
   auvnav::apps::add_dataset_commands(app, collect_options, dataset_options);
@@ -161,6 +163,7 @@ int main(int argc, char** argv) {
       return rc;
     if (app.got_subcommand("train-cql"))
       return auvnav::apps::run_train_cql(cql_options, command_line);
+    if (app.got_subcommand("export")) return auvnav::apps::run_export(export_options);
     if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);
   } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include <filesystem>
 
+#include <torch/script.h>
+
 #include <auvnav/learning/environment.hpp>
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/sac.hpp>
@@ -44,6 +46,79 @@ class PolicyController final : public controllers::Controller {
   torch::Tensor input_;
 };
 
+// A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
+// a module that says which layout it expects must expect ours; any module must map 30 numbers
+// to 3 (a trial forward pass), so a policy of another width is refused with its sizes.
+class TorchScriptController final : public controllers::Controller {
+ public:
+  explicit TorchScriptController(const std::string& path) {
+    try {
+      module_ = torch::jit::load(path);
+    } catch (const c10::Error& e) {
+      throw controllers::ConfigError("model " + path + ": not a TorchScript module (" +
+                                     e.what_without_backtrace() + ")");
+    }
+    module_.eval();
+    if (module_.hasattr("observation_layout"))
+      require_layout(module_.attr("observation_layout").toStringRef(),
+                     static_cast<int>(module_.attr("observation_version").toInt()),
+                     static_cast<int>(module_.attr("observation_width").toInt()), path);
+    if (module_.hasattr("action_repeat"))
+      repeat_ = std::max<int>(1, static_cast<int>(module_.attr("action_repeat").toInt()));
+    input_ = torch::zeros({1, kObservationWidth});
+    torch::Tensor out;
+    try {
+      torch::NoGradGuard guard;
+      out = module_.forward({input_}).toTensor();
+    } catch (const std::exception& e) {
+      throw controllers::ConfigError(
+          "model " + path + ": does not map an observation of " +
+          std::to_string(kObservationWidth) + " numbers (" + kPaperLayout.name + " v" +
+          std::to_string(kPaperLayout.version) + ") to an action: " + first_line(e.what()));
+    }
+    if (out.dim() != 2 || out.size(0) != 1 || out.size(1) != kActionWidth)
+      throw controllers::ConfigError("model " + path + ": maps [1, " +
+                                     std::to_string(kObservationWidth) + "] to " + shape(out) +
+                                     ", expected [1, " + std::to_string(kActionWidth) + "]");
+  }
+
+  controllers::Capabilities capabilities() const override {
+    controllers::Capabilities c;
+    c.observation = true;
+    c.nearest_obstacles = 2;
+    return c;
+  }
+
+  void reset(const controllers::MissionContext&) override { steps_ = 0; }
+
+  sim::ActuatorCommand act(const controllers::Perception& p) override {
+    if (steps_++ % repeat_ == 0) {
+      const Observation o = encode_observation(p);
+      torch::NoGradGuard guard;
+      std::copy(o.begin(), o.end(), input_.data_ptr<float>());
+      const torch::Tensor a = module_.forward({input_}).toTensor().to(torch::kFloat).contiguous();
+      const float* v = a.data_ptr<float>();
+      held_ = {v[0], v[1], v[2]};  // apply_action clips to [-1, 1] and zeroes non-finite
+    }
+    return apply_action(p.vehicle->actuators, held_);
+  }
+
+ private:
+  static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+  static std::string shape(const torch::Tensor& t) {
+    std::string s = "[";
+    for (int64_t i = 0; i < t.dim(); ++i)
+      s += (i ? ", " : "") + std::to_string(t.size(i));
+    return s + "]";
+  }
+
+  torch::jit::Module module_;
+  torch::Tensor input_;
+  int repeat_ = 1;
+  long steps_ = 0;
+  Action held_{};
+};
+
 std::string resolve_model(const controllers::Parameters& p, const std::string& fallback) {
   const std::string dir = p.text("model", fallback);
   if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) return dir;
@@ -57,6 +132,7 @@ std::string resolve_model(const controllers::Parameters& p, const std::string& f
 controllers::Factory policy_factory(const std::string& fallback) {
   return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
     const std::string dir = resolve_model(p, fallback);
+    p.require_all_used();
     try {
       return std::make_unique<PolicyController>(dir);
     } catch (const std::exception& e) {
@@ -74,6 +150,21 @@ void register_learning_controllers(controllers::Registry& registry) {
                policy_factory("models/cql"));
   registry.add("policy", "any trained actor folder (parameter model)",
                policy_factory("models/sac"));
+  registry.add("torchscript",
+               "a TorchScript policy from anywhere, observation -> action in [-1, 1]^3 "
+               "(parameter model: the .pt file)",
+               [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+                 std::string path = p.text("model", "models/cql/policy.ts.pt");
+                 p.require_all_used();
+                 if (!std::filesystem::exists(path) &&
+                     std::filesystem::exists(std::filesystem::path(AUVNAV_DATA_DIR) / path))
+                   path = (std::filesystem::path(AUVNAV_DATA_DIR) / path).string();
+                 if (!std::filesystem::exists(path))
+                   throw controllers::ConfigError("parameter 'model' = \"" + path +
+                                                  "\": no such file (expected a TorchScript "
+                                                  "policy, e.g. written by auvnav export)");
+                 return std::make_unique<TorchScriptController>(path);
+               });
 }
 
 }  // namespace auvnav::learning
