@@ -44,6 +44,58 @@ BENCHMARK(BM_SacUpdate)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
+// One CQL(H) update: the SAC update plus the conservative penalty over `k` uniform, pi(s) and
+// pi(s') actions per state. GFLOP/s from the critics' arithmetic (forward and backward of both
+// twins over B (1 + 3k) rows), which is nearly all of it.
+void BM_CqlUpdate(benchmark::State& state) {
+  learning::set_compute_threads(static_cast<int>(state.range(0)));
+  learning::CqlConfig cql;
+  cql.enabled = true;
+  cql.sampled_actions = static_cast<int>(state.range(1));
+  learning::SacAgent agent({}, 1, cql);
+  learning::ReplayBuffer replay(4096);
+  sim::Rng rng(1);
+  learning::Observation o{}, n{};
+  for (int i = 0; i < 4096; ++i) {
+    for (float& x : o)
+      x = static_cast<float>(rng.normal());
+    for (float& x : n)
+      x = static_cast<float>(rng.normal());
+    const learning::Action a{static_cast<float>(rng.uniform(-1, 1)), 0.f, 0.f};
+    replay.add(o.data(), a.data(), 0.f, n.data(), false);
+  }
+  const learning::Batch batch = replay.sample(256, rng);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(agent.update(batch, rng));
+  const double per_row = 2.0 * (33 * 128 + 3 * 128 * 128 + 128);  // FLOP, one member forward
+  const double rows = 256.0 * (1 + 3 * state.range(1));
+  const double flop = 3.0 * 2.0 * rows * per_row;  // forward + backward (2x), two twins
+  state.counters["GFLOP"] = flop / 1e9;
+  state.counters["GFLOP_per_s"] = benchmark::Counter(flop * static_cast<double>(state.iterations()) / 1e9,
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CqlUpdate)
+    ->Args({1, 10})
+    ->Args({2, 10})
+    ->Args({1, 5})
+    ->ArgNames({"threads", "sampled"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+
+// The machine's float32 limit at the critics' shapes, in the same run: (7936 x 128) x (128 x 128).
+void BM_PeakMatmul(benchmark::State& state) {
+  learning::set_compute_threads(static_cast<int>(state.range(0)));
+  torch::NoGradGuard guard;
+  const torch::Tensor a = torch::randn({7936, 128}), b = torch::randn({128, 128});
+  torch::Tensor c = torch::empty({7936, 128});
+  for (auto _ : state)
+    torch::mm_out(c, a, b);
+  state.counters["GFLOP_per_s"] = benchmark::Counter(
+      2.0 * 7936 * 128 * 128 * static_cast<double>(state.iterations()) / 1e9,
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PeakMatmul)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond);
+
 void BM_ActorInferenceBatch1(benchmark::State& state) {
   learning::set_compute_threads(1);
   learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, 128, 4);
@@ -82,10 +134,11 @@ BENCHMARK(BM_EnvironmentStep);
 
 // PyTorch's figures, printed beside ours.
 void report_pytorch_reference() {
-  for (int threads : {1, 2}) {
+  for (const auto& [threads, cql] : {std::pair{1, 0}, {2, 0}, {1, 10}, {2, 10}}) {
     const std::string cmd = "OMP_WAIT_POLICY=PASSIVE /usr/bin/python3 " AUVNAV_BENCH_DIR
                             "/reference/sac_update.py --threads " +
-                            std::to_string(threads) + " 2>&1";
+                            std::to_string(threads) + " --cql " + std::to_string(cql) +
+                            (cql ? " --updates 30" : "") + " 2>&1";
     FILE* p = ::popen(cmd.c_str(), "r");
     std::string out;
     char buf[512];
@@ -95,8 +148,9 @@ void report_pytorch_reference() {
     try {
       const nlohmann::json j = nlohmann::json::parse(out.substr(out.rfind('{')));
       std::printf(
-          "PyTorch %s reference, %d thread(s): SAC update %.2f ms, batch-1 inference %.1f us\n",
-          j.at("torch").get<std::string>().c_str(), threads, j.at("update_ms").get<double>(),
+          "PyTorch %s reference, %d thread(s): %s update %.2f ms, batch-1 inference %.1f us\n",
+          j.at("torch").get<std::string>().c_str(), threads,
+          cql ? "CQL(H) (10 sampled actions of each kind)" : "SAC", j.at("update_ms").get<double>(),
           j.at("inference_us").get<double>());
     } catch (const std::exception&) {
       std::printf(

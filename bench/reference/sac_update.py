@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The reference for bench_learning: the same SAC update (B 256, 4 x 128 actor and twin critics,
+"""The reference for bench_learning: the same SAC update (and, with --cql K, the CQL(H) update with
+K sampled actions of each kind) (B 256, 4 x 128 actor and twin critics,
 Adam, soft target update, automatic temperature) and batch-1 actor inference in Debian's PyTorch,
 written the plain way a PyTorch user would. Prints one JSON line with the timings."""
 import argparse
@@ -44,6 +45,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--updates", type=int, default=200)
+    ap.add_argument("--cql", type=int, default=0, help="CQL(H) with this many sampled actions of each kind")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
@@ -65,9 +67,23 @@ def main():
         with torch.no_grad():
             a2, lp2 = actor.sample(s2)
             x2 = torch.cat([s2, a2], 1)
-            y = r + 0.99 * (1 - d) * (torch.min(t1(x2), t2(x2)) - alpha * lp2)
+            backup = torch.min(t1(x2), t2(x2))
+            y = r + 0.99 * (1 - d) * (backup if args.cql else backup - alpha * lp2)
         x = torch.cat([s, a], 1)
-        lq = 0.5 * ((q1(x) - y).pow(2).mean() + (q2(x) - y).pow(2).mean())
+        q1d, q2d = q1(x), q2(x)
+        lq = 0.5 * ((q1d - y).pow(2).mean() + (q2d - y).pow(2).mean())
+        if args.cql:
+            k = args.cql
+            sk, s2k = s.repeat_interleave(k, 0), s2.repeat_interleave(k, 0)
+            unif = torch.rand(b * k, act) * 2 - 1
+            with torch.no_grad():
+                an, lpn = actor.sample(sk)
+                ann, lpnn = actor.sample(s2k)
+            xs = torch.cat([torch.cat([sk, unif], 1), torch.cat([sk, an], 1), torch.cat([sk, ann], 1)], 0)
+            dens = torch.cat([torch.full((b * k, 1), act * math.log(0.5)), lpn, lpnn], 0)
+            for q, qd in ((q1, q1d), (q2, q2d)):
+                cat = (q(xs) - dens).view(3, b, k).permute(1, 0, 2).reshape(b, 3 * k)
+                lq = lq + 5.0 * (torch.logsumexp(cat, 1).mean() - qd.mean())
         opt_q.zero_grad()
         lq.backward()
         opt_q.step()
@@ -101,7 +117,8 @@ def main():
         for _ in range(n):
             torch.tanh(actor(one)[0])
         inf = (time.perf_counter() - t0) / n
-    print(json.dumps({"torch": torch.__version__, "threads": args.threads, "update_ms": 1e3 * upd, "inference_us": 1e6 * inf}))
+    print(json.dumps({"torch": torch.__version__, "threads": args.threads, "cql": args.cql,
+                      "update_ms": 1e3 * upd, "inference_us": 1e6 * inf}))
 
 
 if __name__ == "__main__":
