@@ -68,7 +68,7 @@ void BM_CqlUpdate(benchmark::State& state) {
   for (auto _ : state)
     benchmark::DoNotOptimize(agent.update(batch, rng));
   const double per_row = 2.0 * (33 * 128 + 3 * 128 * 128 + 128);  // FLOP, one member forward
-  const double rows = 256.0 * (1 + 3 * state.range(1));
+  const double rows = 256.0 * (1.0 + 3.0 * static_cast<double>(state.range(1)));
   const double flop = 3.0 * 2.0 * rows * per_row;  // forward + backward (2x), two twins
   state.counters["GFLOP"] = flop / 1e9;
   state.counters["GFLOP_per_s"] = benchmark::Counter(flop * static_cast<double>(state.iterations()) / 1e9,

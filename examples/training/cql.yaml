@@ -4,7 +4,7 @@
 # update costs about linearly in them, and this machine has minutes, not the paper's hours.
 validation: {suite: ../suites/validation.yaml, episodes: 50}
 seed: 1
-total_updates: 40000
+total_updates: 30000
 eval_every: 5000
 checkpoint_every: 5000
 threads: 1
