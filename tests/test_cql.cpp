@@ -72,6 +72,7 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.validation_episodes = 2;
   c.sac = tiny();
   c.cql.sampled_actions = 3;
+  c.cql.bc_steps = 45;  // the resume at 30 falls inside the cloning warm start
   c.total_updates = 60;
   c.eval_every = 60;
   c.checkpoint_every = 30;

@@ -65,6 +65,17 @@ std::pair<torch::Tensor, torch::Tensor> ActorImpl::sample(torch::Tensor obs, tor
   return {action, logp};
 }
 
+torch::Tensor ActorImpl::log_prob(torch::Tensor obs, torch::Tensor action) {
+  const auto [mean, log_std] = forward(obs);
+  // Logged actions sit on the box's faces (a saturated rate limit is exactly +-1): pull them
+  // just inside, where atanh is finite.
+  const torch::Tensor a = action.clamp(-1.0 + 1e-4, 1.0 - 1e-4);
+  const torch::Tensor pre = torch::atanh(a);
+  const torch::Tensor z = (pre - mean) * torch::exp(-log_std);
+  const double log_2pi = std::log(2.0 * M_PI);
+  return (-0.5 * z.pow(2) - log_std - 0.5 * log_2pi - torch::log1p(-a.pow(2))).sum(1, true);
+}
+
 Critics::Critics(int obs, int act, int hidden, int layers, int members)
     : online(members, obs + act, hidden, layers, 1), target(members, obs + act, hidden, layers, 1) {
   torch::NoGradGuard guard;

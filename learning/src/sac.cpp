@@ -87,11 +87,8 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json CqlConfig::to_json() const {
-  return {{"weight", weight},
-          {"sampled_actions", sampled_actions},
-          {"lagrange", lagrange},
-          {"target_gap", target_gap},
-          {"backup_entropy", backup_entropy}};
+  return {{"weight", weight},         {"sampled_actions", sampled_actions}, {"lagrange", lagrange},
+          {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps}};
 }
 
 CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
@@ -112,6 +109,8 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
       c.target_gap = value.get<double>();
     else if (key == "backup_entropy")
       c.backup_entropy = value.get<bool>();
+    else if (key == "bc_steps")
+      c.bc_steps = static_cast<long>(value.get<double>());
     else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
@@ -227,7 +226,11 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
     p.set_requires_grad(false);
   const auto [action, logp] = actor_->sample(b.obs, noise_now);
   const torch::Tensor q_pi = std::get<0>(critics_.q(b.obs, action).min(0));
-  const torch::Tensor actor_loss = (alpha * logp - q_pi).mean();
+  // CQL's warm start: clone the logged actions before trusting the critics (CQL authors' code).
+  const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;
+  const torch::Tensor actor_loss = cloning ? (alpha * logp - actor_->log_prob(b.obs, b.act)).mean()
+                                           : (alpha * logp - q_pi).mean();
+  ++updates_;
   actor_opt_->zero_grad();
   actor_loss.backward();
   actor_opt_->step();
@@ -269,6 +272,8 @@ void SacAgent::save(const std::string& dir) const {
   save_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
   save_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
   if (cql_.enabled) {
+    save_atomically(torch::full({1}, static_cast<double>(updates_), torch::kFloat64),
+                    fs::path(dir) / "updates.pt");
     save_atomically(log_cql_weight_, fs::path(dir) / "log_cql_weight.pt");
     save_optimizer(*cql_weight_opt_, fs::path(dir) / "cql_weight_opt.pt");
   }
@@ -290,6 +295,9 @@ void SacAgent::load(const std::string& dir) {
   load_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
   load_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
   if (cql_.enabled) {
+    torch::Tensor n;
+    torch::load(n, (fs::path(dir) / "updates.pt").string());
+    updates_ = static_cast<long>(n.item<double>());
     torch::Tensor w;
     torch::load(w, (fs::path(dir) / "log_cql_weight.pt").string());
     torch::NoGradGuard guard;

@@ -33,6 +33,8 @@ class ActorImpl : public torch::nn::Module {
   // A reparameterized sample with the given standard-normal noise, and its log probability
   // (with the tanh change of variables).
   std::pair<torch::Tensor, torch::Tensor> sample(torch::Tensor obs, torch::Tensor noise);
+  // log pi(action | obs) of given actions in [-1, 1] (behaviour cloning).
+  torch::Tensor log_prob(torch::Tensor obs, torch::Tensor action);
 
   torch::nn::Sequential body{nullptr};
   torch::nn::Linear head{nullptr};

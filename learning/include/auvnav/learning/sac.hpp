@@ -37,6 +37,7 @@ struct CqlConfig {
   bool lagrange = false;        // learn the weight so that the gap stays near target_gap
   double target_gap = 10.0;     // Lagrange variant only
   bool backup_entropy = false;  // subtract alpha log pi in the Bellman target (SAC's backup)
+  long bc_steps = 0;  // the actor's first updates clone the data: alpha log pi - log pi(a_data)
 
   nlohmann::json to_json() const;
   static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -54,6 +55,7 @@ class SacAgent {
   // One gradient step on each of critics, actor and temperature, then the target update.
   // All sampling noise comes from `rng`, so a run is reproducible and resumable.
   UpdateStats update(const Batch& batch, sim::Rng& rng);
+  long updates() const { return updates_; }
 
   // Actions for a batch of observations [N, 30]: sampled (exploration) or greedy.
   torch::Tensor explore(const torch::Tensor& obs, sim::Rng& rng);
@@ -77,6 +79,7 @@ class SacAgent {
   Critics critics_;
   torch::Tensor log_alpha_;
   torch::Tensor log_cql_weight_;  // Lagrange variant
+  long updates_ = 0;              // for bc_steps; saved with the networks
   std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
 };
 
