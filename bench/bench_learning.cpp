@@ -17,11 +17,9 @@ namespace {
 
 using namespace auvnav;
 
-void BM_SacUpdate(benchmark::State& state) {
-  learning::set_compute_threads(static_cast<int>(state.range(0)));
-  learning::SacAgent agent({}, 1);
+// A batch of 256 random transitions (the update's cost does not depend on the values).
+learning::Batch random_batch(sim::Rng& rng) {
   learning::ReplayBuffer replay(4096);
-  sim::Rng rng(1);
   learning::Observation o{}, n{};
   for (int i = 0; i < 4096; ++i) {
     for (float& x : o)
@@ -31,7 +29,14 @@ void BM_SacUpdate(benchmark::State& state) {
     const learning::Action a{static_cast<float>(rng.uniform(-1, 1)), 0.f, 0.f};
     replay.add(o.data(), a.data(), 0.f, n.data(), false);
   }
-  const learning::Batch batch = replay.sample(256, rng);
+  return replay.sample(256, rng);
+}
+
+void BM_SacUpdate(benchmark::State& state) {
+  learning::set_compute_threads(static_cast<int>(state.range(0)));
+  learning::SacAgent agent({}, 1);
+  sim::Rng rng(1);
+  const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
     benchmark::DoNotOptimize(agent.update(batch, rng));
   state.counters["updates_per_s"] =
@@ -53,26 +58,16 @@ void BM_CqlUpdate(benchmark::State& state) {
   cql.enabled = true;
   cql.sampled_actions = static_cast<int>(state.range(1));
   learning::SacAgent agent({}, 1, cql);
-  learning::ReplayBuffer replay(4096);
   sim::Rng rng(1);
-  learning::Observation o{}, n{};
-  for (int i = 0; i < 4096; ++i) {
-    for (float& x : o)
-      x = static_cast<float>(rng.normal());
-    for (float& x : n)
-      x = static_cast<float>(rng.normal());
-    const learning::Action a{static_cast<float>(rng.uniform(-1, 1)), 0.f, 0.f};
-    replay.add(o.data(), a.data(), 0.f, n.data(), false);
-  }
-  const learning::Batch batch = replay.sample(256, rng);
+  const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
     benchmark::DoNotOptimize(agent.update(batch, rng));
   const double per_row = 2.0 * (33 * 128 + 3 * 128 * 128 + 128);  // FLOP, one member forward
   const double rows = 256.0 * (1.0 + 3.0 * static_cast<double>(state.range(1)));
   const double flop = 3.0 * 2.0 * rows * per_row;  // forward + backward (2x), two twins
   state.counters["GFLOP"] = flop / 1e9;
-  state.counters["GFLOP_per_s"] = benchmark::Counter(flop * static_cast<double>(state.iterations()) / 1e9,
-                                                     benchmark::Counter::kIsRate);
+  state.counters["GFLOP_per_s"] = benchmark::Counter(
+      flop * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CqlUpdate)
     ->Args({1, 10})
@@ -90,9 +85,9 @@ void BM_PeakMatmul(benchmark::State& state) {
   torch::Tensor c = torch::empty({7936, 128});
   for (auto _ : state)
     torch::mm_out(c, a, b);
-  state.counters["GFLOP_per_s"] = benchmark::Counter(
-      2.0 * 7936 * 128 * 128 * static_cast<double>(state.iterations()) / 1e9,
-      benchmark::Counter::kIsRate);
+  state.counters["GFLOP_per_s"] =
+      benchmark::Counter(2.0 * 7936 * 128 * 128 * static_cast<double>(state.iterations()) / 1e9,
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PeakMatmul)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond);
 

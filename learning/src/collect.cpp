@@ -46,21 +46,13 @@ class TransitionRecorder : public missions::StepObserver {
 
 Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSettings& s,
                         const missions::ControllerMaker& make, const nlohmann::json& about) {
-  struct Job {
-    int task;
-    std::size_t controller;
-  };
-  std::vector<Job> jobs;
-  for (int t = 0; t < s.episodes; ++t) {
-    if (t % s.shard.count != s.shard.index) continue;
-    for (std::size_t c = 0; c < s.controllers.size(); ++c)
-      jobs.push_back({t, c});
-  }
+  const std::vector<missions::Job> jobs =
+      missions::shard_jobs(s.episodes, s.controllers.size(), s.shard);
   std::vector<Dataset> parts(jobs.size());
   auto vehicle = std::make_shared<const sim::Remus100>();
   missions::run_parallel(
       jobs.size(), {s.threads, "collect", "episodes", s.progress}, [&](std::size_t j) {
-        const Job& job = jobs[j];
+        const missions::Job& job = jobs[j];
         Dataset& part = parts[j];
         part.sources = {s.controllers[job.controller]};
         const std::string& name = part.sources.front();

@@ -9,14 +9,10 @@
 namespace auvnav::learning {
 namespace {
 
-class PolicyController final : public controllers::Controller {
+// What every learned controller does: encode the observation, ask the policy for an action
+// every `repeat` steps (holding it in between, as in training), add the increments.
+class LearnedController : public controllers::Controller {
  public:
-  explicit PolicyController(const std::string& dir)
-      : actor_(load_actor(dir)), repeat_(load_action_repeat(dir)) {
-    torch::NoGradGuard guard;
-    input_ = torch::zeros({1, kObservationWidth});
-  }
-
   controllers::Capabilities capabilities() const override {
     controllers::Capabilities c;
     c.observation = true;
@@ -27,29 +23,47 @@ class PolicyController final : public controllers::Controller {
   void reset(const controllers::MissionContext&) override { steps_ = 0; }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
-    if (steps_++ % repeat_ == 0) {  // decide; in between, hold the increment as in training
+    if (steps_++ % repeat_ == 0) {
       const Observation o = encode_observation(p);
       torch::NoGradGuard guard;
       std::copy(o.begin(), o.end(), input_.data_ptr<float>());
-      const torch::Tensor a = actor_->greedy(input_);
+      const torch::Tensor a = decide(input_).to(torch::kFloat).contiguous();
       const float* v = a.data_ptr<float>();
-      held_ = {v[0], v[1], v[2]};
+      held_ = {v[0], v[1], v[2]};  // apply_action clips to [-1, 1] and zeroes non-finite
     }
     return apply_action(p.vehicle->actuators, held_);
   }
 
- private:
-  Actor actor_;
+ protected:
+  virtual torch::Tensor decide(const torch::Tensor& observation) = 0;  // [1, 30] -> [1, 3]
+
   int repeat_ = 1;
+  torch::Tensor input_ = torch::zeros({1, kObservationWidth});
+
+ private:
   long steps_ = 0;
   Action held_{};
-  torch::Tensor input_;
+};
+
+class PolicyController final : public LearnedController {
+ public:
+  explicit PolicyController(const std::string& dir) : actor_(load_actor(dir)) {
+    repeat_ = load_action_repeat(dir);
+  }
+
+ protected:
+  torch::Tensor decide(const torch::Tensor& observation) override {
+    return actor_->greedy(observation);
+  }
+
+ private:
+  Actor actor_;
 };
 
 // A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
 // a module that says which layout it expects must expect ours; any module must map 30 numbers
 // to 3 (a trial forward pass), so a policy of another width is refused with its sizes.
-class TorchScriptController final : public controllers::Controller {
+class TorchScriptController final : public LearnedController {
  public:
   explicit TorchScriptController(const std::string& path) {
     try {
@@ -65,7 +79,6 @@ class TorchScriptController final : public controllers::Controller {
                      static_cast<int>(module_.attr("observation_width").toInt()), path);
     if (module_.hasattr("action_repeat"))
       repeat_ = std::max<int>(1, static_cast<int>(module_.attr("action_repeat").toInt()));
-    input_ = torch::zeros({1, kObservationWidth});
     torch::Tensor out;
     try {
       torch::NoGradGuard guard;
@@ -82,25 +95,9 @@ class TorchScriptController final : public controllers::Controller {
                                      ", expected [1, " + std::to_string(kActionWidth) + "]");
   }
 
-  controllers::Capabilities capabilities() const override {
-    controllers::Capabilities c;
-    c.observation = true;
-    c.nearest_obstacles = 2;
-    return c;
-  }
-
-  void reset(const controllers::MissionContext&) override { steps_ = 0; }
-
-  sim::ActuatorCommand act(const controllers::Perception& p) override {
-    if (steps_++ % repeat_ == 0) {
-      const Observation o = encode_observation(p);
-      torch::NoGradGuard guard;
-      std::copy(o.begin(), o.end(), input_.data_ptr<float>());
-      const torch::Tensor a = module_.forward({input_}).toTensor().to(torch::kFloat).contiguous();
-      const float* v = a.data_ptr<float>();
-      held_ = {v[0], v[1], v[2]};  // apply_action clips to [-1, 1] and zeroes non-finite
-    }
-    return apply_action(p.vehicle->actuators, held_);
+ protected:
+  torch::Tensor decide(const torch::Tensor& observation) override {
+    return module_.forward({observation}).toTensor();
   }
 
  private:
@@ -113,10 +110,6 @@ class TorchScriptController final : public controllers::Controller {
   }
 
   torch::jit::Module module_;
-  torch::Tensor input_;
-  int repeat_ = 1;
-  long steps_ = 0;
-  Action held_{};
 };
 
 std::string resolve_model(const controllers::Parameters& p, const std::string& fallback) {

@@ -19,28 +19,13 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   c.cql.enabled = true;
   c.validation_suite = AUVNAV_DATA_DIR "/examples/suites/validation.yaml";
   if (path.empty()) return c;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open the training config");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
-                             ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_config_file(path);
   c.source = path;
   check_keys(root,
              {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
               "sac", "cql"},
              path, "");
-  const fs::path base = fs::path(path).parent_path();
-  if (const YAML::Node v = root["validation"]; v.IsDefined()) {
-    check_keys(v, {"suite", "episodes"}, path, "validation");
-    std::string vs;
-    read(v, "suite", vs, path);
-    if (!vs.empty()) c.validation_suite = (base / vs).string();
-    read(v, "episodes", c.validation_episodes, path);
-  }
+  read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
   read(root, "total_updates", c.total_updates, path);
   read(root, "eval_every", c.eval_every, path);

@@ -89,15 +89,7 @@ RewardSettings load_reward_config(const std::string& path) {
 }
 
 TrainSacConfig load_train_sac_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open the training config");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
-                             ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_config_file(path);
   TrainSacConfig c;
   c.source = path;
   check_keys(root,
@@ -111,13 +103,7 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
   if (suite.empty())
     throw std::runtime_error(path + ": suite: missing (the training scenario family)");
   c.suite = (base / suite).string();
-  if (const YAML::Node v = root["validation"]; v.IsDefined()) {
-    check_keys(v, {"suite", "episodes"}, path, "validation");
-    std::string vs;
-    read(v, "suite", vs, path);
-    if (!vs.empty()) c.validation_suite = (base / vs).string();
-    read(v, "episodes", c.validation_episodes, path);
-  }
+  read_validation(root, path, c.validation_suite, c.validation_episodes);
   if (c.validation_suite.empty()) c.validation_suite = c.suite;
   if (const YAML::Node cur = root["curriculum"]; cur.IsDefined()) {
     if (!cur.IsSequence())

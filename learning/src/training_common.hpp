@@ -69,6 +69,30 @@ inline std::string fmt_duration(double s) {
 
 RewardSettings read_reward(const YAML::Node& r, const std::string& path);
 
+// The config file as YAML; throws naming the file (and line) when it cannot be read or parsed.
+inline YAML::Node load_config_file(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open the training config");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": not valid YAML: " + e.msg);
+  }
+}
+
+// validation: {suite, episodes}, the suite relative to the config's folder.
+inline void read_validation(const YAML::Node& root, const std::string& path, std::string& suite,
+                            int& episodes) {
+  const YAML::Node v = root["validation"];
+  if (!v.IsDefined()) return;
+  check_keys(v, {"suite", "episodes"}, path, "validation");
+  std::string file;
+  read(v, "suite", file, path);
+  if (!file.empty()) suite = (std::filesystem::path(path).parent_path() / file).string();
+  read(v, "episodes", episodes, path);
+}
+
 // The checkpoint folder named by out/checkpoints/latest, or empty when there is none.
 inline std::string latest_checkpoint(const std::filesystem::path& out) {
   std::ifstream in(out / "checkpoints" / "latest");

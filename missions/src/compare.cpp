@@ -41,6 +41,16 @@ std::pair<double, double> wilson(int k, int n) {
 
 }  // namespace
 
+std::vector<Job> shard_jobs(int episodes, std::size_t controllers, const Shard& shard) {
+  std::vector<Job> jobs;
+  for (int t = 0; t < episodes; ++t) {
+    if (t % shard.count != shard.index) continue;
+    for (std::size_t c = 0; c < controllers; ++c)
+      jobs.push_back({t, c});
+  }
+  return jobs;
+}
+
 Shard parse_shard(const std::string& text, const std::string& what) {
   Shard s;
   char tail = 0;
@@ -52,16 +62,7 @@ Shard parse_shard(const std::string& text, const std::string& what) {
 
 std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const CompareSettings& s,
                                           const ControllerMaker& make) {
-  struct Job {
-    int task;
-    std::size_t controller;
-  };
-  std::vector<Job> jobs;
-  for (int t = 0; t < s.episodes; ++t) {
-    if (t % s.shard.count != s.shard.index) continue;
-    for (std::size_t c = 0; c < s.controllers.size(); ++c)
-      jobs.push_back({t, c});
-  }
+  const std::vector<Job> jobs = shard_jobs(s.episodes, s.controllers.size(), s.shard);
   std::vector<EpisodeRecord> out(jobs.size());
   auto vehicle = std::make_shared<const sim::Remus100>();
   run_parallel(jobs.size(), {s.threads, "compare", "episodes", s.progress}, [&](std::size_t j) {

@@ -18,6 +18,14 @@ namespace auvnav::missions {
 struct Shard {
   int index = 0, count = 1;  // this process flies tasks t with t % count == index
 };
+// Every (task, controller) pair of this shard, ordered by task then controller: the jobs of
+// compare and collect.
+struct Job {
+  int task = 0;
+  std::size_t controller = 0;
+};
+std::vector<Job> shard_jobs(int episodes, std::size_t controllers, const Shard& shard);
+
 // "K/N" with 0 <= K < N; throws std::runtime_error naming `what` (e.g. "--shard") otherwise.
 Shard parse_shard(const std::string& text, const std::string& what);
 
