@@ -109,13 +109,15 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
       c.target_gap = value.get<double>();
     else if (key == "backup_entropy")
       c.backup_entropy = value.get<bool>();
+    else if (key == "reward_scale")
+      c.reward_scale = value.get<double>();
     else if (key == "bc_steps")
       c.bc_steps = static_cast<long>(value.get<double>());
     else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
-  if (c.weight <= 0 || c.sampled_actions < 1)
-    throw std::runtime_error("cql: weight must be > 0 and sampled_actions >= 1");
+  if (c.weight <= 0 || c.sampled_actions < 1 || c.reward_scale <= 0)
+    throw std::runtime_error("cql: weight and reward_scale must be > 0, sampled_actions >= 1");
   return c;
 }
 

@@ -78,7 +78,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   ReplayBuffer replay(data.size());
   for (std::size_t i = 0; i < data.size(); ++i)
     replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
-               data.rewards[i], &data.next_observations[i * kObservationWidth],
+               static_cast<float>(c.cql.reward_scale * data.rewards[i]),
+               &data.next_observations[i * kObservationWidth],
                data.terminals[i] != 0);
 
   SacAgent agent(c.sac, c.seed, c.cql);

@@ -38,6 +38,10 @@ struct CqlConfig {
   double target_gap = 10.0;     // Lagrange variant only
   bool backup_entropy = false;  // subtract alpha log pi in the Bellman target (SAC's backup)
   long bc_steps = 0;  // the actor's first updates clone the data: alpha log pi - log pi(a_data)
+  // Dataset rewards are multiplied by this when loaded (CORL's reward_scale). The penalty's
+  // weight only means something relative to the rewards' size: beta 5 was tuned on D4RL's
+  // rewards of a few units a step, ours are about 0.02 (docs/learning.md).
+  double reward_scale = 1.0;
 
   nlohmann::json to_json() const;
   static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
