@@ -20,7 +20,11 @@ def main():
     if len(sys.argv) != 2:
         sys.exit("usage: plot_training.py RUN_DIR (with train.csv, eval.csv)")
     run = Path(sys.argv[1])
-    train, evals = read(run / "train.csv"), read(run / "eval.csv")
+    try:
+        train = read(run / "train.csv")
+        evals = read(run / "eval.csv") if (run / "eval.csv").exists() else {}
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"plot_training: {run}: expected train.csv of auvnav train-sac or train-cql ({e})")
     x = "env_steps" if "env_steps" in train else "updates"
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
     if "success_mean100" in train:
@@ -49,8 +53,10 @@ def main():
         a.grid(alpha=0.3)
     fig.suptitle(str(run))
     fig.tight_layout()
-    for ext in ("png", "svg"):
-        fig.savefig(run / f"training.{ext}", dpi=110)
+    for ext in ("png", "svg"):  # written whole, then renamed into place
+        tmp = run / f"training.tmp.{ext}"
+        fig.savefig(tmp, dpi=110)
+        tmp.replace(run / f"training.{ext}")
     print(f"wrote {run / 'training.png'}")
 
 

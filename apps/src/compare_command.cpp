@@ -1,6 +1,7 @@
 #include "compare_command.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 
@@ -134,13 +135,17 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
 }
 
 void add_plot_command(CLI::App& app, std::string& dir) {
-  auto* p = app.add_subcommand("plot", "Draw the figures of an auvnav compare results folder");
-  p->add_option("dir", dir, "Results folder of auvnav compare")->required();
+  auto* p = app.add_subcommand(
+      "plot", "Draw the figures of an auvnav compare results folder or of a training run");
+  p->add_option("dir", dir, "Results folder of auvnav compare, or --out of train-sac/train-cql")
+      ->required();
 }
 
 int run_plot_command(const std::string& dir) {
-  const std::string cmd =
-      "/usr/bin/python3 '" AUVNAV_SOURCE_DIR "/apps/plot/plot_compare.py' '" + dir + "'";
+  // A training run (train.csv) gets its curves; a comparison its tables' figures.
+  const bool training = std::filesystem::exists(std::filesystem::path(dir) / "train.csv");
+  const std::string cmd = std::string("/usr/bin/python3 '" AUVNAV_SOURCE_DIR "/apps/plot/") +
+                          (training ? "plot_training.py" : "plot_compare.py") + "' '" + dir + "'";
   std::fflush(stdout);  // our lines first, then the plotting script's
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 6;
