@@ -97,28 +97,6 @@ def trajectory_figure(folder, out):
     save(fig, os.path.join(out, "trajectories"))
 
 
-def clearance_time_figure(folder, out):
-    """Hull-to-obstacle clearance over time of every controller through the recorded task."""
-    fig, ax = plt.subplots(figsize=(8, 3.6))
-    for f in sorted(os.listdir(folder)):
-        if not f.endswith(".csv"):
-            continue
-        with open(os.path.join(folder, f), newline="") as h:
-            rows = list(csv.DictReader(h))
-        if rows:
-            ax.plot([float(r["time_s"]) for r in rows], [float(r["clearance_m"]) for r in rows],
-                    label=f[:-4])
-    ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("clearance (m)")
-    ax.set_ylim(bottom=-0.5)
-    ax.set_title("minimum distance from the hull to any obstacle")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    save(fig, os.path.join(out, "clearance_time"))
-
-
 def main(folder):
     try:
         summary = json.load(open(os.path.join(folder, "summary.json")))
@@ -131,8 +109,7 @@ def main(folder):
     made = ["success", "clearance"]
     if os.path.isdir(os.path.join(folder, "trajectories")):
         trajectory_figure(os.path.join(folder, "trajectories"), folder)
-        clearance_time_figure(os.path.join(folder, "trajectories"), folder)
-        made += ["trajectories", "clearance_time"]
+        made.append("trajectories")
     print("wrote " + ", ".join(f"{folder}/{m}.png" for m in made) + " (and .svg)")
 
 

@@ -7,7 +7,7 @@ rm -rf "$work"
 "$auvnav" compare --suite "$suite" --episodes 4 --controllers pid_apf,los_pid --plots --out "$work" >/dev/null
 rm "$work"/*.png "$work"/*.svg
 "$auvnav" plot "$work" >/dev/null   # the same figures again, from the results alone
-for f in success clearance trajectories clearance_time; do
+for f in success clearance trajectories; do
   head -c 8 "$work/$f.png" | od -An -tx1 | grep -q "89 50 4e 47 0d 0a 1a 0a" || { echo "$f.png is not a PNG"; exit 1; }
   grep -q "<svg" "$work/$f.svg" || { echo "$f.svg is not an SVG"; exit 1; }
   [ "$(stat -c %s "$work/$f.png")" -gt 10000 ] || { echo "$f.png is suspiciously small"; exit 1; }
