@@ -1,9 +1,9 @@
 #include "compare_command.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/results.hpp>
@@ -131,6 +131,28 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
     std::printf("recorded task %d of every controller in %s/trajectories\n", record, o.out.c_str());
   }
   if (o.plots) return run_plot_command(o.out);
+  return 0;
+}
+
+void add_merge_command(CLI::App& app, MergeOptions& o) {
+  auto* m = app.add_subcommand(
+      "compare-merge", "Merge the results of compare --shard K/N runs into one run's tables");
+  m->add_option("parts", o.parts, "Results folders of the shards")->required();
+  m->add_option("--out", o.out, "Folder for the merged results")->capture_default_str();
+}
+
+int run_merge_command(const MergeOptions& o, const std::string& command_line) {
+  std::vector<std::string> controllers;
+  nlohmann::json about;
+  const auto records = missions::merge_comparisons(o.parts, controllers, about);
+  about["merge_command"] = command_line;
+  missions::write_comparison(o.out, records, controllers, about);
+  std::fputs(missions::comparison_table(missions::summarize(records, controllers),
+                                        missions::paired_wins(records, controllers), controllers)
+                 .c_str(),
+             stdout);
+  std::printf("merged %zu episodes from %zu parts into %s\n", records.size(), o.parts.size(),
+              o.out.c_str());
   return 0;
 }
 

@@ -24,6 +24,14 @@ struct CompareOptions {
 void add_compare_command(CLI::App& app, CompareOptions& options);
 int run_compare_command(const CompareOptions& options, const std::string& command_line);
 
+// `auvnav compare-merge DIR... --out DIR`: the shards of one comparison as one run's tables.
+struct MergeOptions {
+  std::vector<std::string> parts;
+  std::string out = "out/compare";
+};
+void add_merge_command(CLI::App& app, MergeOptions& options);
+int run_merge_command(const MergeOptions& options, const std::string& command_line);
+
 // `auvnav plot DIR`: the figures of a compare results folder (PNG and SVG), through Debian's
 // matplotlib. Returns the plotting script's exit status.
 void add_plot_command(CLI::App& app, std::string& dir);

@@ -126,6 +126,8 @@ int main(int argc, char** argv) {
   auvnav::apps::add_run_command(app, run_options);
   auvnav::apps::CompareOptions compare_options;
   auvnav::apps::add_compare_command(app, compare_options);
+  auvnav::apps::MergeOptions merge_options;
+  auvnav::apps::add_merge_command(app, merge_options);
   std::string plot_dir;
   auvnav::apps::add_plot_command(app, plot_dir);
   auvnav::apps::PlanOptions plan_options;
@@ -155,6 +157,8 @@ int main(int argc, char** argv) {
       command_line += (i ? " " : "") + std::string(argv[i]);
     if (app.got_subcommand("compare"))
       return auvnav::apps::run_compare_command(compare_options, command_line);
+    if (app.got_subcommand("compare-merge"))
+      return auvnav::apps::run_merge_command(merge_options, command_line);
     if (app.got_subcommand("train-sac"))
       return auvnav::apps::run_train_sac(train_options, command_line);
     if (const int rc =

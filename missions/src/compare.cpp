@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -81,6 +82,90 @@ std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const Com
     }
   });
   return out;
+}
+
+std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error(path + ": cannot open (expected episodes.csv of auvnav compare)");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("task,controller,status,", 0) != 0)
+    throw std::runtime_error(path + ":1: not the header of an auvnav compare episodes.csv");
+  std::vector<EpisodeRecord> out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');)
+      f.push_back(cell);
+    try {
+      if (f.size() != 13) throw std::invalid_argument("expected 13 fields");
+      EpisodeRecord r;
+      r.task = std::stoi(f[0]);
+      r.controller = f[1];
+      EpisodeSummary& s = r.summary;
+      s.status = EpisodeStatus::controller_error;
+      bool known = false;
+      for (int k = 0; k <= static_cast<int>(EpisodeStatus::controller_error); ++k)
+        if (f[2] == to_string(static_cast<EpisodeStatus>(k)))
+          s.status = static_cast<EpisodeStatus>(k), known = true;
+      if (!known) throw std::invalid_argument("unknown status '" + f[2] + "'");
+      s.targets_reached = std::stoi(f[3]);
+      s.target_count = std::stoi(f[4]);
+      s.min_clearance = std::stod(f[5]);
+      s.path_length = std::stod(f[6]);
+      s.straight_line = std::stod(f[7]);
+      s.steps = std::stoi(f[9]);
+      s.sim_time = std::stod(f[10]);
+      s.controller_seconds = std::stod(f[12]);
+      out.push_back(r);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dirs,
+                                             std::vector<std::string>& controllers,
+                                             nlohmann::json& about) {
+  std::vector<EpisodeRecord> all;
+  std::map<std::pair<int, std::string>, std::string> seen;
+  for (const std::string& dir : dirs) {
+    const std::string summary = (std::filesystem::path(dir) / "summary.json").string();
+    std::ifstream in(summary);
+    if (!in) throw std::runtime_error(summary + ": cannot open (expected auvnav compare results)");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    std::vector<std::string> names;
+    for (const auto& c : j.at("controllers"))
+      names.push_back(c.at("controller").get<std::string>());
+    if (controllers.empty()) {
+      controllers = names;
+      about = j;
+      about.erase("controllers");
+    } else if (names != controllers) {
+      throw std::runtime_error(summary + ": other controllers than " + dirs.front());
+    } else if (j.value("suite", "") != about.value("suite", "") ||
+               j.value("seed", nlohmann::json()) != about.value("seed", nlohmann::json())) {
+      throw std::runtime_error(summary + ": another suite or seed than " + dirs.front());
+    }
+    for (EpisodeRecord& r :
+         read_episodes_csv((std::filesystem::path(dir) / "episodes.csv").string())) {
+      if (!seen.emplace(std::make_pair(r.task, r.controller), dir).second)
+        throw std::runtime_error(dir + ": task " + std::to_string(r.task) + " of " + r.controller +
+                                 " is also in " + seen[{r.task, r.controller}]);
+      all.push_back(std::move(r));
+    }
+  }
+  auto rank = [&](const std::string& name) {
+    return std::find(controllers.begin(), controllers.end(), name) - controllers.begin();
+  };
+  std::sort(all.begin(), all.end(), [&](const EpisodeRecord& a, const EpisodeRecord& b) {
+    return a.task != b.task ? a.task < b.task : rank(a.controller) < rank(b.controller);
+  });
+  about["merged_from"] = dirs;
+  about["shard"] = "merged";
+  return all;
 }
 
 std::vector<ControllerStats> summarize(const std::vector<EpisodeRecord>& records,
@@ -208,17 +293,18 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
                       const std::vector<std::string>& controllers, const nlohmann::json& about) {
   std::filesystem::create_directories(dir);
   std::ostringstream ep;
-  ep.precision(9);
+  ep.precision(17);  // every double round-trips: merged shards give exactly one run's tables
   ep << "task,controller,status,targets_reached,targets,min_clearance_m,path_length_m,straight_"
         "line_m,"
-        "path_ratio,steps,sim_time_s,controller_us_per_step\n";
+        "path_ratio,steps,sim_time_s,controller_us_per_step,controller_s\n";
   for (const EpisodeRecord& r : records) {
     const EpisodeSummary& s = r.summary;
     ep << r.task << ',' << r.controller << ',' << to_string(s.status) << ',' << s.targets_reached
        << ',' << s.target_count << ',' << s.min_clearance << ',' << s.path_length << ','
        << s.straight_line << ',' << (s.straight_line > 0 ? s.path_length / s.straight_line : 0.0)
        << ',' << s.steps << ',' << s.sim_time << ','
-       << (s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0) << '\n';
+       << (s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0) << ',' << s.controller_seconds
+       << '\n';
   }
   sim::write_file_atomically(std::filesystem::path(dir) / "episodes.csv", ep.str());
   const std::vector<ControllerStats> stats = summarize(records, controllers);

@@ -23,3 +23,14 @@ assert db.execute("select count(*) from runs").fetchone()[0] == 8
 statuses = [r[0] for r in db.execute("select description from enums where name = 'mission_status' order by value")]
 assert statuses[0] == "success" and len(statuses) == 5, statuses
 PY
+# Two shards merged give the unsharded tables.
+"$auvnav" compare --suite "$suite" --controllers pid_apf,los_pid --episodes 4 --shard 0/2 --out "$work/s0" > /dev/null
+"$auvnav" compare --suite "$suite" --controllers pid_apf,los_pid --episodes 4 --shard 1/2 --out "$work/s1" > /dev/null
+"$auvnav" compare-merge "$work/s1" "$work/s0" --out "$work/merged" > /dev/null
+# Everything but the controllers' wall-clock compute time, which no two runs share.
+cmp <(cut -d, -f1-11 "$work/merged/episodes.csv") <(cut -d, -f1-11 "$work/episodes.csv")
+cmp <(cut -d, -f1-12 "$work/merged/summary.csv") <(cut -d, -f1-12 "$work/summary.csv")
+if "$auvnav" compare-merge "$work/s0" "$work/s0" --out "$work/twice" 2> "$work/twice.err"; then
+  echo "the same shard merged twice was accepted"; exit 1
+fi
+grep -q "is also in" "$work/twice.err"

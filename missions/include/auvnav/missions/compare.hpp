@@ -78,6 +78,15 @@ std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
 void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
                       const std::vector<std::string>& controllers, const nlohmann::json& about);
 
+// Reads back an episodes.csv of write_comparison (throws naming the file and line).
+std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
+
+// The shards of one comparison (their results folders) as the records of one run, in the
+// unsharded order (task, then controller as listed); throws if a task appears twice.
+std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dirs,
+                                             std::vector<std::string>& controllers,
+                                             nlohmann::json& about);
+
 // The terminal table.
 std::string comparison_table(const std::vector<ControllerStats>& stats,
                              const std::vector<std::vector<int>>& paired,
