@@ -79,8 +79,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   for (std::size_t i = 0; i < data.size(); ++i)
     replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
                static_cast<float>(c.cql.reward_scale * data.rewards[i]),
-               &data.next_observations[i * kObservationWidth],
-               data.terminals[i] != 0);
+               &data.next_observations[i * kObservationWidth], data.terminals[i] != 0);
 
   SacAgent agent(c.sac, c.seed, c.cql);
   sim::Rng rng(sim::mix_seed(c.seed, 7));
@@ -113,12 +112,6 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const long updates_at_start = result.updates;
-  auto append = [&](const fs::path& file, const std::string& header, const std::string& row) {
-    const bool fresh = !fs::exists(file);
-    std::ofstream f(file, std::ios::app);
-    if (fresh) f << header << "\n";
-    f << row << "\n";
-  };
   auto save_checkpoint = [&] {
     const std::string name = "update-" + std::to_string(result.updates);
     const fs::path dir = out / "checkpoints" / name;
@@ -161,8 +154,9 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.1f", result.updates,
                     last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
                     last.cql_gap, last.cql_weight, result.wall_seconds);
-      append(out / "train.csv",
-             "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,wall_s", row);
+      append_csv_row(
+          out / "train.csv",
+          "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,wall_s", row);
       if (tty) {
         const double rate = (result.updates - updates_at_start) /
                             std::max(1e-9, result.wall_seconds - previous_wall);
@@ -179,10 +173,11 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,
                     e.mean_min_clearance, e.mean_return, wall());
-      append(out / "eval.csv",
-             "updates,episodes,successes,collisions,timeouts,mean_path_m,mean_min_clearance_m,"
-             "mean_return,wall_s",
-             row);
+      append_csv_row(
+          out / "eval.csv",
+          "updates,episodes,successes,collisions,timeouts,mean_path_m,mean_min_clearance_m,"
+          "mean_return,wall_s",
+          row);
       result.validation_success = static_cast<double>(e.successes) / e.episodes;
       result.validation_collision = static_cast<double>(e.collisions) / e.episodes;
       export_policy(e);

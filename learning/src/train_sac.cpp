@@ -237,11 +237,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   for (EnvSlot& slot : slots)
     slot.env = std::make_unique<Environment>(vehicle, c.reward);
 
-  const fs::path latest = out / "checkpoints" / "latest";
-  if (resume && fs::exists(latest)) {
-    std::ifstream in(latest);
-    std::string name;
-    std::getline(in, name);
+  if (const std::string name = latest_checkpoint(out); resume && !name.empty()) {
     const fs::path dir = out / "checkpoints" / name;
     agent.load(dir.string());
     replay.load((dir / "replay.bin").string());
@@ -309,15 +305,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                                {"recent_success", recent_success},
                                {"envs", envs}};
     sim::write_file_atomically(dir / "state.json", st.dump() + "\n");
-    // The pointer is written last: a checkpoint is complete once `latest` names it.
-    const std::string previous = fs::exists(latest) ? [&] {
-      std::ifstream in(latest);
-      std::string p;
-      std::getline(in, p);
-      return p;
-    }() : std::string();
-    sim::write_file_atomically(latest, name + "\n");
-    if (!previous.empty() && previous != name) fs::remove_all(out / "checkpoints" / previous);
+    commit_checkpoint(out, name);
   };
 
   const nlohmann::json provenance_base = {
@@ -335,12 +323,6 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     save_actor(agent.actor(), c.sac, prov, (out / "policy").string());
   };
 
-  auto append = [&](const fs::path& file, const std::string& header, const std::string& row) {
-    const bool fresh = !fs::exists(file);
-    std::ofstream f(file, std::ios::app);
-    if (fresh) f << header << "\n";
-    f << row << "\n";
-  };
   if (!resume) {
     fs::remove(out / "train.csv");
     fs::remove(out / "eval.csv");
@@ -451,7 +433,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                     term_sum.pitch_rate / n_terms, term_sum.yaw_rate / n_terms,
                     term_sum.thrust / n_terms, term_sum.collision / n_terms);
       // Raw reward terms (before the scale k), averaged over the steps since the last line.
-      append(
+      append_csv_row(
           out / "train.csv",
           "env_steps,updates,episodes,return_mean100,success_mean100,critic_loss,actor_loss,"
           "alpha,q_mean,entropy,wall_s,r_goal,r_progress,r_los,r_obs,r_q,r_r,r_smooth,r_collision",
@@ -480,10 +462,11 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.env_steps,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,
                     e.mean_min_clearance, e.mean_return, result.wall_seconds);
-      append(out / "eval.csv",
-             "env_steps,episodes,successes,collisions,timeouts,mean_path_m,mean_min_clearance_m,"
-             "mean_return,wall_s",
-             row);
+      append_csv_row(
+          out / "eval.csv",
+          "env_steps,episodes,successes,collisions,timeouts,mean_path_m,mean_min_clearance_m,"
+          "mean_return,wall_s",
+          row);
       export_policy(&e);
       if (tty)
         std::fprintf(stderr, "\n[eval] %ld steps: success %d/%d, collisions %d, timeouts %d\n",

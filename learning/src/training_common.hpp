@@ -93,6 +93,15 @@ inline void read_validation(const YAML::Node& root, const std::string& path, std
   read(v, "episodes", episodes, path);
 }
 
+// Appends one row to a CSV log, writing the header first when the file is new.
+inline void append_csv_row(const std::filesystem::path& file, const std::string& header,
+                           const std::string& row) {
+  const bool fresh = !std::filesystem::exists(file);
+  std::ofstream f(file, std::ios::app);
+  if (fresh) f << header << "\n";
+  f << row << "\n";
+}
+
 // The checkpoint folder named by out/checkpoints/latest, or empty when there is none.
 inline std::string latest_checkpoint(const std::filesystem::path& out) {
   std::ifstream in(out / "checkpoints" / "latest");
