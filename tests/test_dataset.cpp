@@ -210,5 +210,47 @@ TEST(Dataset, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   fs::remove(path);
 }
 
+// Two episodes of 7 and 3 steps grouped in decisions of 3: blocks of 3, 3, 1 and 3, with values
+// worked out by hand from the rows below (row i: observation i, action (i, -i, 0.5), reward i).
+TEST(Dataset, GroupsStepsIntoDecisionsWithinEpisodes) {
+  Dataset d;
+  d.sources = {"a", "b"};
+  for (int i = 0; i < 10; ++i) {
+    for (std::size_t k = 0; k < kObservationWidth; ++k) {
+      d.observations.push_back(static_cast<float>(i));
+      d.next_observations.push_back(static_cast<float>(i + 1));
+    }
+    d.actions.insert(d.actions.end(), {0.1f * i, -0.1f * i, 0.5f});
+    d.rewards.push_back(static_cast<float>(i));
+    d.terminals.push_back(i == 6);
+    d.timeouts.push_back(i == 9);
+    d.episode_ids.push_back(i < 7 ? 0 : 1);
+    d.step_sources.push_back(i < 7 ? 0 : 1);
+  }
+  d.episodes = {{0, 0, 0, 0, true, 21.0, 0, 7}, {1, 1, 1, 0, false, 24.0, 7, 3}};
+  const Dataset g = group_decisions(d, 3);
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_EQ(g.rewards, (std::vector<float>{0 + 1 + 2, 3 + 4 + 5, 6, 7 + 8 + 9}));
+  EXPECT_EQ(g.observations[1 * kObservationWidth], 3.0f);
+  EXPECT_EQ(g.next_observations[1 * kObservationWidth], 6.0f);  // after row 5
+  EXPECT_EQ(g.next_observations[2 * kObservationWidth], 7.0f);  // the episode's last step
+  EXPECT_EQ(g.observations[3 * kObservationWidth], 7.0f);       // the next episode starts afresh
+  EXPECT_NEAR(g.actions[0], 0.1f, 1e-6);                        // mean of 0, 0.1, 0.2
+  EXPECT_NEAR(g.actions[1], -0.1f, 1e-6);
+  EXPECT_NEAR(g.actions[3 * 2], 0.6f, 1e-6);  // block of row 6 alone
+  EXPECT_NEAR(g.actions[3 * 3], 0.8f, 1e-6);  // mean of 0.7, 0.8, 0.9
+  EXPECT_EQ(g.actions[3 * 3 + 2], 0.5f);
+  EXPECT_EQ(g.terminals, (std::vector<std::uint8_t>{0, 0, 1, 0}));
+  EXPECT_EQ(g.timeouts, (std::vector<std::uint8_t>{0, 0, 0, 1}));
+  EXPECT_EQ(g.episode_ids, (std::vector<std::int64_t>{0, 0, 0, 1}));
+  EXPECT_EQ(g.step_sources, (std::vector<std::int32_t>{0, 0, 0, 1}));
+  ASSERT_EQ(g.episodes.size(), 2u);
+  EXPECT_EQ(g.episodes[1].first, 3);
+  EXPECT_EQ(g.episodes[1].steps, 1);
+  EXPECT_EQ(g.episodes[0].steps, 3);
+  const Dataset same = group_decisions(d, 1);
+  EXPECT_EQ(same.rewards, d.rewards);
+}
+
 }  // namespace
 }  // namespace auvnav::learning

@@ -186,6 +186,46 @@ void Dataset::append_episode(const Dataset& from, const DatasetEpisode& e) {
   episodes.push_back(mine);
 }
 
+Dataset group_decisions(const Dataset& data, int repeat) {
+  if (repeat < 1) throw std::invalid_argument("group_decisions: repeat must be >= 1");
+  if (repeat == 1) return data;
+  Dataset out;
+  out.sources = data.sources;
+  out.metadata = data.metadata;
+  out.metadata["decision_repeat"] = repeat;
+  for (const DatasetEpisode& e : data.episodes) {
+    DatasetEpisode mine = e;
+    mine.first = static_cast<std::int64_t>(out.size());
+    mine.steps = 0;
+    for (std::int64_t start = 0; start < e.steps; start += repeat) {
+      const auto first = static_cast<std::size_t>(e.first + start);
+      const auto count = static_cast<std::size_t>(std::min<std::int64_t>(repeat, e.steps - start));
+      const std::size_t last = first + count - 1;
+      const float* obs = &data.observations[first * kObservationWidth];
+      out.observations.insert(out.observations.end(), obs, obs + kObservationWidth);
+      const float* next = &data.next_observations[last * kObservationWidth];
+      out.next_observations.insert(out.next_observations.end(), next, next + kObservationWidth);
+      for (std::size_t k = 0; k < kActionWidth; ++k) {
+        double sum = 0;
+        for (std::size_t i = first; i <= last; ++i)
+          sum += data.actions[i * kActionWidth + k];
+        out.actions.push_back(static_cast<float>(sum / static_cast<double>(count)));
+      }
+      double reward = 0;
+      for (std::size_t i = first; i <= last; ++i)
+        reward += data.rewards[i];
+      out.rewards.push_back(static_cast<float>(reward));
+      out.terminals.push_back(data.terminals[last]);
+      out.timeouts.push_back(data.timeouts[last]);
+      out.episode_ids.push_back(e.id);
+      out.step_sources.push_back(e.source);
+      ++mine.steps;
+    }
+    out.episodes.push_back(mine);
+  }
+  return out;
+}
+
 void write_dataset(const std::string& path, const Dataset& d) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr dumps
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

@@ -58,10 +58,6 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-  if (c.sac.action_repeat != 1)
-    throw std::runtime_error(path +
-                             ": sac.action_repeat: datasets hold one transition a step, "
-                             "so CQL trains with 1");
   missions::load_suite(c.validation_suite);  // fail now, not an hour in
   return c;
 }
@@ -71,7 +67,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   set_compute_threads(c.threads);
   const fs::path out(out_dir);
   fs::create_directories(out / "checkpoints");
-  const Dataset data = read_dataset(dataset_path);  // validated before anything trains
+  // Validated before anything trains; grouped into decisions when the policy holds them.
+  const Dataset data = group_decisions(read_dataset(dataset_path), c.sac.action_repeat);
   if (data.size() < static_cast<std::size_t>(c.sac.batch))
     throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                              " transitions, fewer than one batch");
@@ -167,8 +164,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       }
     }
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
-      const EvalResult e =
-          evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes, {});
+      const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
+                                           {}, c.sac.action_repeat);
       char row[256];
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,

@@ -57,6 +57,13 @@ Dataset read_dataset(const std::string& path);
 // different collections are concatenated in order, episode ids renumbered after the previous.
 Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names);
 
+// The same episodes as transitions of `repeat` steps each, for a policy that holds each decision
+// `repeat` steps (SacConfig::action_repeat): the observation where the block starts, the mean of
+// its applied increments (holding the mean gives the same actuator command at the block's end,
+// short of saturation), the sum of its rewards, the next observation, terminal and timeout of its
+// last step. A block is cut short where its episode ends. repeat 1 returns the data unchanged.
+Dataset group_decisions(const Dataset& data, int repeat);
+
 struct SourceSummary {
   std::string source;
   long episodes = 0, steps = 0, successes = 0;

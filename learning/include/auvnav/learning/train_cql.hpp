@@ -20,7 +20,7 @@ struct TrainCqlConfig {
   long eval_every = 10000;
   long checkpoint_every = 10000;
   int threads = 1;
-  SacConfig sac;  // action_repeat stays 1: datasets hold one transition per 0.1 s step
+  SacConfig sac;  // action_repeat > 1 groups the dataset's steps into decisions
   CqlConfig cql;  // enabled
 };
 
