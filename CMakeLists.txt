@@ -13,6 +13,7 @@ endif()
 option(AUVNAV_BUILD_TESTS "Build the test suite" ON)
 option(AUVNAV_BUILD_BENCH "Build the benchmarks" ON)
 option(AUVNAV_BUILD_EXAMPLES "Build the examples (run as tests)" ON)
+option(AUVNAV_WITH_MPI "Run collect, compare and sweep across MPI ranks (used when MPI is found)" ON)
 option(AUVNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -19,6 +19,8 @@ packages=(
   python3 python3-numpy python3-matplotlib python3-h5py
   # The TorchScript test scripts a tiny policy in Python, as users of other RL libraries would.
   python3-torch
+  # Scale-out (optional in the build, used by the tests): collect, compare and sweep under mpirun.
+  libopenmpi-dev openmpi-bin
   # ompl_benchmark_statistics, which turns OMPL benchmark logs into Planner Arena databases.
   ompl-demos
 )

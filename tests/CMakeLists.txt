@@ -101,3 +101,20 @@ add_test(NAME cli_plot_training_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plot_training.sh $<TARGET_FILE:auvnav_cli>
                  ${PROJECT_SOURCE_DIR}/models/sac ${CMAKE_CURRENT_BINARY_DIR}/plot_training)
 set_tests_properties(cli_plot_training_curves PROPERTIES LABELS cli)
+
+# The process group as a build without MPI has it (a group of one), and run_parts' bookkeeping.
+auvnav_test(test_process_group test_process_group.cpp ${PROJECT_SOURCE_DIR}/apps/scaleout/process_group.cpp)
+target_include_directories(test_process_group PRIVATE ${PROJECT_SOURCE_DIR}/apps/scaleout)
+# collect, compare and sweep under mpirun -n 2, against single-process runs; resume after a
+# failed and after a killed rank.
+get_property(AUVNAV_HAVE_MPI GLOBAL PROPERTY AUVNAV_HAVE_MPI)
+find_program(AUVNAV_MPIRUN mpirun)
+if(AUVNAV_HAVE_MPI AND AUVNAV_MPIRUN)
+  add_test(NAME cli_mpi_scaleout
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mpi.sh $<TARGET_FILE:auvnav_cli>
+                   ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_sac.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  set_tests_properties(cli_mpi_scaleout PROPERTIES LABELS "cli;mpi" PROCESSORS 2)
+else()
+  message(STATUS "auvnav: no MPI or no mpirun: the MPI scale-out test is not built")
+endif()

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/results.hpp>
@@ -28,6 +29,11 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   c->add_option("--shard", o.shard, "K/N: fly tasks t with t % N == K")->capture_default_str();
+  c->add_option("--parts", o.parts,
+                "Fly in N parts (default: one per MPI rank), each written to OUT/parts/ and "
+                "merged into OUT's tables when all are done")
+      ->check(CLI::Range(1, 100000));
+  c->add_flag("--resume", o.resume, "Keep the parts in OUT/parts/ that an earlier run completed");
   c->add_option("--out", o.out, "Folder for episodes.csv, summary.csv, summary.json")
       ->capture_default_str();
   c->add_flag("--plots", o.plots,
@@ -83,55 +89,160 @@ void record_task(const missions::ScenarioFamily& suite, int task,
 
 }  // namespace
 
-int run_compare_command(const CompareOptions& o, const std::string& command_line) {
-  missions::ScenarioFamily suite = missions::load_suite(o.suite);
-  if (o.seed >= 0) suite.seed = static_cast<std::uint64_t>(o.seed);
-  missions::CompareSettings s;
-  s.controllers = o.controllers;
-  s.episodes = o.episodes > 0 ? o.episodes : suite.episodes;
-  s.threads = o.threads;
-  s.shard = missions::parse_shard(o.shard, "--shard");
-  const controllers::Registry registry = all_controllers(o.plugins);
-  for (const std::string& name : s.controllers)
-    registry.create(name, {});  // fail before flying
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto records = missions::run_comparison(
-      suite, s, [&](const std::string& name) { return registry.create(name, {}); });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json about = {{"suite", o.suite},
-                                {"seed", suite.seed},
-                                {"episodes", s.episodes},
-                                {"straight_line_blocked", missions::count_blocked_lines([&] {
-                                   missions::ScenarioFamily f = suite;
-                                   f.episodes = s.episodes;
-                                   return f;
-                                 }())},
-                                {"shard", o.shard},
-                                {"threads", s.threads},
-                                {"wall_seconds", wall},
-                                {"command", command_line}};
-  missions::write_comparison(o.out, records, s.controllers, about);
-  const auto stats = missions::summarize(records, s.controllers);
-  missions::ScenarioFamily counted = suite;
+namespace {
+
+struct CompareJob {
+  missions::ScenarioFamily suite;
+  missions::CompareSettings settings;
+  controllers::Registry registry;
+};
+
+// The tables, the trajectories of one task and the figures of a finished comparison.
+int finish_comparison(const CompareOptions& o, const CompareJob& job,
+                      const std::vector<missions::EpisodeRecord>& records, double wall,
+                      const std::string& how) {
+  const missions::CompareSettings& s = job.settings;
+  missions::ScenarioFamily counted = job.suite;
   counted.episodes = s.episodes;
-  const int blocked = missions::count_blocked_lines(counted);
   std::printf("%s: the straight line to the target is blocked in %d of %d tasks\n",
-              suite.name.c_str(), blocked, s.episodes);
-  std::printf("%s, %d tasks, seed %llu: %zu episodes in %.1f s (%.1f episodes/s, %d threads)\n",
-              suite.name.c_str(), s.episodes, static_cast<unsigned long long>(suite.seed),
-              records.size(), wall, static_cast<double>(records.size()) / wall, s.threads);
-  std::fputs(missions::comparison_table(stats, missions::paired_wins(records, s.controllers),
-                                        s.controllers)
-                 .c_str(),
-             stdout);
+              job.suite.name.c_str(), missions::count_blocked_lines(counted), s.episodes);
+  std::printf("%s, %d tasks, seed %llu: %zu episodes in %.1f s (%.1f episodes/s, %s)\n",
+              job.suite.name.c_str(), s.episodes, static_cast<unsigned long long>(job.suite.seed),
+              records.size(), wall, static_cast<double>(records.size()) / wall, how.c_str());
+  std::fputs(
+      missions::comparison_table(missions::summarize(records, s.controllers),
+                                 missions::paired_wins(records, s.controllers), s.controllers)
+          .c_str(),
+      stdout);
   std::printf("wrote %s/episodes.csv, summary.csv, summary.json\n", o.out.c_str());
   const int record = o.trajectory_task >= 0 ? o.trajectory_task : (o.plots ? 0 : -1);
   if (record >= 0) {
-    record_task(suite, record, s.controllers, registry, o.out + "/trajectories");
+    record_task(job.suite, record, s.controllers, job.registry, o.out + "/trajectories");
     std::printf("recorded task %d of every controller in %s/trajectories\n", record, o.out.c_str());
   }
   if (o.plots) return run_plot_command(o.out);
   return 0;
+}
+
+nlohmann::json describe(const CompareOptions& o, const CompareJob& job, const std::string& shard,
+                        double wall, const std::string& command_line) {
+  missions::ScenarioFamily counted = job.suite;
+  counted.episodes = job.settings.episodes;
+  return {{"suite", o.suite},
+          {"seed", job.suite.seed},
+          {"episodes", job.settings.episodes},
+          {"straight_line_blocked", missions::count_blocked_lines(counted)},
+          {"shard", shard},
+          {"threads", job.settings.threads},
+          {"wall_seconds", wall},
+          {"command", command_line}};
+}
+
+std::vector<missions::EpisodeRecord> fly(const CompareJob& job,
+                                         const missions::CompareSettings& s) {
+  return missions::run_comparison(
+      job.suite, s, [&](const std::string& name) { return job.registry.create(name, {}); });
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Parts spread over the ranks, each a complete results folder in OUT/parts/ with a complete.json
+// written last; rank 0 merges them (merge_comparisons) into OUT's tables, as one process would.
+int compare_in_parts(const CompareOptions& o, const CompareJob& job, const ProcessGroup& group,
+                     const std::string& command_line) {
+  namespace fs = std::filesystem;
+  if (job.settings.shard.count > 1)
+    throw std::runtime_error("--shard: not with --parts or MPI, which shard the work themselves");
+  const int n = o.parts > 0 ? o.parts : group.size();
+  const fs::path dir = fs::path(o.out) / "parts";
+  const auto part_dir = [&](int k) { return dir / part_name(k, n); };
+  // What a part must match to be kept by --resume: the same comparison, the same split.
+  const auto identity = [&](int k) {
+    return nlohmann::json{{"suite", o.suite},
+                          {"seed", job.suite.seed},
+                          {"episodes", job.settings.episodes},
+                          {"controllers", job.settings.controllers},
+                          {"part", {k, n}}};
+  };
+  const auto is_complete = [&](int k) {
+    std::ifstream in(part_dir(k) / "complete.json");
+    if (!in) return false;
+    try {
+      return nlohmann::json::parse(in) == identity(k);
+    } catch (const nlohmann::json::exception&) {
+      return false;  // a marker is written atomically; anything else is not ours
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool complete = run_parts(
+      group, n, o.resume, is_complete,
+      [&](int k) {
+        fs::remove(part_dir(k) / "complete.json");  // incomplete until the tables are in
+        missions::CompareSettings s = job.settings;
+        s.shard = {k, n};
+        const auto t = std::chrono::steady_clock::now();
+        const auto records = fly(job, s);
+        missions::write_comparison(part_dir(k).string(), records, s.controllers,
+                                   describe(o, job, std::to_string(k) + "/" + std::to_string(n),
+                                            seconds_since(t), command_line));
+        sim::write_file_atomically(part_dir(k) / "complete.json", identity(k).dump() + "\n");
+        std::printf("[rank %d] %s: %zu episodes\n", group.rank(), part_dir(k).c_str(),
+                    records.size());
+        std::fflush(stdout);
+      },
+      "compare");
+  const double wall = group.max(seconds_since(t0));
+  if (!complete) {
+    if (group.rank() == 0)
+      std::fprintf(stderr,
+                   "auvnav: compare: some parts failed; the completed ones are kept in %s, "
+                   "re-run with --resume to fly only the rest\n",
+                   dir.c_str());
+    return 1;
+  }
+  if (group.rank() != 0) return 0;
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::string> dirs;
+  for (int k = 0; k < n; ++k)
+    dirs.push_back(part_dir(k).string());
+  std::vector<std::string> controllers;
+  nlohmann::json about;
+  const auto records = missions::merge_comparisons(dirs, controllers, about);
+  about = describe(o, job, "0/1", wall, command_line);
+  about["ranks"] = group.size();
+  about["parts"] = n;
+  missions::write_comparison(o.out, records, controllers, about);
+  fs::remove_all(dir);
+  std::printf("merged %d parts in %.2f s\n", n, seconds_since(t1));
+  return finish_comparison(o, job, records, wall,
+                           std::to_string(group.size()) + " ranks x " +
+                               std::to_string(job.settings.threads) + " threads, " +
+                               std::to_string(n) + " parts");
+}
+
+}  // namespace
+
+int run_compare_command(const CompareOptions& o, const std::string& command_line,
+                        const ProcessGroup& group) {
+  CompareJob job{missions::load_suite(o.suite), {}, all_controllers(o.plugins)};
+  if (o.seed >= 0) job.suite.seed = static_cast<std::uint64_t>(o.seed);
+  missions::CompareSettings& s = job.settings;
+  s.controllers = o.controllers;
+  s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
+  s.threads = o.threads;
+  s.shard = missions::parse_shard(o.shard, "--shard");
+  for (const std::string& name : s.controllers)
+    job.registry.create(name, {});  // fail before flying
+  if (o.parts > 0 || o.resume || group.size() > 1)
+    return compare_in_parts(o, job, group, command_line);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto records = fly(job, s);
+  const double wall = seconds_since(t0);
+  missions::write_comparison(o.out, records, s.controllers,
+                             describe(o, job, o.shard, wall, command_line));
+  return finish_comparison(o, job, records, wall, std::to_string(s.threads) + " threads");
 }
 
 void add_merge_command(CLI::App& app, MergeOptions& o) {

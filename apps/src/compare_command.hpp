@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "process_group.hpp"
+
 namespace auvnav::apps {
 
 struct CompareOptions {
@@ -16,13 +18,17 @@ struct CompareOptions {
   long long seed = -1;  // -1: the suite's own seed
   int threads = 2;
   std::string shard = "0/1";
+  int parts = 0;        // > 0, or under MPI: fly in parts (OUT/parts/), merged when all are done
+  bool resume = false;  // keep the parts a previous run completed
   std::string out = "out/compare";
   int trajectory_task = -1;  // also record this task's flights (trajectories/) for the figures
   bool plots = false;        // draw the figures (apps/plot/plot_compare.py) when done
 };
 
 void add_compare_command(CLI::App& app, CompareOptions& options);
-int run_compare_command(const CompareOptions& options, const std::string& command_line);
+// Runs its parts across the ranks of `group` (one process: everything here).
+int run_compare_command(const CompareOptions& options, const std::string& command_line,
+                        const ProcessGroup& group);
 
 // `auvnav compare-merge DIR... --out DIR`: the shards of one comparison as one run's tables.
 struct MergeOptions {

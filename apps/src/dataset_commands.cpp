@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include <auvnav/learning/collect.hpp>
 #include <auvnav/learning/train_sac.hpp>
@@ -25,6 +26,13 @@ void add_dataset_commands(CLI::App& app, CollectOptions& c, DatasetOptions& d) {
       ->check(CLI::Range(1, 256));
   collect->add_option("--shard", c.shard, "K/N: fly tasks t with t % N == K")
       ->capture_default_str();
+  collect
+      ->add_option("--parts", c.parts,
+                   "Fly in N parts (default: one per MPI rank), each written to OUT.parts/ "
+                   "and merged into OUT when all are done")
+      ->check(CLI::Range(1, 100000));
+  collect->add_flag("--resume", c.resume,
+                    "Keep the parts in OUT.parts/ that an earlier run completed");
   collect->add_option("--reward", c.reward, "Config file whose reward: section to use");
   collect->add_option("--out", c.out, "Dataset file (.h5, D4RL layout)")->required();
 
@@ -53,39 +61,146 @@ void print_info(const std::string& path, const learning::Dataset& d) {
   }
 }
 
-int run_collect(const CollectOptions& o, const std::string& command_line) {
-  missions::ScenarioFamily suite = missions::load_suite(o.suite);
-  if (o.seed >= 0) suite.seed = static_cast<std::uint64_t>(o.seed);
-  learning::CollectSettings s;
+struct CollectJob {
+  missions::ScenarioFamily suite;
+  learning::CollectSettings settings;
+  controllers::Registry registry;
+  nlohmann::json about;
+};
+
+CollectJob prepare_collect(const CollectOptions& o, const std::string& command_line) {
+  CollectJob job{missions::load_suite(o.suite), {}, all_controllers(o.plugins), {}};
+  if (o.seed >= 0) job.suite.seed = static_cast<std::uint64_t>(o.seed);
+  learning::CollectSettings& s = job.settings;
   s.controllers = o.controllers;
-  s.episodes = o.episodes > 0 ? o.episodes : suite.episodes;
+  s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
   s.threads = o.threads;
   s.shard = missions::parse_shard(o.shard, "--shard");
   if (!o.reward.empty()) s.reward = learning::load_reward_config(o.reward);
   learning::set_compute_threads(1);  // one LibTorch thread per episode thread
-  const controllers::Registry registry = all_controllers(o.plugins);
   for (const std::string& name : s.controllers)
-    registry.create(name, {});  // fail before flying
-  const auto t0 = std::chrono::steady_clock::now();
-  const learning::Dataset d = learning::collect_dataset(
-      suite, s, [&](const std::string& name) { return registry.create(name, {}); },
-      {{"suite", o.suite}, {"command", command_line}, {"reward_config", o.reward}});
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  learning::write_dataset(o.out, d);
-  std::printf("collected %zu transitions in %.1f s (%.0f steps/s, %d threads)\n", d.size(), wall,
-              static_cast<double>(d.size()) / wall, s.threads);
-  print_info(o.out, d);
+    job.registry.create(name, {});  // fail before flying
+  job.about = {{"suite", o.suite}, {"command", command_line}, {"reward_config", o.reward}};
+  return job;
+}
+
+learning::Dataset fly(const CollectJob& job, const learning::CollectSettings& s) {
+  return learning::collect_dataset(
+      job.suite, s, [&](const std::string& name) { return job.registry.create(name, {}); },
+      job.about);
+}
+
+void report(const std::string& path, const learning::Dataset& d) {
+  print_info(path, d);
   if (const auto& skipped = d.metadata.at("skipped_episodes"); !skipped.empty())
     std::printf("skipped %zu episodes that ended before their first step: %s\n", skipped.size(),
                 skipped.dump().c_str());
+}
+
+// Whether `path` is a complete part k of n of this very collection (not one of another suite,
+// seed, controller set or reward): only then may --resume keep it.
+bool is_part_of(const std::string& path, const CollectJob& job, int k, int n) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    const nlohmann::json m = learning::read_dataset(path).metadata;
+    const learning::CollectSettings& s = job.settings;
+    return m.value("shard", nlohmann::json()) == nlohmann::json{k, n} &&
+           m.value("suite", "") == job.about.at("suite") &&
+           m.value("seed", 0ULL) == job.suite.seed &&
+           m.value("controllers", nlohmann::json()) == nlohmann::json(s.controllers) &&
+           m.value("episodes", 0) == s.episodes &&
+           m.value("reward", nlohmann::json()) == learning::to_json(s.reward);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "auvnav: %s is not a complete part (%s): flying it again\n", path.c_str(),
+                 e.what());
+    return false;
+  }
+}
+
+// Parts spread over the ranks, each written atomically to OUT.parts/, then merged by rank 0 into
+// OUT: the same transitions as one process flying everything (merge_datasets of shards).
+int collect_in_parts(const CollectOptions& o, const CollectJob& job, const ProcessGroup& group) {
+  namespace fs = std::filesystem;
+  if (job.settings.shard.count > 1)
+    throw std::runtime_error("--shard: not with --parts or MPI, which shard the work themselves");
+  const int n = o.parts > 0 ? o.parts : group.size();
+  const fs::path dir = o.out + ".parts";
+  const auto part_path = [&](int k) { return (dir / (part_name(k, n) + ".h5")).string(); };
+  if (group.rank() == 0) {
+    fs::create_directories(dir);
+    for (const auto& entry : fs::directory_iterator(dir))  // a killed writer's leftovers
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos)
+        fs::remove(entry.path());
+  }
+  group.barrier();
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool complete = run_parts(
+      group, n, o.resume, [&](int k) { return is_part_of(part_path(k), job, k, n); },
+      [&](int k) {
+        learning::CollectSettings s = job.settings;
+        s.shard = {k, n};
+        s.progress = false;
+        const learning::Dataset d = fly(job, s);
+        learning::write_dataset(part_path(k), d);
+        std::printf("[rank %d] %s: %zu transitions\n", group.rank(), part_path(k).c_str(),
+                    d.size());
+        std::fflush(stdout);
+      },
+      "collect");
+  const double fly_wall =
+      group.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (!complete) {
+    if (group.rank() == 0)
+      std::fprintf(stderr,
+                   "auvnav: collect: some parts failed; the completed ones are kept in %s, "
+                   "re-run with --resume to fly only the rest\n",
+                   dir.c_str());
+    return 1;
+  }
+  if (group.rank() != 0) return 0;
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<learning::Dataset> parts;
+  std::vector<std::string> names;
+  for (int k = 0; k < n; ++k) {
+    names.push_back(part_path(k));
+    parts.push_back(learning::read_dataset(names.back()));
+  }
+  learning::Dataset merged = learning::merge_datasets(parts, names);
+  merged.metadata.erase("merged_from");  // the parts are removed below
+  merged.metadata["ranks"] = group.size();
+  merged.metadata["parts"] = n;
+  learning::write_dataset(o.out, merged);
+  const double merge_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  fs::remove_all(dir);
+  std::printf(
+      "collected %zu transitions in %.1f s (%.0f steps/s, %d ranks x %d threads, %d "
+      "parts); merged in %.2f s\n",
+      merged.size(), fly_wall, static_cast<double>(merged.size()) / fly_wall, group.size(),
+      job.settings.threads, n, merge_wall);
+  report(o.out, merged);
+  return 0;
+}
+
+int run_collect(const CollectOptions& o, const std::string& command_line,
+                const ProcessGroup& group) {
+  const CollectJob job = prepare_collect(o, command_line);
+  if (o.parts > 0 || o.resume || group.size() > 1) return collect_in_parts(o, job, group);
+  const auto t0 = std::chrono::steady_clock::now();
+  const learning::Dataset d = fly(job, job.settings);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  learning::write_dataset(o.out, d);
+  std::printf("collected %zu transitions in %.1f s (%.0f steps/s, %d threads)\n", d.size(), wall,
+              static_cast<double>(d.size()) / wall, job.settings.threads);
+  report(o.out, d);
   return 0;
 }
 
 }  // namespace
 
 int run_dataset_commands(const CLI::App& app, const CollectOptions& c, const DatasetOptions& d,
-                         const std::string& command_line) {
-  if (app.got_subcommand("collect")) return run_collect(c, command_line);
+                         const std::string& command_line, const ProcessGroup& group) {
+  if (app.got_subcommand("collect")) return run_collect(c, command_line, group);
   const CLI::App* dataset = app.get_subcommand("dataset");
   if (!dataset->parsed()) return -1;
   if (dataset->got_subcommand("info")) {

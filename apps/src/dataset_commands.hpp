@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "process_group.hpp"
+
 namespace auvnav::apps {
 
 struct CollectOptions {
@@ -16,7 +18,9 @@ struct CollectOptions {
   long long seed = -1;  // -1: the suite's own seed
   int threads = 2;
   std::string shard = "0/1";
-  std::string reward;  // a config file with a reward: section; empty: the defaults
+  int parts = 0;        // > 0, or under MPI: fly in parts (OUT.parts/), merged when all are done
+  bool resume = false;  // keep the parts a previous run completed
+  std::string reward;   // a config file with a reward: section; empty: the defaults
   std::string out;
 };
 
@@ -27,7 +31,9 @@ struct DatasetOptions {
 
 void add_dataset_commands(CLI::App& app, CollectOptions& collect, DatasetOptions& dataset);
 // Runs whichever of collect, dataset info, dataset merge was parsed; -1 if none was.
+// collect runs its parts across the ranks of `group`.
 int run_dataset_commands(const CLI::App& app, const CollectOptions& collect,
-                         const DatasetOptions& dataset, const std::string& command_line);
+                         const DatasetOptions& dataset, const std::string& command_line,
+                         const ProcessGroup& group);
 
 }  // namespace auvnav::apps

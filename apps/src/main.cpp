@@ -17,7 +17,9 @@
 #include "learning_commands.hpp"
 #include "output.hpp"
 #include "plan_command.hpp"
+#include "process_group.hpp"
 #include "run_command.hpp"
+#include "sweep_command.hpp"
 #include "trials.hpp"
 
 namespace {
@@ -115,6 +117,7 @@ void print_version() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auvnav::apps::ProcessGroup group(argc, argv);  // MPI ranks under mpirun, else one
   CLI::App app{
       "auvnav: AUV navigation, classical planners and learned controllers on one simulator"};
   app.require_subcommand(1);
@@ -141,6 +144,8 @@ int main(int argc, char** argv) {
   auvnav::apps::CollectOptions collect_options;
   auvnav::apps::DatasetOptions dataset_options;
   auvnav::apps::add_dataset_commands(app, collect_options, dataset_options);
+  auvnav::apps::SweepOptions sweep_options;
+  auvnav::apps::add_sweep_command(app, sweep_options);
   auto* version = app.add_subcommand("version", "Print the versions of auvnav and its libraries");
   CLI11_PARSE(app, argc, argv);
 
@@ -156,13 +161,15 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i)
       command_line += (i ? " " : "") + std::string(argv[i]);
     if (app.got_subcommand("compare"))
-      return auvnav::apps::run_compare_command(compare_options, command_line);
+      return auvnav::apps::run_compare_command(compare_options, command_line, group);
     if (app.got_subcommand("compare-merge"))
       return auvnav::apps::run_merge_command(merge_options, command_line);
+    if (app.got_subcommand("sweep"))
+      return auvnav::apps::run_sweep_command(sweep_options, command_line, group);
     if (app.got_subcommand("train-sac"))
       return auvnav::apps::run_train_sac(train_options, command_line);
-    if (const int rc =
-            auvnav::apps::run_dataset_commands(app, collect_options, dataset_options, command_line);
+    if (const int rc = auvnav::apps::run_dataset_commands(app, collect_options, dataset_options,
+                                                          command_line, group);
         rc >= 0)
       return rc;
     if (app.got_subcommand("train-cql"))

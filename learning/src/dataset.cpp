@@ -398,8 +398,37 @@ Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std:
         if (!by_id.emplace(e.id, std::make_pair(&parts[p], &e)).second)
           throw std::runtime_error("merge: episode " + std::to_string(e.id) + " is in " + names[p] +
                                    " and in an earlier file (the same shard twice?)");
+    // Every shard of the collection once, or the merge is not the collection.
+    const int count = parts.front().metadata.at("shard").at(1).get<int>();
+    std::vector<int> seen(static_cast<std::size_t>(count), 0);
+    nlohmann::json skipped = nlohmann::json::array();  // {task, controller}, as collect lists them
+    for (const Dataset& d : parts) {
+      const nlohmann::json& shard = d.metadata.at("shard");
+      if (shard.at(1).get<int>() != count)
+        throw std::runtime_error("merge: " + names[static_cast<std::size_t>(&d - parts.data())] +
+                                 " is a shard of " + shard.at(1).dump() + ", " + names.front() +
+                                 " of " + std::to_string(count));
+      ++seen.at(shard.at(0).get<std::size_t>());
+      for (const auto& e : d.metadata.value("skipped_episodes", nlohmann::json::array()))
+        skipped.push_back(e);
+    }
+    for (int k = 0; k < count; ++k)
+      if (seen[static_cast<std::size_t>(k)] != 1)
+        throw std::runtime_error("merge: shard " + std::to_string(k) + "/" +
+                                 std::to_string(count) + " is given " +
+                                 std::to_string(seen[static_cast<std::size_t>(k)]) +
+                                 " times (each shard exactly once)");
     // Sources in the collection's order, as an unsharded run lists them.
     out.sources = parts.front().metadata.value("controllers", std::vector<std::string>());
+    const auto order = [&](const nlohmann::json& e) {
+      const auto name = e.at("controller").get<std::string>();
+      return std::make_pair(e.at("task").get<int>(),
+                            std::find(out.sources.begin(), out.sources.end(), name) -
+                                out.sources.begin());
+    };
+    std::sort(skipped.begin(), skipped.end(),
+              [&](const auto& a, const auto& b) { return order(a) < order(b); });
+    out.metadata["skipped_episodes"] = skipped;
     for (const auto& [id, where] : by_id)
       out.append_episode(*where.first, *where.second);
     return out;
