@@ -8,7 +8,9 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/critic_pass.hpp>
 #include <auvnav/learning/environment.hpp>
+#include <auvnav/learning/greedy_policy.hpp>
 #include <auvnav/learning/sac.hpp>
 #include <auvnav/learning/train_sac.hpp>
 #include <auvnav/missions/scenario.hpp>
@@ -50,14 +52,22 @@ BENCHMARK(BM_SacUpdate)
     ->MinTime(2.0);
 
 // One CQL(H) update: the SAC update plus the conservative penalty over `k` uniform, pi(s) and
-// pi(s') actions per state. GFLOP/s from the critics' arithmetic (forward and backward of both
-// twins over B (1 + 3k) rows), which is nearly all of it.
+// pi(s') actions per state, float32 or (where the CPU has bfloat16 matrix instructions) with
+// the critics' passes in bfloat16. GFLOP/s from the critics' arithmetic as a plain
+// implementation does it (forward and backward of both twins over B (1 + 3k) rows), which is
+// nearly all of it; sharing the state half of the first layer saves a little of that.
 void BM_CqlUpdate(benchmark::State& state) {
   learning::set_compute_threads(static_cast<int>(state.range(0)));
   learning::CqlConfig cql;
   cql.enabled = true;
   cql.sampled_actions = static_cast<int>(state.range(1));
-  learning::SacAgent agent({}, 1, cql);
+  learning::SacConfig sac;
+  sac.bfloat16 = state.range(2) != 0;
+  if (sac.bfloat16 && !learning::cpu_has_bf16_matmul()) {
+    state.SkipWithError("no bfloat16 matrix instructions on this CPU");
+    return;
+  }
+  learning::SacAgent agent(sac, 1, cql);
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -70,26 +80,36 @@ void BM_CqlUpdate(benchmark::State& state) {
       flop * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CqlUpdate)
-    ->Args({1, 10})
-    ->Args({2, 10})
-    ->Args({1, 5})
-    ->ArgNames({"threads", "sampled"})
+    ->Args({1, 10, 0})
+    ->Args({2, 10, 0})
+    ->Args({1, 10, 1})
+    ->Args({1, 5, 0})
+    ->Args({1, 5, 1})
+    ->ArgNames({"threads", "sampled", "bf16"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 
-// The machine's float32 limit at the critics' shapes, in the same run: (7936 x 128) x (128 x 128).
+// The machine's limit at the critics' shapes, in the same run: (7936 x 128) x (128 x 128), in
+// float32 and in bfloat16.
 void BM_PeakMatmul(benchmark::State& state) {
   learning::set_compute_threads(static_cast<int>(state.range(0)));
   torch::NoGradGuard guard;
-  const torch::Tensor a = torch::randn({7936, 128}), b = torch::randn({128, 128});
-  torch::Tensor c = torch::empty({7936, 128});
+  const auto dtype = state.range(1) ? torch::kBFloat16 : torch::kFloat;
+  const torch::Tensor a = torch::randn({7936, 128}).to(dtype),
+                      b = torch::randn({128, 128}).to(dtype);
+  torch::Tensor c = torch::empty({7936, 128}, dtype);
   for (auto _ : state)
     torch::mm_out(c, a, b);
   state.counters["GFLOP_per_s"] =
       benchmark::Counter(2.0 * 7936 * 128 * 128 * static_cast<double>(state.iterations()) / 1e9,
                          benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PeakMatmul)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PeakMatmul)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->ArgNames({"threads", "bf16"})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ActorInferenceBatch1(benchmark::State& state) {
   learning::set_compute_threads(1);
@@ -100,6 +120,19 @@ void BM_ActorInferenceBatch1(benchmark::State& state) {
     benchmark::DoNotOptimize(actor->greedy(obs));
 }
 BENCHMARK(BM_ActorInferenceBatch1)->Unit(benchmark::kMicrosecond);
+
+// What the sac, cql and policy controllers run each decision: the same actor, by plain
+// matrix-vector products (learning/greedy_policy.hpp).
+void BM_GreedyPolicyBatch1(benchmark::State& state) {
+  learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, 128, 4);
+  learning::GreedyPolicy policy(actor);
+  learning::Observation o{};
+  for (std::size_t i = 0; i < o.size(); ++i)
+    o[i] = 0.1f * static_cast<float>(i);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(policy.act(o));
+}
+BENCHMARK(BM_GreedyPolicyBatch1)->Unit(benchmark::kMicrosecond);
 
 // The world, six obstacles, observation and reward, no learning: what a data collector or the
 // trainer's environments cost.

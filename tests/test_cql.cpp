@@ -7,6 +7,8 @@
 
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/critic_pass.hpp>
+#include <auvnav/learning/greedy_policy.hpp>
 #include <auvnav/learning/torchscript.hpp>
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/missions/scenario.hpp>
@@ -64,6 +66,58 @@ TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
   EXPECT_LT(last.cql_gap, first.cql_gap);
   EXPECT_EQ(last.cql_weight, 5.0);
   EXPECT_TRUE(std::isfinite(last.critic_loss));
+}
+
+// The hand-written passes against LibTorch's autograd on the same ensemble: Q of B states with
+// M actions each, and the gradients of a random linear function of Q.
+TEST(CriticPass, ForwardAndBackwardEqualAutograd) {
+  torch::manual_seed(3);
+  const long b = 7, m = 5;
+  EnsembleMlp net(2, kObservationWidth + kActionWidth, 16, 3, 1);
+  const torch::Tensor states = torch::randn({b, kObservationWidth});
+  const torch::Tensor actions = torch::rand({b, m, kActionWidth}) * 2 - 1;
+  const torch::Tensor weights = torch::randn({2, b, m});
+
+  // Autograd: every (state, action) row written out.
+  torch::Tensor act = actions.clone().requires_grad_(true);
+  const torch::Tensor rows =
+      torch::cat({states.unsqueeze(1).expand({b, m, kObservationWidth}), act}, 2)
+          .reshape({b * m, -1});
+  const torch::Tensor q_ref = net->forward(rows).view({2, b, m});
+  (q_ref * weights).sum().backward();
+  std::vector<torch::Tensor> grads_ref;
+  for (const auto& p : net->parameters()) {
+    grads_ref.push_back(p.grad().clone());
+    p.mutable_grad().zero_();
+  }
+
+  CriticTape tape;
+  const torch::Tensor q = critic_forward(*net, states, actions, &tape);
+  EXPECT_TRUE(torch::allclose(q, q_ref.detach(), 1e-5, 1e-6));
+  const torch::Tensor da = critic_backward(*net, tape, weights, true, true);
+  const auto params = net->parameters();
+  for (std::size_t i = 0; i < params.size(); ++i)
+    EXPECT_TRUE(torch::allclose(params[i].grad(), grads_ref[i], 1e-4, 1e-5)) << "parameter " << i;
+  // dL/da summed over the twins is what autograd gives the shared action.
+  EXPECT_TRUE(torch::allclose(da.sum(0), act.grad(), 1e-4, 1e-5));
+}
+
+// The controllers' matrix-vector path gives the actor's greedy action to float rounding.
+TEST(GreedyPolicy, ActsAsTheActorsGreedyForward) {
+  torch::manual_seed(4);
+  Actor actor(kObservationWidth, kActionWidth, 128, 4);
+  GreedyPolicy policy(actor);
+  sim::Rng rng(2);
+  for (int trial = 0; trial < 20; ++trial) {
+    Observation o;
+    for (float& x : o)
+      x = static_cast<float>(3 * rng.normal());
+    const torch::Tensor in = torch::from_blob(o.data(), {1, kObservationWidth}).clone();
+    const torch::Tensor ref = actor->greedy(in).detach();
+    const Action a = policy.act(o);
+    for (int i = 0; i < kActionWidth; ++i)
+      EXPECT_NEAR(a[static_cast<std::size_t>(i)], ref[0][i].item<float>(), 2e-6) << trial;
+  }
 }
 
 TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {

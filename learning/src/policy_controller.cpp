@@ -3,6 +3,7 @@
 #include <torch/script.h>
 
 #include <auvnav/learning/environment.hpp>
+#include <auvnav/learning/greedy_policy.hpp>
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/sac.hpp>
 
@@ -23,22 +24,15 @@ class LearnedController : public controllers::Controller {
   void reset(const controllers::MissionContext&) override { steps_ = 0; }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
-    if (steps_++ % repeat_ == 0) {
-      const Observation o = encode_observation(p);
-      torch::NoGradGuard guard;
-      std::copy(o.begin(), o.end(), input_.data_ptr<float>());
-      const torch::Tensor a = decide(input_).to(torch::kFloat).contiguous();
-      const float* v = a.data_ptr<float>();
-      held_ = {v[0], v[1], v[2]};  // apply_action clips to [-1, 1] and zeroes non-finite
-    }
+    // apply_action clips to [-1, 1] and zeroes non-finite actions.
+    if (steps_++ % repeat_ == 0) held_ = decide(encode_observation(p));
     return apply_action(p.vehicle->actuators, held_);
   }
 
  protected:
-  virtual torch::Tensor decide(const torch::Tensor& observation) = 0;  // [1, 30] -> [1, 3]
+  virtual Action decide(const Observation& observation) = 0;
 
   int repeat_ = 1;
-  torch::Tensor input_ = torch::zeros({1, kObservationWidth});
 
  private:
   long steps_ = 0;
@@ -47,17 +41,19 @@ class LearnedController : public controllers::Controller {
 
 class PolicyController final : public LearnedController {
  public:
-  explicit PolicyController(const std::string& dir) : actor_(load_actor(dir)) {
+  explicit PolicyController(const std::string& dir)
+      : policy_([&] {
+          Actor actor = load_actor(dir);
+          return GreedyPolicy(actor);
+        }()) {
     repeat_ = load_action_repeat(dir);
   }
 
  protected:
-  torch::Tensor decide(const torch::Tensor& observation) override {
-    return actor_->greedy(observation);
-  }
+  Action decide(const Observation& observation) override { return policy_.act(observation); }
 
  private:
-  Actor actor_;
+  GreedyPolicy policy_;
 };
 
 // A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
@@ -96,8 +92,12 @@ class TorchScriptController final : public LearnedController {
   }
 
  protected:
-  torch::Tensor decide(const torch::Tensor& observation) override {
-    return module_.forward({observation}).toTensor();
+  Action decide(const Observation& observation) override {
+    torch::NoGradGuard guard;
+    std::copy(observation.begin(), observation.end(), input_.data_ptr<float>());
+    const torch::Tensor a = module_.forward({input_}).toTensor().to(torch::kFloat).contiguous();
+    const float* v = a.data_ptr<float>();
+    return {v[0], v[1], v[2]};
   }
 
  private:
@@ -110,6 +110,7 @@ class TorchScriptController final : public LearnedController {
   }
 
   torch::jit::Module module_;
+  torch::Tensor input_ = torch::zeros({1, kObservationWidth});
 };
 
 std::string resolve_model(const controllers::Parameters& p, const std::string& fallback) {

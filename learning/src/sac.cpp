@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <auvnav/learning/critic_pass.hpp>
 #include <auvnav/learning/sac.hpp>
 #include <auvnav/sim/files.hpp>
 
@@ -45,12 +46,18 @@ nlohmann::json SacConfig::to_json() const {
           {"target_entropy", target_entropy},
           {"initial_alpha", initial_alpha},
           {"batch", batch},
-          {"action_repeat", action_repeat}};
+          {"action_repeat", action_repeat},
+          {"bfloat16", bfloat16}};
 }
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) {
   SacConfig c;
   for (const auto& [key, value] : j.items()) {
+    if (key == "bfloat16") {
+      if (!value.is_boolean()) throw std::runtime_error("sac.bfloat16: expected true or false");
+      c.bfloat16 = value.get<bool>();
+      continue;
+    }
     if (!value.is_number()) throw std::runtime_error("sac." + key + ": expected a number");
     if (key == "hidden")
       c.hidden = value.get<int>();
@@ -83,12 +90,17 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
     throw std::runtime_error(
         "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0");
   }
+  if (c.bfloat16 && !cpu_has_bf16_matmul())
+    throw std::runtime_error(
+        "sac.bfloat16: this CPU has no bfloat16 matrix instructions (AMX-BF16 or "
+        "AVX512-BF16), where bfloat16 would only be slower; set it to false");
   return c;
 }
 
 nlohmann::json CqlConfig::to_json() const {
   return {{"weight", weight},         {"sampled_actions", sampled_actions}, {"lagrange", lagrange},
-          {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps}};
+          {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps},
+          {"bc_weight", bc_weight},   {"reward_scale", reward_scale}};
 }
 
 CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
@@ -113,11 +125,14 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
       c.reward_scale = value.get<double>();
     else if (key == "bc_steps")
       c.bc_steps = static_cast<long>(value.get<double>());
+    else if (key == "bc_weight")
+      c.bc_weight = value.get<double>();
     else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
-  if (c.weight <= 0 || c.sampled_actions < 1 || c.reward_scale <= 0)
-    throw std::runtime_error("cql: weight and reward_scale must be > 0, sampled_actions >= 1");
+  if (c.weight <= 0 || c.sampled_actions < 1 || c.reward_scale <= 0 || c.bc_weight < 0)
+    throw std::runtime_error(
+        "cql: weight and reward_scale must be > 0, sampled_actions >= 1, bc_weight >= 0");
   return c;
 }
 
@@ -152,92 +167,119 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
 // The CQL(H) term for both critics, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
 // Each sampled action enters the log-sum-exp divided by its proposal density (uniform: 0.5^3,
 // policy: pi(a|.)), so the sum estimates log of the integral of exp Q over the action box.
-torch::Tensor SacAgent::conservative_penalty(const Batch& b, const torch::Tensor& q_data,
-                                             sim::Rng& rng, UpdateStats& stats) {
-  const long n = b.obs.size(0), k = cql_.sampled_actions;
-  const torch::Tensor obs_k = b.obs.repeat_interleave(k, 0);        // [B k, 30]
-  const torch::Tensor next_k = b.next_obs.repeat_interleave(k, 0);  // [B k, 30]
-  torch::Tensor uniform = torch::empty({n * k, kActionWidth});
-  {
-    float* p = uniform.data_ptr<float>();
-    for (long i = 0; i < n * k * kActionWidth; ++i)
-      p[i] = static_cast<float>(rng.uniform(-1, 1));
-  }
-  torch::Tensor a_now, logp_now, a_next, logp_next;
-  {
-    torch::NoGradGuard guard;  // the penalty trains the critics, not the actor
-    std::tie(a_now, logp_now) = actor_->sample(obs_k, normal_noise(n * k, kActionWidth, rng));
-    std::tie(a_next, logp_next) = actor_->sample(next_k, normal_noise(n * k, kActionWidth, rng));
-  }
-  // All 3k actions of a state through the critics at once: [E, 3 B k, 1].
-  const torch::Tensor q_all =
-      critics_.q(torch::cat({obs_k, obs_k, obs_k}, 0), torch::cat({uniform, a_now, a_next}, 0));
-  const double log_uniform = kActionWidth * std::log(0.5);
-  const long e = q_all.size(0);
-  auto per_state = [&](const torch::Tensor& q, const torch::Tensor& log_density) {
-    return (q - log_density).view({e, n, k});  // [E, B, k]
-  };
-  const auto parts = q_all.split(n * k, 1);
-  const torch::Tensor lse = torch::cat({per_state(parts[0], torch::full({1}, log_uniform)),
-                                        per_state(parts[1], logp_now.view({1, n * k, 1})),
-                                        per_state(parts[2], logp_next.view({1, n * k, 1}))},
-                                       2)
-                                .logsumexp(2);                  // [E, B]
-  const torch::Tensor gap = (lse - q_data.squeeze(2)).mean(1);  // [E]
+// `q` [E, B, 1 + 3k] holds Q of the logged action, then of k uniform, k pi(s) and k pi(s')
+// actions at each state; adds the term's gradient to `grad_q` and returns its value.
+double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
+                                      torch::Tensor& grad_q, UpdateStats& stats) {
+  const long n = q.size(1);
+  const torch::Tensor q_data = q.select(2, 0);                               // [E, B]
+  const torch::Tensor logits = q.narrow(2, 1, q.size(2) - 1) - log_density;  // [E, B, 3k]
+  const torch::Tensor lse = logits.logsumexp(2);                             // [E, B]
+  const torch::Tensor gap = (lse - q_data).mean(1);                          // [E]
   stats.cql_gap = gap.mean().item<double>();
-  if (!cql_.lagrange) {
-    stats.cql_weight = cql_.weight;
-    return cql_.weight * gap.sum();
+  double weight = cql_.weight, offset = 0;
+  if (cql_.lagrange) {
+    // Lagrange: the weight grows while the gap exceeds its target and shrinks below it.
+    const torch::Tensor w = log_cql_weight_.exp().clamp(0.0, 1e6);
+    const torch::Tensor weight_loss = -(w * (gap - cql_.target_gap)).sum();
+    cql_weight_opt_->zero_grad();
+    weight_loss.backward();
+    cql_weight_opt_->step();
+    weight = w.item<double>();
+    offset = cql_.target_gap;
   }
-  // Lagrange: the weight grows while the gap exceeds its target and shrinks below it.
-  const torch::Tensor weight = log_cql_weight_.exp().clamp(0.0, 1e6);
-  const torch::Tensor weight_loss = -(weight * (gap.detach() - cql_.target_gap)).sum();
-  cql_weight_opt_->zero_grad();
-  weight_loss.backward();
-  cql_weight_opt_->step();
-  stats.cql_weight = weight.item<double>();
-  return weight.detach() * (gap - cql_.target_gap).sum();
+  stats.cql_weight = weight;
+  // d/dq of weight * mean_B(lse - q_data): the softmax over the samples, minus one on the data.
+  const double scale = weight / static_cast<double>(n);
+  grad_q.narrow(2, 1, q.size(2) - 1).add_(torch::softmax(logits, 2), scale);
+  grad_q.select(2, 0).sub_(scale);
+  return weight * (gap - offset).sum().item<double>();
 }
 
 UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
-  const long n = b.obs.size(0);
+  const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
   const torch::Tensor alpha = log_alpha_.exp().detach();
+  const double alpha_value = alpha.item<double>();
   UpdateStats stats;
 
-  // Critics: soft Bellman backup from the target twins' minimum.
-  torch::Tensor target;
+  // Critics: soft Bellman backup from the target twins' minimum, and for CQL the penalty over
+  // sampled actions, all M = 1 + 3k actions of a state in one pass through both twins.
+  torch::Tensor target, actions = b.act.unsqueeze(1), log_density;
   {
     torch::NoGradGuard guard;
     const auto [next_action, next_logp] = actor_->sample(b.next_obs, noise_next);
-    const torch::Tensor next_q = std::get<0>(critics_.q_target(b.next_obs, next_action).min(0));
+    const torch::Tensor next_q =
+        std::get<0>(critic_forward(*critics_.target, b.next_obs, next_action.unsqueeze(1), nullptr,
+                                   config_.bfloat16)
+                        .min(0));
     const bool entropy = !cql_.enabled || cql_.backup_entropy;
-    target =
-        b.reward + config_.gamma * (1.0 - b.done) * (entropy ? next_q - alpha * next_logp : next_q);
+    target = b.reward + config_.gamma * (1.0 - b.done) *
+                            (entropy ? next_q - alpha_value * next_logp : next_q);  // [B, 1]
+    if (cql_.enabled) {
+      torch::Tensor uniform = torch::empty({n, k, kActionWidth});
+      float* p = uniform.data_ptr<float>();
+      for (long i = 0; i < n * k * kActionWidth; ++i)
+        p[i] = static_cast<float>(rng.uniform(-1, 1));
+      const auto [a_now, logp_now] =
+          actor_->sample(b.obs.repeat_interleave(k, 0), normal_noise(n * k, kActionWidth, rng));
+      const auto [a_next, logp_next] = actor_->sample(b.next_obs.repeat_interleave(k, 0),
+                                                      normal_noise(n * k, kActionWidth, rng));
+      actions = torch::cat(
+          {actions, uniform, a_now.view({n, k, kActionWidth}), a_next.view({n, k, kActionWidth})},
+          1);
+      log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
+                                logp_now.view({n, k}), logp_next.view({n, k})},
+                               1);
+    }
   }
-  const torch::Tensor q = critics_.q(b.obs, b.act);  // [2, B, 1]
-  torch::Tensor critic_loss = 0.5 * (q - target.unsqueeze(0)).pow(2).mean(1).sum();
-  if (cql_.enabled) critic_loss = critic_loss + conservative_penalty(b, q, rng, stats);
+  CriticTape tape;
+  const torch::Tensor q =
+      critic_forward(*critics_.online, b.obs, actions, &tape, config_.bfloat16);  // [E, B, M]
+  const torch::Tensor diff = q.select(2, 0) - target.view({1, n});                // [E, B]
+  double critic_loss = 0.5 * diff.pow(2).mean(1).sum().item<double>();
+  torch::Tensor grad_q = torch::zeros_like(q);
+  grad_q.select(2, 0).copy_(diff / static_cast<double>(n));
+  if (cql_.enabled) critic_loss += conservative_penalty(q, log_density, grad_q, stats);
   critic_opt_->zero_grad();
-  critic_loss.backward();
+  critic_backward(*critics_.online, tape, grad_q, true, false);
   critic_opt_->step();
 
-  // Actor: maximize min Q - alpha log pi, with the critics' weights held fixed.
-  for (auto& p : critics_.online->parameters())
-    p.set_requires_grad(false);
+  // Actor: maximize min Q - alpha log pi. dQ/da comes from the critics' backward pass; the
+  // actor's own graph takes it as the gradient of its action.
   const auto [action, logp] = actor_->sample(b.obs, noise_now);
-  const torch::Tensor q_pi = std::get<0>(critics_.q(b.obs, action).min(0));
+  CriticTape pi_tape;
+  const torch::Tensor q_pi = critic_forward(*critics_.online, b.obs, action.detach().unsqueeze(1),
+                                            &pi_tape, config_.bfloat16);
+  const auto [q_min, which] = q_pi.min(0);  // [B, 1]
   // CQL's warm start: clone the logged actions before trusting the critics (CQL authors' code).
   const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;
-  const torch::Tensor actor_loss = cloning ? (alpha * logp - actor_->log_prob(b.obs, b.act)).mean()
-                                           : (alpha * logp - q_pi).mean();
+  torch::Tensor actor_loss;
+  double actor_loss_value;
+  if (cloning) {
+    actor_loss = (alpha * logp - actor_->log_prob(b.obs, b.act)).mean();
+    actor_loss_value = actor_loss.item<double>();
+  } else {
+    // d(-mean_B min_E Q)/dQ: -1/B on the smaller twin of each state.
+    const torch::Tensor grad_pi =
+        -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) /
+        static_cast<double>(n);
+    const torch::Tensor da =
+        critic_backward(*critics_.online, pi_tape, grad_pi, false, true).sum(0).view({n, -1});
+    actor_loss = (alpha * logp).mean() + (action * da).sum();
+    actor_loss_value = (alpha * logp.detach() - q_min).mean().item<double>();
+    if (cql_.enabled && cql_.bc_weight > 0) {
+      const double q_size = q_min.abs().mean().item<double>();
+      const torch::Tensor bc = -cql_.bc_weight * q_size * actor_->log_prob(b.obs, b.act).mean();
+      actor_loss = actor_loss + bc;
+      actor_loss_value += bc.item<double>();
+    }
+  }
   ++updates_;
   actor_opt_->zero_grad();
   actor_loss.backward();
   actor_opt_->step();
-  for (auto& p : critics_.online->parameters())
-    p.set_requires_grad(true);
 
   // Temperature: keep the policy's entropy near the target.
   const torch::Tensor alpha_loss = -(log_alpha_ * (logp.detach() + config_.target_entropy)).mean();
@@ -246,10 +288,10 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   alpha_opt_->step();
 
   critics_.soft_update(config_.tau);
-  stats.critic_loss = critic_loss.item<double>();
-  stats.actor_loss = actor_loss.item<double>();
-  stats.alpha = alpha.item<double>();
-  stats.q_mean = q_pi.mean().item<double>();
+  stats.critic_loss = critic_loss;
+  stats.actor_loss = actor_loss_value;
+  stats.alpha = alpha_value;
+  stats.q_mean = q_min.mean().item<double>();
   stats.entropy = -logp.mean().item<double>();
   return stats;
 }

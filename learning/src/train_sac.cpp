@@ -140,10 +140,15 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
     nlohmann::json j = nlohmann::json::object();
     check_keys(s,
                {"hidden", "layers", "actor_lr", "critic_lr", "alpha_lr", "gamma", "tau",
-                "target_entropy", "initial_alpha", "batch", "action_repeat"},
+                "target_entropy", "initial_alpha", "batch", "action_repeat", "bfloat16"},
                path, "sac");
-    for (const auto& kv : s)
-      j[kv.first.as<std::string>()] = kv.second.as<double>();
+    for (const auto& kv : s) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "bfloat16")
+        j[key] = kv.second.as<bool>();
+      else
+        j[key] = kv.second.as<double>();
+    }
     c.sac = SacConfig::from_json(j);
   }
   if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);

@@ -15,6 +15,9 @@ class EnsembleMlpImpl : public torch::nn::Module {
   EnsembleMlpImpl(int members, int in, int hidden, int layers, int out);
   torch::Tensor forward(torch::Tensor x);  // -> [E, B, out]
   int members() const { return members_; }
+  // Layer l: weights [E, in, out], biases [E, 1, out] (critic_pass.hpp runs them by hand).
+  const std::vector<torch::Tensor>& weights() const { return weights_; }
+  const std::vector<torch::Tensor>& biases() const { return biases_; }
 
  private:
   int members_;

@@ -22,6 +22,9 @@ struct SacConfig {
   // as in eq. 23-24), so one action moves a fin up to this many degrees and the credit of a
   // decision is not lost in the noise of a single step. 1 = the paper. Stored in actor.json.
   int action_repeat = 1;
+  // The critics' passes in bfloat16 (critic_pass.hpp); refused on a CPU without bfloat16
+  // matrix instructions. The actor and every stored weight stay float32.
+  bool bfloat16 = false;
 
   nlohmann::json to_json() const;
   static SacConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -38,6 +41,10 @@ struct CqlConfig {
   double target_gap = 10.0;     // Lagrange variant only
   bool backup_entropy = false;  // subtract alpha log pi in the Bellman target (SAC's backup)
   long bc_steps = 0;  // the actor's first updates clone the data: alpha log pi - log pi(a_data)
+  // Not CQL: after the warm start, the actor keeps cloning the data with this weight relative to
+  // the size of Q (TD3+BC's normalization, Fujimoto & Gu 2021): actor loss
+  // alpha log pi - Q - bc_weight mean|Q| log pi(a_data). 0 = the paper's CQL.
+  double bc_weight = 0.0;
   // Dataset rewards are multiplied by this when loaded (CORL's reward_scale). The penalty's
   // weight only means something relative to the rewards' size: beta 5 was tuned on D4RL's
   // rewards of a few units a step, ours are about 0.02 (docs/learning.md).
@@ -74,8 +81,8 @@ class SacAgent {
   void load(const std::string& dir);
 
  private:
-  torch::Tensor conservative_penalty(const Batch& b, const torch::Tensor& q_data, sim::Rng& rng,
-                                     UpdateStats& stats);
+  double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
+                              torch::Tensor& grad_q, UpdateStats& stats);
 
   SacConfig config_;
   CqlConfig cql_;
