@@ -36,7 +36,13 @@ learning::Batch random_batch(sim::Rng& rng) {
 
 void BM_SacUpdate(benchmark::State& state) {
   learning::set_compute_threads(static_cast<int>(state.range(0)));
-  learning::SacAgent agent({}, 1);
+  learning::SacConfig sac;
+  sac.bfloat16 = state.range(1) != 0;
+  if (sac.bfloat16 && !learning::cpu_has_bf16_matmul()) {
+    state.SkipWithError("no bfloat16 matrix instructions on this CPU");
+    return;
+  }
+  learning::SacAgent agent(sac, 1);
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -45,9 +51,10 @@ void BM_SacUpdate(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SacUpdate)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->ArgNames({"threads", "bf16"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
