@@ -42,6 +42,20 @@ printf "%-34s %14s %14s %14s %14s\n" "compare 4 controllers episodes/s" \
   "$(rate "$WORK/p_t1.log")" "$(rate "$WORK/p_t2.log")" "$(rate "$WORK/p_r1.log")" \
   "$(rate "$WORK/p_r2.log")"
 
+# Training sweeps: two SAC seeds, one after the other on one rank or side by side on two.
+wall() {  # seconds the command took
+  local t0
+  t0=$(date +%s.%N)
+  "$@" > /dev/null 2>&1
+  awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'
+}
+S1=$(wall mpirun -n 1 "$AUVNAV" sweep "$HERE/bench/scaleout_sweep.yaml" --out "$WORK/s1")
+S2=$(wall mpirun -n 2 "$AUVNAV" sweep "$HERE/bench/scaleout_sweep.yaml" --out "$WORK/s2")
+printf "%-34s %14s %14s %14s %14s\n" "sweep 2 SAC seeds, wall s" "-" "-" "$S1" "$S2"
+cmp "$WORK/s1/sweep.csv" "$WORK/s2/sweep.csv" > /dev/null 2>&1 ||
+  diff <(cut -d, -f1-5,7- "$WORK/s1/sweep.csv") <(cut -d, -f1-5,7- "$WORK/s2/sweep.csv") > /dev/null &&
+  echo "(the same two runs either way, wall-clock column aside)"
+
 # The merge of a large collection: 1500 tasks of the training suite, two controllers, 16 parts.
 mpirun -n 2 "$AUVNAV" collect --suite "$HERE/examples/suites/train.yaml" \
   --controllers pid_apf,los_pid --episodes 1500 --threads 1 --parts 16 --out "$WORK/big.h5" \
