@@ -115,6 +115,12 @@ if(AUVNAV_HAVE_MPI AND AUVNAV_MPIRUN)
                    ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_sac.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
   set_tests_properties(cli_mpi_scaleout PROPERTIES LABELS "cli;mpi" PROCESSORS 2)
+  if(AUVNAV_SANITIZE)
+    # Open MPI's own components leak at MPI_Finalize (LeakSanitizer finds only libmpi and
+    # unloaded MCA plugins in the stacks); keep every other AddressSanitizer check.
+    set_tests_properties(cli_mpi_scaleout PROPERTIES
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 else()
   message(STATUS "auvnav: no MPI or no mpirun: the MPI scale-out test is not built")
 endif()
