@@ -34,11 +34,11 @@ TEST(ProcessGroup, RunsEveryPartAndSkipsCompleteOnesOnResume) {
   std::vector<int> ran;
   const auto complete = [](int k) { return k % 2 == 0; };
   EXPECT_TRUE(run_parts(
-      single(), 5, false, complete, [&](int k) { ran.push_back(k); }, "t"));
+      single(), 5, false, complete, [&](int k) { ran.push_back(k); }, "t", "here"));
   EXPECT_EQ(ran, (std::vector<int>{0, 1, 2, 3, 4}));
   ran.clear();
   EXPECT_TRUE(run_parts(
-      single(), 5, true, complete, [&](int k) { ran.push_back(k); }, "t"));
+      single(), 5, true, complete, [&](int k) { ran.push_back(k); }, "t", "here"));
   EXPECT_EQ(ran, (std::vector<int>{1, 3}));
 }
 
@@ -50,7 +50,7 @@ TEST(ProcessGroup, AFailingPartIsReportedAndTheOthersStillRun) {
         if (k == 1) throw std::runtime_error("disk full");
         ran.push_back(k);
       },
-      "t");
+      "t", "here");
   EXPECT_FALSE(ok);
   EXPECT_EQ(ran, (std::vector<int>{0, 2, 3}));
 }

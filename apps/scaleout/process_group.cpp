@@ -85,7 +85,7 @@ std::string part_name(int k, int n) {
 
 bool run_parts(const ProcessGroup& group, int parts, bool resume,
                const std::function<bool(int)>& complete, const std::function<void(int)>& run,
-               const std::string& what) {
+               const std::string& what, const std::string& kept_in) {
   bool ok = true;
   for (int k = group.rank(); k < parts; k += group.size()) {
     try {
@@ -102,7 +102,13 @@ bool run_parts(const ProcessGroup& group, int parts, bool resume,
     }
   }
   std::fflush(stdout);
-  return group.all(ok);
+  const bool all_done = group.all(ok);
+  if (!all_done && group.rank() == 0)
+    std::fprintf(stderr,
+                 "auvnav: %s: some parts failed; the completed ones are kept in %s, re-run with "
+                 "--resume to do only the rest\n",
+                 what.c_str(), kept_in.c_str());
+  return all_done;
 }
 
 }  // namespace auvnav::apps

@@ -35,10 +35,11 @@ class ProcessGroup {
 
 // Parts 0..parts-1 of a job spread over the group: part k runs on rank k % size. With `resume`,
 // parts for which `complete(k)` holds are skipped. A part that throws is reported with its rank
-// and message and the others go on. Returns, on every rank, whether every part is now complete.
+// and message and the others go on. Returns, on every rank, whether every part is now complete;
+// when not, rank 0 says that the completed parts are kept in `kept_in` for a --resume.
 bool run_parts(const ProcessGroup& group, int parts, bool resume,
                const std::function<bool(int)>& complete, const std::function<void(int)>& run,
-               const std::string& what);
+               const std::string& what, const std::string& kept_in);
 
 // "part-0003-of-0008": the name of part k of n in a parts folder.
 std::string part_name(int k, int n);

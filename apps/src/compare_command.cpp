@@ -192,16 +192,9 @@ int compare_in_parts(const CompareOptions& o, const CompareJob& job, const Proce
                     records.size());
         std::fflush(stdout);
       },
-      "compare");
+      "compare", dir.string());
   const double wall = group.max(seconds_since(t0));
-  if (!complete) {
-    if (group.rank() == 0)
-      std::fprintf(stderr,
-                   "auvnav: compare: some parts failed; the completed ones are kept in %s, "
-                   "re-run with --resume to fly only the rest\n",
-                   dir.c_str());
-    return 1;
-  }
+  if (!complete) return 1;
   if (group.rank() != 0) return 0;
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<std::string> dirs;

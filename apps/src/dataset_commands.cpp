@@ -146,17 +146,10 @@ int collect_in_parts(const CollectOptions& o, const CollectJob& job, const Proce
                     d.size());
         std::fflush(stdout);
       },
-      "collect");
+      "collect", dir.string());
   const double fly_wall =
       group.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  if (!complete) {
-    if (group.rank() == 0)
-      std::fprintf(stderr,
-                   "auvnav: collect: some parts failed; the completed ones are kept in %s, "
-                   "re-run with --resume to fly only the rest\n",
-                   dir.c_str());
-    return 1;
-  }
+  if (!complete) return 1;
   if (group.rank() != 0) return 0;
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<learning::Dataset> parts;

@@ -285,15 +285,8 @@ int run_sweep_command(const SweepOptions& o, const std::string& command_line,
                     result.at("wall_seconds").get<double>());
         std::fflush(stdout);
       },
-      "sweep run");
-  if (!complete) {
-    if (group.rank() == 0)
-      std::fprintf(stderr,
-                   "auvnav: sweep: some runs failed; finished runs are kept in %s, re-run with "
-                   "--resume to continue the rest\n",
-                   o.out.c_str());
-    return 1;
-  }
+      "sweep", o.out);
+  if (!complete) return 1;
   if (group.rank() == 0) write_table(o, s);
   return 0;
 }

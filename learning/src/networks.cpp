@@ -86,14 +86,6 @@ Critics::Critics(int obs, int act, int hidden, int layers, int members)
     p.set_requires_grad(false);
 }
 
-torch::Tensor Critics::q(const torch::Tensor& obs, const torch::Tensor& act) {
-  return online->forward(torch::cat({obs, act}, 1));
-}
-
-torch::Tensor Critics::q_target(const torch::Tensor& obs, const torch::Tensor& act) {
-  return target->forward(torch::cat({obs, act}, 1));
-}
-
 void Critics::soft_update(double tau) {
   torch::NoGradGuard guard;
   auto src = online->parameters(), dst = target->parameters();

@@ -48,8 +48,6 @@ TORCH_MODULE(Actor);
 struct Critics {
   EnsembleMlp online{nullptr}, target{nullptr};
   Critics(int obs, int act, int hidden, int layers, int members = 2);
-  torch::Tensor q(const torch::Tensor& obs, const torch::Tensor& act);         // [E, B, 1]
-  torch::Tensor q_target(const torch::Tensor& obs, const torch::Tensor& act);  // [E, B, 1]
   void soft_update(double tau);
 };
 
