@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/allocator.hpp>
 #include <auvnav/learning/critic_pass.hpp>
 #include <auvnav/learning/environment.hpp>
 #include <auvnav/learning/greedy_policy.hpp>
@@ -167,32 +168,42 @@ void BM_EnvironmentStep(benchmark::State& state) {
 }
 BENCHMARK(BM_EnvironmentStep);
 
-// PyTorch's figures, printed beside ours.
+// PyTorch's figures, printed beside ours: as a user runs it, and with the allocator settings
+// that keep_freed_memory_for_reuse gives our process (glibc tunables), so that the comparison
+// shows what is the allocator and what is the code.
 void report_pytorch_reference() {
+  const std::string same_allocator =
+      "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=268435456:glibc.malloc.trim_threshold="
+      "1073741824 ";
   for (const auto& [threads, cql] : {std::pair{1, 0}, {2, 0}, {1, 10}, {2, 10}}) {
-    const std::string cmd = "OMP_WAIT_POLICY=PASSIVE /usr/bin/python3 " AUVNAV_BENCH_DIR
-                            "/reference/sac_update.py --threads " +
-                            std::to_string(threads) + " --cql " + std::to_string(cql) +
-                            (cql ? " --updates 30" : "") + " 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[512];
-    while (p && std::fgets(buf, sizeof buf, p))
-      out += buf;
-    const int rc = p ? ::pclose(p) : -1;
-    try {
-      const nlohmann::json j = nlohmann::json::parse(out.substr(out.rfind('{')));
-      std::printf(
-          "PyTorch %s reference, %d thread(s): %s update %.2f ms, batch-1 inference %.1f us\n",
-          j.at("torch").get<std::string>().c_str(), threads,
-          cql ? "CQL(H) (10 sampled actions of each kind)" : "SAC", j.at("update_ms").get<double>(),
-          j.at("inference_us").get<double>());
-    } catch (const std::exception&) {
-      std::printf(
-          "PyTorch reference unavailable (exit %d): install python3-torch (scripts/bench.sh "
-          "does)\n",
-          rc);
-      return;
+    for (const bool tuned : {false, true}) {
+      const std::string cmd = (tuned ? same_allocator : "") +
+                              "OMP_WAIT_POLICY=PASSIVE /usr/bin/python3 " AUVNAV_BENCH_DIR
+                              "/reference/sac_update.py --threads " +
+                              std::to_string(threads) + " --cql " + std::to_string(cql) +
+                              (cql ? " --updates 30" : "") + " 2>&1";
+      FILE* p = ::popen(cmd.c_str(), "r");
+      std::string out;
+      char buf[512];
+      while (p && std::fgets(buf, sizeof buf, p))
+        out += buf;
+      const int rc = p ? ::pclose(p) : -1;
+      try {
+        const nlohmann::json j = nlohmann::json::parse(out.substr(out.rfind('{')));
+        std::printf(
+            "PyTorch %s reference, %d thread(s), %s: %s update %.2f ms, batch-1 inference "
+            "%.1f us\n",
+            j.at("torch").get<std::string>().c_str(), threads,
+            tuned ? "our allocator settings" : "default allocator",
+            cql ? "CQL(H) (10 sampled actions of each kind)" : "SAC",
+            j.at("update_ms").get<double>(), j.at("inference_us").get<double>());
+      } catch (const std::exception&) {
+        std::printf(
+            "PyTorch reference unavailable (exit %d): install python3-torch (scripts/bench.sh "
+            "does)\n",
+            rc);
+        return;
+      }
     }
   }
 }
@@ -200,6 +211,7 @@ void report_pytorch_reference() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  auvnav::learning::keep_freed_memory_for_reuse();  // as the auvnav trainer runs
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <auvnav/learning/environment.hpp>
+#include <auvnav/learning/flat_adam.hpp>
 #include <auvnav/learning/sac.hpp>
 #include <auvnav/learning/train_sac.hpp>
 
@@ -185,11 +186,54 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   SacAgent other(tiny(), 99);
   other.load((dir / "agent").string());
   EXPECT_TRUE(torch::equal(agent.greedy(probe), other.greedy(probe)));
+  // The loaded agent's optimizers still move its networks: both continue alike.
+  sim::Rng ra(6), rb(6);
+  const Batch batch = replay.sample(32, rng);
+  agent.update(batch, ra);
+  other.update(batch, rb);
+  EXPECT_FALSE(torch::equal(loaded->greedy(probe), other.greedy(probe)));
+  EXPECT_TRUE(torch::equal(agent.greedy(probe), other.greedy(probe)));
   replay.save((dir / "replay.bin").string());
   ReplayBuffer again(1000);
   again.load((dir / "replay.bin").string());
   sim::Rng r1(5), r2(5);
   EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
+}
+
+// The flat Adam against LibTorch's Adam on the same parameters and gradients.
+TEST(FlatAdam, FollowsTorchAdamOnTheModulesOwnParameters) {
+  torch::manual_seed(3);
+  torch::nn::Linear a(5, 4), b(5, 4);
+  {
+    torch::NoGradGuard guard;
+    for (std::size_t i = 0; i < a->parameters().size(); ++i)
+      b->parameters()[i].copy_(a->parameters()[i]);
+  }
+  torch::optim::Adam reference(a->parameters(), torch::optim::AdamOptions(1e-2));
+  FlatParameters flat(b->parameters());
+  FlatAdam adam(flat, 1e-2);
+  EXPECT_EQ(flat.size(), 5 * 4 + 4);
+  const torch::Tensor x = torch::randn({16, 5}), start = b->weight.clone();
+  for (int step = 0; step < 50; ++step) {  // moves each weight by up to 0.5: float rounding adds up
+    reference.zero_grad();
+    a->forward(x).pow(3).sum().backward();
+    reference.step();
+    flat.zero_grad();
+    b->forward(x).pow(3).sum().backward();  // autograd writes into the flat gradients
+    adam.step();
+  }
+  EXPECT_EQ(adam.steps(), 50);
+  for (std::size_t i = 0; i < a->parameters().size(); ++i)
+    EXPECT_TRUE(torch::allclose(a->parameters()[i], b->parameters()[i], 1e-5, 2e-5))
+        << i << ": " << (a->parameters()[i] - b->parameters()[i]).abs().max().item<double>();
+  EXPECT_FALSE(torch::allclose(start, b->weight));
+}
+
+TEST(FlatAdam, PolyakUpdateMixesTheBuffers) {
+  torch::Tensor t = torch::full({3}, 1.0f), o = torch::full({3}, 3.0f);
+  FlatParameters target({t}), online({o});
+  polyak_update(target, online, 0.25);
+  EXPECT_TRUE(torch::allclose(t, torch::full({3}, 1.5f)));  // 0.75 * 1 + 0.25 * 3
 }
 
 TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {

@@ -10,6 +10,7 @@
 #include <fcl/config.h>
 #include <torch/version.h>
 
+#include <auvnav/learning/allocator.hpp>
 #include <auvnav/planners/planner.hpp>
 
 #include "compare_command.hpp"
@@ -157,6 +158,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
     if (app.got_subcommand("plot")) return auvnav::apps::run_plot_command(plot_dir);
+    auvnav::learning::keep_freed_memory_for_reuse();
     std::string command_line;
     for (int i = 0; i < argc; ++i)
       command_line += (i ? " " : "") + std::string(argv[i]);

@@ -86,11 +86,4 @@ Critics::Critics(int obs, int act, int hidden, int layers, int members)
     p.set_requires_grad(false);
 }
 
-void Critics::soft_update(double tau) {
-  torch::NoGradGuard guard;
-  auto src = online->parameters(), dst = target->parameters();
-  for (std::size_t i = 0; i < src.size(); ++i)
-    dst[i].mul_(1.0 - tau).add_(src[i], tau);
-}
-
 }  // namespace auvnav::learning

@@ -19,20 +19,6 @@ void save_atomically(const T& thing, const fs::path& path) {
   sim::write_file_atomically(path, out.str());
 }
 
-void save_optimizer(const torch::optim::Optimizer& opt, const fs::path& path) {
-  torch::serialize::OutputArchive archive;
-  opt.save(archive);
-  std::ostringstream out(std::ios::binary);
-  archive.save_to(out);
-  sim::write_file_atomically(path, out.str());
-}
-
-void load_optimizer(torch::optim::Optimizer& opt, const fs::path& path) {
-  torch::serialize::InputArchive archive;
-  archive.load_from(path.string());
-  opt.load(archive);
-}
-
 }  // namespace
 
 nlohmann::json SacConfig::to_json() const {
@@ -153,15 +139,13 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
       }()),
       critics_(kObservationWidth, kActionWidth, c.hidden, c.layers) {
   log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
-  actor_opt_ = std::make_unique<torch::optim::Adam>(actor_->parameters(),
-                                                    torch::optim::AdamOptions(c.actor_lr));
-  critic_opt_ = std::make_unique<torch::optim::Adam>(critics_.online->parameters(),
-                                                     torch::optim::AdamOptions(c.critic_lr));
-  alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
-                                                    torch::optim::AdamOptions(c.alpha_lr));
   log_cql_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
-  cql_weight_opt_ = std::make_unique<torch::optim::Adam>(
-      std::vector<torch::Tensor>{log_cql_weight_}, torch::optim::AdamOptions(c.critic_lr));
+  actor_opt_ = std::make_unique<Optimized>(actor_->parameters(), c.actor_lr);
+  critic_opt_ = std::make_unique<Optimized>(critics_.online->parameters(), c.critic_lr);
+  alpha_opt_ = std::make_unique<Optimized>(std::vector<torch::Tensor>{log_alpha_}, c.alpha_lr);
+  cql_weight_opt_ =
+      std::make_unique<Optimized>(std::vector<torch::Tensor>{log_cql_weight_}, c.critic_lr);
+  target_params_ = FlatParameters(critics_.target->parameters());
 }
 
 // The CQL(H) term for both critics, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
@@ -182,9 +166,9 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
     // Lagrange: the weight grows while the gap exceeds its target and shrinks below it.
     const torch::Tensor w = log_cql_weight_.exp().clamp(0.0, 1e6);
     const torch::Tensor weight_loss = -(w * (gap - cql_.target_gap)).sum();
-    cql_weight_opt_->zero_grad();
+    cql_weight_opt_->params.zero_grad();
     weight_loss.backward();
-    cql_weight_opt_->step();
+    cql_weight_opt_->adam.step();
     weight = w.item<double>();
     offset = cql_.target_gap;
   }
@@ -242,9 +226,9 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   torch::Tensor grad_q = torch::zeros_like(q);
   grad_q.select(2, 0).copy_(diff / static_cast<double>(n));
   if (cql_.enabled) critic_loss += conservative_penalty(q, log_density, grad_q, stats);
-  critic_opt_->zero_grad();
+  critic_opt_->params.zero_grad();
   critic_backward(*critics_.online, tape, grad_q, true, false);
-  critic_opt_->step();
+  critic_opt_->adam.step();
 
   // Actor: maximize min Q - alpha log pi. dQ/da comes from the critics' backward pass; the
   // actor's own graph takes it as the gradient of its action.
@@ -277,17 +261,17 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
     }
   }
   ++updates_;
-  actor_opt_->zero_grad();
+  actor_opt_->params.zero_grad();
   actor_loss.backward();
-  actor_opt_->step();
+  actor_opt_->adam.step();
 
   // Temperature: keep the policy's entropy near the target.
   const torch::Tensor alpha_loss = -(log_alpha_ * (logp.detach() + config_.target_entropy)).mean();
-  alpha_opt_->zero_grad();
+  alpha_opt_->params.zero_grad();
   alpha_loss.backward();
-  alpha_opt_->step();
+  alpha_opt_->adam.step();
 
-  critics_.soft_update(config_.tau);
+  polyak_update(target_params_, critic_opt_->params, config_.tau);
   stats.critic_loss = critic_loss;
   stats.actor_loss = actor_loss_value;
   stats.alpha = alpha_value;
@@ -312,14 +296,14 @@ void SacAgent::save(const std::string& dir) const {
   save_atomically(critics_.online, fs::path(dir) / "critics.pt");
   save_atomically(critics_.target, fs::path(dir) / "critics_target.pt");
   save_atomically(log_alpha_, fs::path(dir) / "log_alpha.pt");
-  save_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
-  save_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
-  save_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+  actor_opt_->adam.save((fs::path(dir) / "actor_adam.pt").string());
+  critic_opt_->adam.save((fs::path(dir) / "critic_adam.pt").string());
+  alpha_opt_->adam.save((fs::path(dir) / "alpha_adam.pt").string());
   if (cql_.enabled) {
     save_atomically(torch::full({1}, static_cast<double>(updates_), torch::kFloat64),
                     fs::path(dir) / "updates.pt");
     save_atomically(log_cql_weight_, fs::path(dir) / "log_cql_weight.pt");
-    save_optimizer(*cql_weight_opt_, fs::path(dir) / "cql_weight_opt.pt");
+    cql_weight_opt_->adam.save((fs::path(dir) / "cql_weight_adam.pt").string());
   }
 }
 
@@ -335,9 +319,13 @@ void SacAgent::load(const std::string& dir) {
   }
   for (auto& p : critics_.target->parameters())
     p.set_requires_grad(false);
-  load_optimizer(*actor_opt_, fs::path(dir) / "actor_opt.pt");
-  load_optimizer(*critic_opt_, fs::path(dir) / "critic_opt.pt");
-  load_optimizer(*alpha_opt_, fs::path(dir) / "alpha_opt.pt");
+  // torch::load gave the parameters new storage: back into the flat buffers.
+  actor_opt_->params.rebind();
+  critic_opt_->params.rebind();
+  target_params_.rebind();
+  actor_opt_->adam.load((fs::path(dir) / "actor_adam.pt").string());
+  critic_opt_->adam.load((fs::path(dir) / "critic_adam.pt").string());
+  alpha_opt_->adam.load((fs::path(dir) / "alpha_adam.pt").string());
   if (cql_.enabled) {
     torch::Tensor n;
     torch::load(n, (fs::path(dir) / "updates.pt").string());
@@ -346,7 +334,7 @@ void SacAgent::load(const std::string& dir) {
     torch::load(w, (fs::path(dir) / "log_cql_weight.pt").string());
     torch::NoGradGuard guard;
     log_cql_weight_.copy_(w);
-    load_optimizer(*cql_weight_opt_, fs::path(dir) / "cql_weight_opt.pt");
+    cql_weight_opt_->adam.load((fs::path(dir) / "cql_weight_adam.pt").string());
   }
 }
 

@@ -48,7 +48,6 @@ TORCH_MODULE(Actor);
 struct Critics {
   EnsembleMlp online{nullptr}, target{nullptr};
   Critics(int obs, int act, int hidden, int layers, int members = 2);
-  void soft_update(double tau);
 };
 
 }  // namespace auvnav::learning

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/flat_adam.hpp>
 #include <auvnav/learning/networks.hpp>
 #include <auvnav/learning/replay.hpp>
 
@@ -62,6 +63,8 @@ struct UpdateStats {
 class SacAgent {
  public:
   explicit SacAgent(const SacConfig& config, std::uint64_t seed, const CqlConfig& cql = {});
+  SacAgent(const SacAgent&) = delete;
+  SacAgent& operator=(const SacAgent&) = delete;
 
   // One gradient step on each of critics, actor and temperature, then the target update.
   // All sampling noise comes from `rng`, so a run is reproducible and resumable.
@@ -91,7 +94,14 @@ class SacAgent {
   torch::Tensor log_alpha_;
   torch::Tensor log_cql_weight_;  // Lagrange variant
   long updates_ = 0;              // for bc_steps; saved with the networks
-  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
+  // Parameters with their optimizer, boxed so that the optimizer's pointer stays valid.
+  struct Optimized {
+    FlatParameters params;
+    FlatAdam adam;
+    Optimized(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
+  };
+  std::unique_ptr<Optimized> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
+  FlatParameters target_params_;  // the target critics, for the Polyak update
 };
 
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
