@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <auvnav/learning/actor_pass.hpp>
 #include <auvnav/learning/environment.hpp>
 #include <auvnav/learning/flat_adam.hpp>
 #include <auvnav/learning/sac.hpp>
@@ -198,6 +199,46 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   again.load((dir / "replay.bin").string());
   sim::Rng r1(5), r2(5);
   EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
+}
+
+// The hand-written actor passes against ActorImpl's own forward and LibTorch's autograd, with
+// log stds on both sides of the clamp and logged actions on the box's faces.
+TEST(ActorPass, MatchesAutogradOnTheModule) {
+  torch::manual_seed(11);
+  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  {
+    torch::NoGradGuard guard;
+    actor->head->bias.narrow(0, kActionWidth, 1).fill_(2.5);  // above the clamp for most rows
+  }
+  const long n = 8;
+  const torch::Tensor obs = torch::randn({n, kObservationWidth});
+  const torch::Tensor noise = torch::randn({n, kActionWidth});
+  torch::Tensor data = torch::rand({n, kActionWidth}) * 2 - 1;
+  data[0][1] = 1.0f;
+  data[1][2] = -1.0f;
+  const torch::Tensor grad_action = torch::randn({n, kActionWidth});
+  const double grad_logp = 0.3, grad_data = -0.7;
+
+  const auto [action, logp] = actor->sample(obs, noise);
+  const torch::Tensor data_logp = actor->log_prob(obs, data);
+  ((action * grad_action).sum() + grad_logp * logp.sum() + grad_data * data_logp.sum()).backward();
+  std::vector<torch::Tensor> reference;
+  for (const auto& p : actor->parameters()) {
+    reference.push_back(p.grad().clone());
+    p.mutable_grad().zero_();
+  }
+  ActorTape tape;
+  const ActorSample s = actor_forward(*actor, obs, noise, data, &tape);
+  EXPECT_TRUE(torch::allclose(s.action, action.detach(), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(s.log_prob, logp.detach(), 1e-5, 1e-5));
+  EXPECT_TRUE(torch::allclose(s.data_log_prob, data_logp.detach(), 1e-5, 1e-4));
+  actor_backward(*actor, tape, grad_action, grad_logp, grad_data);
+  const auto params = actor->parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    EXPECT_GT(reference[i].abs().max().item<double>(), 0.0) << i;
+    EXPECT_TRUE(torch::allclose(params[i].grad(), reference[i], 1e-4, 1e-5))
+        << i << ": " << (params[i].grad() - reference[i]).abs().max().item<double>();
+  }
 }
 
 // The flat Adam against LibTorch's Adam on the same parameters and gradients.

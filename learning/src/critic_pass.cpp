@@ -5,14 +5,6 @@
 namespace auvnav::learning {
 namespace {
 
-void accumulate(const torch::Tensor& param, const torch::Tensor& grad) {
-  torch::Tensor& g = param.mutable_grad();
-  if (g.defined())
-    g.add_(grad);
-  else
-    g = grad.clone();
-}
-
 // The weights as the pass multiplies them.
 std::vector<torch::Tensor> cast(const std::vector<torch::Tensor>& ts, bool bf16) {
   if (!bf16) return ts;
@@ -82,8 +74,8 @@ torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
   for (std::size_t l = w.size() - 1; l >= 1; --l) {
     const torch::Tensor& input = tape.hidden[l - 1];
     if (params) {
-      accumulate(params_w[l], torch::bmm(input.transpose(1, 2), g).to(torch::kFloat));
-      accumulate(params_b[l], g.sum(1, true, torch::kFloat));
+      add_to_grad(params_w[l], torch::bmm(input.transpose(1, 2), g).to(torch::kFloat));
+      add_to_grad(params_b[l], g.sum(1, true, torch::kFloat));
     }
     // Through the layer, then through the ReLU that made its input (zero where it was cut).
     g = torch::threshold_backward(torch::bmm(g, w[l].transpose(1, 2)), input, 0);
@@ -91,11 +83,11 @@ torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
   if (params) {
     const long h = g.size(2);
     const torch::Tensor per_state = g.view({e, n, m, h}).sum(2);  // the shared state half
-    accumulate(params_w[0], torch::cat({torch::bmm(tape.states.transpose(1, 2), per_state),
+    add_to_grad(params_w[0], torch::cat({torch::bmm(tape.states.transpose(1, 2), per_state),
                                         torch::bmm(tape.actions.transpose(1, 2), g)},
                                        1)
                                 .to(torch::kFloat));
-    accumulate(params_b[0], per_state.sum(1, true, torch::kFloat));
+    add_to_grad(params_b[0], per_state.sum(1, true, torch::kFloat));
   }
   if (!action_grad) return {};
   return torch::bmm(g, w[0].narrow(1, s_dim, a_dim).transpose(1, 2))

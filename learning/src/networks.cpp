@@ -76,6 +76,14 @@ torch::Tensor ActorImpl::log_prob(torch::Tensor obs, torch::Tensor action) {
   return (-0.5 * z.pow(2) - log_std - 0.5 * log_2pi - torch::log1p(-a.pow(2))).sum(1, true);
 }
 
+void add_to_grad(const torch::Tensor& param, const torch::Tensor& grad) {
+  torch::Tensor& g = param.mutable_grad();
+  if (g.defined())
+    g.add_(grad);
+  else
+    g = grad.clone();
+}
+
 Critics::Critics(int obs, int act, int hidden, int layers, int members)
     : online(members, obs + act, hidden, layers, 1), target(members, obs + act, hidden, layers, 1) {
   torch::NoGradGuard guard;

@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <auvnav/learning/actor_pass.hpp>
 #include <auvnav/learning/critic_pass.hpp>
 #include <auvnav/learning/sac.hpp>
 #include <auvnav/sim/files.hpp>
@@ -184,8 +185,7 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
-  const torch::Tensor alpha = log_alpha_.exp().detach();
-  const double alpha_value = alpha.item<double>();
+  const double alpha_value = std::exp(log_alpha_.item<double>());
   UpdateStats stats;
 
   // Critics: soft Bellman backup from the target twins' minimum, and for CQL the penalty over
@@ -193,7 +193,8 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   torch::Tensor target, actions = b.act.unsqueeze(1), log_density;
   {
     torch::NoGradGuard guard;
-    const auto [next_action, next_logp] = actor_->sample(b.next_obs, noise_next);
+    const ActorSample next = actor_forward(*actor_, b.next_obs, noise_next, {}, nullptr);
+    const torch::Tensor &next_action = next.action, &next_logp = next.log_prob;
     const torch::Tensor next_q =
         std::get<0>(critic_forward(*critics_.target, b.next_obs, next_action.unsqueeze(1), nullptr,
                                    config_.bfloat16)
@@ -206,10 +207,12 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
       float* p = uniform.data_ptr<float>();
       for (long i = 0; i < n * k * kActionWidth; ++i)
         p[i] = static_cast<float>(rng.uniform(-1, 1));
-      const auto [a_now, logp_now] =
-          actor_->sample(b.obs.repeat_interleave(k, 0), normal_noise(n * k, kActionWidth, rng));
-      const auto [a_next, logp_next] = actor_->sample(b.next_obs.repeat_interleave(k, 0),
-                                                      normal_noise(n * k, kActionWidth, rng));
+      const ActorSample now = actor_forward(*actor_, b.obs.repeat_interleave(k, 0),
+                                            normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+      const ActorSample later = actor_forward(*actor_, b.next_obs.repeat_interleave(k, 0),
+                                              normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+      const torch::Tensor &a_now = now.action, &logp_now = now.log_prob;
+      const torch::Tensor &a_next = later.action, &logp_next = later.log_prob;
       actions = torch::cat(
           {actions, uniform, a_now.view({n, k, kActionWidth}), a_next.view({n, k, kActionWidth})},
           1);
@@ -230,53 +233,57 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   critic_backward(*critics_.online, tape, grad_q, true, false);
   critic_opt_->adam.step();
 
-  // Actor: maximize min Q - alpha log pi. dQ/da comes from the critics' backward pass; the
-  // actor's own graph takes it as the gradient of its action.
-  const auto [action, logp] = actor_->sample(b.obs, noise_now);
+  // Actor: maximize min Q - alpha log pi (and, for CQL, clone the data), by the hand-written
+  // passes of both networks: dQ/da from the critics' backward pass enters the actor's.
+  const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;  // CQL's warm start
+  const bool clone_term = cql_.enabled && (cloning || cql_.bc_weight > 0);
+  ActorTape actor_tape;
+  const ActorSample pi =
+      actor_forward(*actor_, b.obs, noise_now, clone_term ? b.act : torch::Tensor(), &actor_tape);
   CriticTape pi_tape;
-  const torch::Tensor q_pi = critic_forward(*critics_.online, b.obs, action.detach().unsqueeze(1),
-                                            &pi_tape, config_.bfloat16);
+  const torch::Tensor q_pi =
+      critic_forward(*critics_.online, b.obs, pi.action.unsqueeze(1), &pi_tape, config_.bfloat16);
   const auto [q_min, which] = q_pi.min(0);  // [B, 1]
-  // CQL's warm start: clone the logged actions before trusting the critics (CQL authors' code).
-  const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;
-  torch::Tensor actor_loss;
-  double actor_loss_value;
+  const double per_row = 1.0 / static_cast<double>(n),
+               mean_logp = pi.log_prob.mean().item<double>();
+  double actor_loss = alpha_value * mean_logp;
+  torch::Tensor da;  // dL/daction
+  double grad_data = 0;
   if (cloning) {
-    actor_loss = (alpha * logp - actor_->log_prob(b.obs, b.act)).mean();
-    actor_loss_value = actor_loss.item<double>();
+    // alpha log pi - log pi(a_data), before trusting the critics (CQL authors' code).
+    actor_loss -= pi.data_log_prob.mean().item<double>();
+    grad_data = -per_row;
   } else {
     // d(-mean_B min_E Q)/dQ: -1/B on the smaller twin of each state.
     const torch::Tensor grad_pi =
-        -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) /
-        static_cast<double>(n);
-    const torch::Tensor da =
-        critic_backward(*critics_.online, pi_tape, grad_pi, false, true).sum(0).view({n, -1});
-    actor_loss = (alpha * logp).mean() + (action * da).sum();
-    actor_loss_value = (alpha * logp.detach() - q_min).mean().item<double>();
-    if (cql_.enabled && cql_.bc_weight > 0) {
-      const double q_size = q_min.abs().mean().item<double>();
-      const torch::Tensor bc = -cql_.bc_weight * q_size * actor_->log_prob(b.obs, b.act).mean();
-      actor_loss = actor_loss + bc;
-      actor_loss_value += bc.item<double>();
+        -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) *
+        per_row;
+    da = critic_backward(*critics_.online, pi_tape, grad_pi, false, true).sum(0).view({n, -1});
+    actor_loss -= q_min.mean().item<double>();
+    if (clone_term) {
+      // TD3+BC's term: - bc_weight mean|Q| log pi(a_data), |Q| held constant.
+      const double weight = cql_.bc_weight * q_min.abs().mean().item<double>();
+      actor_loss -= weight * pi.data_log_prob.mean().item<double>();
+      grad_data = -weight * per_row;
     }
   }
   ++updates_;
   actor_opt_->params.zero_grad();
-  actor_loss.backward();
+  actor_backward(*actor_, actor_tape, da, alpha_value * per_row, grad_data);
   actor_opt_->adam.step();
 
-  // Temperature: keep the policy's entropy near the target.
-  const torch::Tensor alpha_loss = -(log_alpha_ * (logp.detach() + config_.target_entropy)).mean();
+  // Temperature: keep the policy's entropy near the target. The loss
+  // -mean(log_alpha (log pi + target entropy)) has the gradient -mean(log pi) - target entropy.
   alpha_opt_->params.zero_grad();
-  alpha_loss.backward();
+  log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
   alpha_opt_->adam.step();
 
   polyak_update(target_params_, critic_opt_->params, config_.tau);
   stats.critic_loss = critic_loss;
-  stats.actor_loss = actor_loss_value;
+  stats.actor_loss = actor_loss;
   stats.alpha = alpha_value;
   stats.q_mean = q_min.mean().item<double>();
-  stats.entropy = -logp.mean().item<double>();
+  stats.entropy = -mean_logp;
   return stats;
 }
 

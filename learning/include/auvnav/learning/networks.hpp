@@ -45,6 +45,10 @@ class ActorImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Actor);
 
+// param.grad += grad (creating the grad if there is none): the hand-written passes'
+// (actor_pass.hpp, critic_pass.hpp) way of handing gradients to the optimizers.
+void add_to_grad(const torch::Tensor& param, const torch::Tensor& grad);
+
 struct Critics {
   EnsembleMlp online{nullptr}, target{nullptr};
   Critics(int obs, int act, int hidden, int layers, int members = 2);

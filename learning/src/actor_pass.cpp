@@ -1,0 +1,91 @@
+#include <cmath>
+
+#include <auvnav/learning/actor_pass.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+constexpr double kMinLogStd = -5.0, kMaxLogStd = 2.0;  // ActorImpl::forward's clamp
+
+// The body's linear layers, then the head.
+std::vector<torch::nn::LinearImpl*> linear_layers(ActorImpl& actor) {
+  std::vector<torch::nn::LinearImpl*> layers;
+  for (const auto& module : actor.body->children())
+    if (auto* linear = dynamic_cast<torch::nn::LinearImpl*>(module.get())) layers.push_back(linear);
+  layers.push_back(actor.head.get());
+  return layers;
+}
+
+}  // namespace
+
+ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torch::Tensor& noise,
+                          const torch::Tensor& data_actions, ActorTape* tape) {
+  torch::NoGradGuard guard;
+  const auto layers = linear_layers(actor);
+  if (tape) {
+    tape->input = obs;
+    tape->hidden.clear();
+  }
+  torch::Tensor x = obs;
+  for (std::size_t l = 0; l + 1 < layers.size(); ++l) {
+    x = torch::addmm(layers[l]->bias, x, layers[l]->weight.t()).relu_();
+    if (tape) tape->hidden.push_back(x);
+  }
+  const torch::Tensor out = torch::addmm(layers.back()->bias, x, layers.back()->weight.t());
+  const long a_dim = actor.act_dim;
+  const torch::Tensor mean = out.narrow(1, 0, a_dim), raw = out.narrow(1, a_dim, a_dim);
+  const torch::Tensor log_std = raw.clamp(kMinLogStd, kMaxLogStd);
+  const torch::Tensor std = log_std.exp();
+  const torch::Tensor pre = mean + std * noise;
+  const double log_2pi = std::log(2.0 * M_PI);
+  ActorSample s;
+  s.action = pre.tanh();
+  // As ActorImpl::sample: the Gaussian's density, then the tanh's change of variables.
+  s.log_prob = (-0.5 * noise.pow(2) - log_std - 0.5 * log_2pi).sum(1, true) -
+               (2.0 * (std::log(2.0) - pre - torch::softplus(-2.0 * pre))).sum(1, true);
+  if (data_actions.defined()) {
+    // As ActorImpl::log_prob.
+    const torch::Tensor a = data_actions.clamp(-1.0 + 1e-4, 1.0 - 1e-4);
+    const torch::Tensor z = (torch::atanh(a) - mean) / std;
+    s.data_log_prob =
+        (-0.5 * z.pow(2) - log_std - 0.5 * log_2pi - torch::log1p(-a.pow(2))).sum(1, true);
+    if (tape) tape->data_z = z;
+  }
+  if (tape) {
+    tape->log_std_raw = raw;
+    tape->std = std;
+    tape->noise = noise;
+    tape->action = s.action;
+  }
+  return s;
+}
+
+void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
+                    double grad_log_prob, double grad_data_log_prob) {
+  torch::NoGradGuard guard;
+  const torch::Tensor& a = tape.action;
+  // d log_prob / d pre = 2 tanh(pre) (the change of variables' derivative; the Gaussian term
+  // depends on the noise only), d action / d pre = 1 - action^2.
+  torch::Tensor g_pre = a * (2.0 * grad_log_prob);
+  if (grad_action.defined()) g_pre.addcmul_(grad_action, 1.0 - a * a);
+  // pre = mean + exp(log_std) noise; log_prob also holds -log_std directly.
+  torch::Tensor g_mean = g_pre;
+  torch::Tensor g_log_std = g_pre * tape.std * tape.noise - grad_log_prob;
+  if (grad_data_log_prob != 0.0) {
+    // data_log_prob = sum(-z^2 / 2 - log_std) + const, z = (atanh(a_data) - mean) / std.
+    g_mean = g_mean + (grad_data_log_prob * tape.data_z) / tape.std;
+    g_log_std.add_(tape.data_z * tape.data_z - 1.0, grad_data_log_prob);
+  }
+  g_log_std.mul_((tape.log_std_raw >= kMinLogStd).logical_and_(tape.log_std_raw <= kMaxLogStd));
+  torch::Tensor g = torch::cat({g_mean, g_log_std}, 1);
+  const auto layers = linear_layers(actor);
+  for (std::size_t l = layers.size(); l-- > 0;) {
+    const torch::Tensor& input = l == 0 ? tape.input : tape.hidden[l - 1];
+    add_to_grad(layers[l]->weight, g.t().mm(input));
+    add_to_grad(layers[l]->bias, g.sum(0));
+    // Through the layer, then the ReLU that made its input (zero where it cut).
+    if (l > 0) g = torch::threshold_backward(g.mm(layers[l]->weight), input, 0);
+  }
+}
+
+}  // namespace auvnav::learning
