@@ -50,6 +50,15 @@ void BM_SacUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(agent.update(batch, rng));
   state.counters["updates_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // The matrix arithmetic, B = 256 rows, in units of one network's forward pass: each twin's
+  // target pass (1), its online pass and backward (3), its pass at the policy's action and the
+  // backward to that action (2); the actor at s' (1), at s and its backward (3).
+  const double critic = 2.0 * (33 * 128 + 3 * 128 * 128 + 128),
+               actor = 2.0 * (30 * 128 + 3 * 128 * 128 + 128 * 6);
+  const double flop = 256.0 * (2.0 * 6.0 * critic + 4.0 * actor);
+  state.counters["GFLOP"] = flop / 1e9;
+  state.counters["GFLOP_per_s"] = benchmark::Counter(
+      flop * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SacUpdate)
     ->Args({1, 0})
@@ -173,7 +182,7 @@ BENCHMARK(BM_EnvironmentStep);
 // shows what is the allocator and what is the code.
 void report_pytorch_reference() {
   const std::string same_allocator =
-      "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=268435456:glibc.malloc.trim_threshold="
+      "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold="
       "1073741824 ";
   for (const auto& [threads, cql] : {std::pair{1, 0}, {2, 0}, {1, 10}, {2, 10}}) {
     for (const bool tuned : {false, true}) {

@@ -5,8 +5,10 @@
 namespace auvnav::learning {
 
 void keep_freed_memory_for_reuse() {
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);  // blocks up to 256 MB from the heap
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);    // the heap's free top kept up to 1 GB
+  // Blocks up to 32 MB (glibc's largest allowed threshold) from the heap, not fresh mmaps; the
+  // heap's free top kept up to 1 GB.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
 }  // namespace auvnav::learning
