@@ -241,6 +241,23 @@ TEST(ActorPass, MatchesAutogradOnTheModule) {
   }
 }
 
+// Several draws per state (CQL's proposals) equal the module's sample at repeated states.
+TEST(ActorPass, SeveralDrawsPerStateEqualSamplesAtRepeatedStates) {
+  torch::manual_seed(12);
+  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  const torch::Tensor obs = torch::randn({5, kObservationWidth});
+  const torch::Tensor noise = torch::randn({5 * 4, kActionWidth});
+  torch::NoGradGuard guard;
+  const auto [action, logp] = actor->sample(obs.repeat_interleave(4, 0), noise);
+  const ActorSample s = actor_forward(*actor, obs, noise, {}, nullptr);
+  EXPECT_TRUE(torch::allclose(s.action, action, 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(s.log_prob, logp, 1e-5, 1e-5));
+  ActorTape tape;
+  EXPECT_THROW(actor_forward(*actor, obs, noise, {}, &tape), std::invalid_argument);
+  EXPECT_THROW(actor_forward(*actor, obs, torch::randn({7, kActionWidth}), {}, nullptr),
+               std::invalid_argument);
+}
+
 // The flat Adam against LibTorch's Adam on the same parameters and gradients.
 TEST(FlatAdam, FollowsTorchAdamOnTheModulesOwnParameters) {
   torch::manual_seed(3);

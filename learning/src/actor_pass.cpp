@@ -1,4 +1,5 @@
 #include <cmath>
+#include <stdexcept>
 
 #include <auvnav/learning/actor_pass.hpp>
 
@@ -21,6 +22,11 @@ std::vector<torch::nn::LinearImpl*> linear_layers(ActorImpl& actor) {
 ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torch::Tensor& noise,
                           const torch::Tensor& data_actions, ActorTape* tape) {
   torch::NoGradGuard guard;
+  const bool one_draw = noise.size(0) == obs.size(0);
+  if (noise.size(0) % obs.size(0) != 0 || (!one_draw && (tape || data_actions.defined())))
+    throw std::invalid_argument(
+        "actor_forward: noise rows must be a multiple of the states' (several draws only "
+        "without a tape or logged actions)");
   const auto layers = linear_layers(actor);
   if (tape) {
     tape->input = obs;
@@ -33,7 +39,12 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
   }
   const torch::Tensor out = torch::addmm(layers.back()->bias, x, layers.back()->weight.t());
   const long a_dim = actor.act_dim;
-  const torch::Tensor mean = out.narrow(1, 0, a_dim), raw = out.narrow(1, a_dim, a_dim);
+  torch::Tensor mean = out.narrow(1, 0, a_dim), raw = out.narrow(1, a_dim, a_dim);
+  if (const long draws = noise.size(0) / obs.size(0); draws > 1) {
+    // Several draws per state (CQL's proposals): the network once, the Gaussian repeated.
+    mean = mean.repeat_interleave(draws, 0);
+    raw = raw.repeat_interleave(draws, 0);
+  }
   const torch::Tensor log_std = raw.clamp(kMinLogStd, kMaxLogStd);
   const torch::Tensor std = log_std.exp();
   const torch::Tensor pre = mean + std * noise;

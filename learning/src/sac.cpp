@@ -207,10 +207,10 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
       float* p = uniform.data_ptr<float>();
       for (long i = 0; i < n * k * kActionWidth; ++i)
         p[i] = static_cast<float>(rng.uniform(-1, 1));
-      const ActorSample now = actor_forward(*actor_, b.obs.repeat_interleave(k, 0),
-                                            normal_noise(n * k, kActionWidth, rng), {}, nullptr);
-      const ActorSample later = actor_forward(*actor_, b.next_obs.repeat_interleave(k, 0),
-                                              normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+      const ActorSample now =
+          actor_forward(*actor_, b.obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+      const ActorSample later =
+          actor_forward(*actor_, b.next_obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
       const torch::Tensor &a_now = now.action, &logp_now = now.log_prob;
       const torch::Tensor &a_next = later.action, &logp_next = later.log_prob;
       actions = torch::cat(

@@ -29,7 +29,8 @@ struct ActorSample {
 };
 
 // ActorImpl::sample (and, with `data_actions`, ActorImpl::log_prob of them) in one pass. With a
-// tape, keeps what actor_backward needs.
+// tape, keeps what actor_backward needs. `noise` may hold k rows per state [B k, A] (rows of a
+// state together, as repeat_interleave orders them): k draws each, the network run once.
 ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torch::Tensor& noise,
                           const torch::Tensor& data_actions, ActorTape* tape);
 
