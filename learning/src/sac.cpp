@@ -182,26 +182,43 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
 }
 
 UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
-  const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
+  const long n = b.obs.size(0);
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
-  const double alpha_value = std::exp(log_alpha_.item<double>());
+  const double alpha = std::exp(log_alpha_.item<double>());
   UpdateStats stats;
+  stats.alpha = alpha;
+  critic_step(b, noise_next, alpha, rng, stats);
+  const double mean_logp = actor_step(b, noise_now, alpha, stats);
+  ++updates_;
 
-  // Critics: soft Bellman backup from the target twins' minimum, and for CQL the penalty over
-  // sampled actions, all M = 1 + 3k actions of a state in one pass through both twins.
+  // Temperature: keep the policy's entropy near the target. The loss
+  // -mean(log_alpha (log pi + target entropy)) has the gradient -mean(log pi) - target entropy.
+  alpha_opt_->params.zero_grad();
+  log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
+  alpha_opt_->adam.step();
+
+  polyak_update(target_params_, critic_opt_->params, config_.tau);
+  stats.entropy = -mean_logp;
+  return stats;
+}
+
+// Critics: soft Bellman backup from the target twins' minimum, and for CQL the penalty over
+// sampled actions, all M = 1 + 3k actions of a state in one pass through both twins.
+void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha,
+                           sim::Rng& rng, UpdateStats& stats) {
+  const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
   torch::Tensor target, actions = b.act.unsqueeze(1), log_density;
   {
     torch::NoGradGuard guard;
     const ActorSample next = actor_forward(*actor_, b.next_obs, noise_next, {}, nullptr);
-    const torch::Tensor &next_action = next.action, &next_logp = next.log_prob;
     const torch::Tensor next_q =
-        std::get<0>(critic_forward(*critics_.target, b.next_obs, next_action.unsqueeze(1), nullptr,
+        std::get<0>(critic_forward(*critics_.target, b.next_obs, next.action.unsqueeze(1), nullptr,
                                    config_.bfloat16)
                         .min(0));
     const bool entropy = !cql_.enabled || cql_.backup_entropy;
     target = b.reward + config_.gamma * (1.0 - b.done) *
-                            (entropy ? next_q - alpha_value * next_logp : next_q);  // [B, 1]
+                            (entropy ? next_q - alpha * next.log_prob : next_q);  // [B, 1]
     if (cql_.enabled) {
       torch::Tensor uniform = torch::empty({n, k, kActionWidth});
       float* p = uniform.data_ptr<float>();
@@ -211,13 +228,11 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
           actor_forward(*actor_, b.obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
       const ActorSample later =
           actor_forward(*actor_, b.next_obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
-      const torch::Tensor &a_now = now.action, &logp_now = now.log_prob;
-      const torch::Tensor &a_next = later.action, &logp_next = later.log_prob;
-      actions = torch::cat(
-          {actions, uniform, a_now.view({n, k, kActionWidth}), a_next.view({n, k, kActionWidth})},
-          1);
+      actions = torch::cat({actions, uniform, now.action.view({n, k, kActionWidth}),
+                            later.action.view({n, k, kActionWidth})},
+                           1);
       log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
-                                logp_now.view({n, k}), logp_next.view({n, k})},
+                                now.log_prob.view({n, k}), later.log_prob.view({n, k})},
                                1);
     }
   }
@@ -225,33 +240,38 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   const torch::Tensor q =
       critic_forward(*critics_.online, b.obs, actions, &tape, config_.bfloat16);  // [E, B, M]
   const torch::Tensor diff = q.select(2, 0) - target.view({1, n});                // [E, B]
-  double critic_loss = 0.5 * diff.pow(2).mean(1).sum().item<double>();
+  stats.critic_loss = 0.5 * diff.pow(2).mean(1).sum().item<double>();
   torch::Tensor grad_q = torch::zeros_like(q);
   grad_q.select(2, 0).copy_(diff / static_cast<double>(n));
-  if (cql_.enabled) critic_loss += conservative_penalty(q, log_density, grad_q, stats);
+  if (cql_.enabled) stats.critic_loss += conservative_penalty(q, log_density, grad_q, stats);
   critic_opt_->params.zero_grad();
   critic_backward(*critics_.online, tape, grad_q, true, false);
   critic_opt_->adam.step();
+}
 
-  // Actor: maximize min Q - alpha log pi (and, for CQL, clone the data), by the hand-written
-  // passes of both networks: dQ/da from the critics' backward pass enters the actor's.
+// Actor: maximize min Q - alpha log pi (and, for CQL, clone the data), by the hand-written
+// passes of both networks: dQ/da from the critics' backward pass enters the actor's. Returns
+// the batch's mean log pi, for the temperature.
+double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
+                            UpdateStats& stats) {
+  const long n = b.obs.size(0);
   const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;  // CQL's warm start
   const bool clone_term = cql_.enabled && (cloning || cql_.bc_weight > 0);
   ActorTape actor_tape;
   const ActorSample pi =
-      actor_forward(*actor_, b.obs, noise_now, clone_term ? b.act : torch::Tensor(), &actor_tape);
+      actor_forward(*actor_, b.obs, noise, clone_term ? b.act : torch::Tensor(), &actor_tape);
   CriticTape pi_tape;
   const torch::Tensor q_pi =
       critic_forward(*critics_.online, b.obs, pi.action.unsqueeze(1), &pi_tape, config_.bfloat16);
   const auto [q_min, which] = q_pi.min(0);  // [B, 1]
   const double per_row = 1.0 / static_cast<double>(n),
                mean_logp = pi.log_prob.mean().item<double>();
-  double actor_loss = alpha_value * mean_logp;
+  double loss = alpha * mean_logp;
   torch::Tensor da;  // dL/daction
   double grad_data = 0;
   if (cloning) {
     // alpha log pi - log pi(a_data), before trusting the critics (CQL authors' code).
-    actor_loss -= pi.data_log_prob.mean().item<double>();
+    loss -= pi.data_log_prob.mean().item<double>();
     grad_data = -per_row;
   } else {
     // d(-mean_B min_E Q)/dQ: -1/B on the smaller twin of each state.
@@ -259,32 +279,20 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
         -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) *
         per_row;
     da = critic_backward(*critics_.online, pi_tape, grad_pi, false, true).sum(0).view({n, -1});
-    actor_loss -= q_min.mean().item<double>();
+    loss -= q_min.mean().item<double>();
     if (clone_term) {
       // TD3+BC's term: - bc_weight mean|Q| log pi(a_data), |Q| held constant.
       const double weight = cql_.bc_weight * q_min.abs().mean().item<double>();
-      actor_loss -= weight * pi.data_log_prob.mean().item<double>();
+      loss -= weight * pi.data_log_prob.mean().item<double>();
       grad_data = -weight * per_row;
     }
   }
-  ++updates_;
   actor_opt_->params.zero_grad();
-  actor_backward(*actor_, actor_tape, da, alpha_value * per_row, grad_data);
+  actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data);
   actor_opt_->adam.step();
-
-  // Temperature: keep the policy's entropy near the target. The loss
-  // -mean(log_alpha (log pi + target entropy)) has the gradient -mean(log pi) - target entropy.
-  alpha_opt_->params.zero_grad();
-  log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
-  alpha_opt_->adam.step();
-
-  polyak_update(target_params_, critic_opt_->params, config_.tau);
-  stats.critic_loss = critic_loss;
-  stats.actor_loss = actor_loss;
-  stats.alpha = alpha_value;
+  stats.actor_loss = loss;
   stats.q_mean = q_min.mean().item<double>();
-  stats.entropy = -mean_logp;
-  return stats;
+  return mean_logp;
 }
 
 torch::Tensor SacAgent::explore(const torch::Tensor& obs, sim::Rng& rng) {

@@ -84,6 +84,9 @@ class SacAgent {
   void load(const std::string& dir);
 
  private:
+  void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
+                   UpdateStats& stats);
+  double actor_step(const Batch& b, const torch::Tensor& noise, double alpha, UpdateStats& stats);
   double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
                               torch::Tensor& grad_q, UpdateStats& stats);
 
