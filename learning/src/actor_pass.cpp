@@ -6,7 +6,7 @@
 namespace auvnav::learning {
 namespace {
 
-constexpr double kMinLogStd = -5.0, kMaxLogStd = 2.0;  // ActorImpl::forward's clamp
+constexpr double kMinLogStd = ActorImpl::kMinLogStd, kMaxLogStd = ActorImpl::kMaxLogStd;
 
 // The body's linear layers, then the head.
 std::vector<torch::nn::LinearImpl*> linear_layers(ActorImpl& actor) {

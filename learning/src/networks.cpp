@@ -46,7 +46,7 @@ ActorImpl::ActorImpl(int obs, int act, int hidden, int layers) : act_dim(act) {
 std::pair<torch::Tensor, torch::Tensor> ActorImpl::forward(torch::Tensor obs) {
   const torch::Tensor out = head(body->forward(obs));
   const auto parts = out.split(act_dim, 1);
-  return {parts[0], parts[1].clamp(-5.0, 2.0)};
+  return {parts[0], parts[1].clamp(kMinLogStd, kMaxLogStd)};
 }
 
 torch::Tensor ActorImpl::greedy(torch::Tensor obs) {

@@ -29,7 +29,9 @@ TORCH_MODULE(EnsembleMlp);
 class ActorImpl : public torch::nn::Module {
  public:
   ActorImpl(int obs, int act, int hidden, int layers);
-  // Mean and log std (clamped to [-5, 2]) of the pre-squash Gaussian.
+  // The log std's range (the hand-written actor_pass.hpp uses the same).
+  static constexpr double kMinLogStd = -5.0, kMaxLogStd = 2.0;
+  // Mean and log std (clamped to [kMinLogStd, kMaxLogStd]) of the pre-squash Gaussian.
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs);
   // The deterministic action tanh(mean), used by every controller and for evaluation.
   torch::Tensor greedy(torch::Tensor obs);
