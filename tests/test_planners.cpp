@@ -55,10 +55,15 @@ TEST(OmplPlanner, EveryNamedPlannerSolvesAnOpenScene) {
   for (const std::string& name : ompl_planner_names()) {
     OmplPlannerSettings s;
     s.planner = name;
-    s.stop_at_first_solution = true;  // a generous budget, not waited out (PRMstar waits anyway)
+    s.stop_at_first_solution = true;
+    // Each needs milliseconds alone; the seeded search finds the same path however loaded the
+    // machine is, so only the budget could make this depend on load: far more than needed,
+    // except for PRMstar, which grows its roadmap until the budget is spent.
+    const double budget = name == "PRMstar" ? 3.0 : 60.0;
     const PlanResult r =
-        make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), 3.0});
-    EXPECT_EQ(r.status, PlanStatus::exact) << name;
+        make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), budget});
+    EXPECT_EQ(r.status, PlanStatus::exact)
+        << name << " after " << r.planning_time << " s of " << budget << " s";
     if (r.ok()) expect_flyable(world, r, s.safety_margin, s.max_flight_path_angle);
   }
 }
