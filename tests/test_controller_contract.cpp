@@ -1,4 +1,5 @@
 // One contract for every registered controller: the same small missions, the same invariants.
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -62,11 +63,12 @@ class ControllerContract : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { register_all(registry_); }
   std::unique_ptr<controllers::Controller> make() {
-    controllers::Parameters p;
-    if (GetParam() == "sac" || GetParam() == "cql" || GetParam() == "policy")
-      p.set("model", untrained_policy());
-    if (GetParam() == "torchscript") p.set("model", untrained_policy() + "/policy.ts.pt");
-    return registry_.create(GetParam(), p);
+    controllers::ControllerSpec spec = controllers::parse_controller_spec(GetParam());
+    const std::string& name = spec.name;
+    if (name == "sac" || name == "cql" || name == "policy")
+      spec.parameters.set("model", untrained_policy());
+    if (name == "torchscript") spec.parameters.set("model", untrained_policy() + "/policy.ts.pt");
+    return registry_.create(name, spec.parameters);
   }
   controllers::Registry registry_;
 };
@@ -130,14 +132,25 @@ TEST_P(ControllerContract, SameSeedSameTrajectoryDifferentSeedDifferentOne) {
       same(ra.trajectory, run_episode(m, *c, vehicle, maps::WorldMap(m.world)).trajectory));
 }
 
+// Every registered controller, and those whose options change how they decide (an exploring
+// policy draws random numbers: they too must come from the mission's seed).
 std::vector<std::string> registered() {
   controllers::Registry r;
   register_all(r);
-  return r.names();
+  std::vector<std::string> specs = r.names();
+  specs.push_back("policy:explore=true");
+  return specs;
+}
+
+std::string test_name(const std::string& spec) {
+  std::string out = spec;
+  for (char& ch : out)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, ControllerContract, ::testing::ValuesIn(registered()),
-                         [](const auto& param_info) { return param_info.param; });
+                         [](const auto& param_info) { return test_name(param_info.param); });
 
 }  // namespace
 }  // namespace auvnav::missions

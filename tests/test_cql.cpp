@@ -1,4 +1,5 @@
 // CQL on logged data, and the TorchScript export of an actor.
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
@@ -117,6 +118,28 @@ TEST(GreedyPolicy, ActsAsTheActorsGreedyForward) {
     const Action a = policy.act(o);
     for (int i = 0; i < kActionWidth; ++i)
       EXPECT_NEAR(a[static_cast<std::size_t>(i)], ref[0][i].item<float>(), 2e-6) << trial;
+  }
+}
+
+// Exploring draws tanh(mean + std * n) from the actor's own Gaussian, n from the given generator.
+TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
+  torch::manual_seed(5);
+  Actor actor(kObservationWidth, kActionWidth, 128, 4);
+  GreedyPolicy policy(actor);
+  sim::Rng rng(3), noise(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    Observation o;
+    for (float& x : o)
+      x = static_cast<float>(3 * std::sin(trial + 0.37 * (&x - o.data())));
+    const torch::Tensor in = torch::from_blob(o.data(), {1, kObservationWidth}).clone();
+    const auto [mean, log_std] = actor->forward(in);
+    const Action a = policy.sample(o, rng);
+    for (int i = 0; i < kActionWidth; ++i) {
+      const double expected = std::tanh(mean[0][i].item<double>() +
+                                        std::exp(log_std[0][i].item<double>()) * noise.normal());
+      EXPECT_NEAR(a[static_cast<std::size_t>(i)], expected, 1e-5) << trial;
+    }
+    EXPECT_NE(a, policy.act(o));
   }
 }
 

@@ -146,6 +146,40 @@ TEST(Registry, UnknownControllersAndParametersAreNamed) {
   EXPECT_THROW(r.add("pid_apf", "again", nullptr), std::invalid_argument);
 }
 
+TEST(Registry, ControllerSpecsCarryTypedParameters) {
+  const controllers::ControllerSpec s =
+      controllers::parse_controller_spec("pid_apf:influence=8:name=x1:debug=false");
+  EXPECT_EQ(s.name, "pid_apf");
+  EXPECT_EQ(s.parameters.number("influence", 0), 8.0);
+  EXPECT_EQ(s.parameters.text("name", ""), "x1");
+  EXPECT_FALSE(s.parameters.flag("debug", true));
+  EXPECT_TRUE(controllers::parse_controller_spec("los_pid").parameters.values().empty());
+  const auto message = [](const std::string& spec) {
+    try {
+      controllers::parse_controller_spec(spec);
+    } catch (const controllers::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("pid_apf:influence"),
+            "controller 'pid_apf:influence': 'influence' is not key=value (expected "
+            "name:key=value:key=value)");
+  EXPECT_EQ(message("pid_apf:a=1:a=2"), "controller 'pid_apf:a=1:a=2': 'a' twice");
+  EXPECT_EQ(message(":a=1"), "controller ':a=1': no controller name");
+  EXPECT_NE(message("pid_apf:=3").find("is not key=value"), std::string::npos);
+  controllers::Registry r;
+  controllers::register_builtin_controllers(r);
+  try {
+    r.create_from_spec("pid_apf:influnce=5");
+    FAIL();
+  } catch (const controllers::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller pid_apf: unknown parameter 'influnce'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Registry, PluginsThatCannotLoadAreRefusedByName) {
   controllers::Registry r;
   try {

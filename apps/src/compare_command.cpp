@@ -19,7 +19,8 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
                                "Fly several controllers over the same seeded missions "
                                "of a suite and compare them");
   c->add_option("--suite", o.suite, "Suite file (docs/mission-format.md)")->required();
-  c->add_option("--controllers", o.controllers, "Controllers, comma separated")
+  c->add_option("--controllers", o.controllers,
+                "Controllers, comma separated (parameters: name:key=value:...)")
       ->delimiter(',')
       ->capture_default_str();
   c->add_option("--plugin", o.plugins, "Shared library registering more controllers (repeatable)");
@@ -80,7 +81,7 @@ void record_task(const missions::ScenarioFamily& suite, int task,
   sim::write_file_atomically(std::filesystem::path(dir) / "scene.json",
                              scene_json(m).dump(1) + "\n");
   for (const std::string& name : names) {
-    auto c = registry.create(name, {});
+    auto c = registry.create_from_spec(name);
     const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
     sim::write_file_atomically(std::filesystem::path(dir) / (name + ".csv"),
                                missions::trajectory_csv(r));
@@ -141,7 +142,7 @@ nlohmann::json describe(const CompareOptions& o, const CompareJob& job, const st
 std::vector<missions::EpisodeRecord> fly(const CompareJob& job,
                                          const missions::CompareSettings& s) {
   return missions::run_comparison(
-      job.suite, s, [&](const std::string& name) { return job.registry.create(name, {}); });
+      job.suite, s, [&](const std::string& name) { return job.registry.create_from_spec(name); });
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -227,7 +228,7 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
   s.threads = o.threads;
   s.shard = missions::parse_shard(o.shard, "--shard");
   for (const std::string& name : s.controllers)
-    job.registry.create(name, {});  // fail before flying
+    job.registry.create_from_spec(name);  // fail before flying
   if (o.parts > 0 || o.resume || group.size() > 1)
     return compare_in_parts(o, job, group, command_line);
   const auto t0 = std::chrono::steady_clock::now();

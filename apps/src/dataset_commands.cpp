@@ -15,7 +15,9 @@ void add_dataset_commands(CLI::App& app, CollectOptions& c, DatasetOptions& d) {
   auto* collect = app.add_subcommand(
       "collect", "Fly controllers over a suite and log every step as an offline dataset (HDF5)");
   collect->add_option("--suite", c.suite, "Suite file (docs/mission-format.md)")->required();
-  collect->add_option("--controllers", c.controllers, "Controllers, comma separated")
+  collect
+      ->add_option("--controllers", c.controllers,
+                   "Controllers, comma separated (parameters: name:key=value:...)")
       ->delimiter(',')
       ->capture_default_str();
   collect->add_option("--plugin", c.plugins, "Shared library registering more controllers");
@@ -79,14 +81,14 @@ CollectJob prepare_collect(const CollectOptions& o, const std::string& command_l
   if (!o.reward.empty()) s.reward = learning::load_reward_config(o.reward);
   learning::set_compute_threads(1);  // one LibTorch thread per episode thread
   for (const std::string& name : s.controllers)
-    job.registry.create(name, {});  // fail before flying
+    job.registry.create_from_spec(name);  // fail before flying
   job.about = {{"suite", o.suite}, {"command", command_line}, {"reward_config", o.reward}};
   return job;
 }
 
 learning::Dataset fly(const CollectJob& job, const learning::CollectSettings& s) {
   return learning::collect_dataset(
-      job.suite, s, [&](const std::string& name) { return job.registry.create(name, {}); },
+      job.suite, s, [&](const std::string& name) { return job.registry.create_from_spec(name); },
       job.about);
 }
 

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdlib>
 #include <dlfcn.h>
 #include <stdexcept>
 
@@ -38,6 +39,44 @@ std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters
   std::unique_ptr<Controller> controller = it->second.factory(params);
   params.require_all_used();
   return controller;
+}
+
+ControllerSpec parse_controller_spec(const std::string& spec) {
+  ControllerSpec out;
+  std::map<std::string, ParameterValue> values;
+  std::size_t begin = 0;
+  for (bool first = true;; first = false) {
+    const std::size_t end = spec.find(':', begin);
+    const std::string part = spec.substr(begin, end == std::string::npos ? end : end - begin);
+    if (first) {
+      out.name = part;
+    } else {
+      const std::size_t eq = part.find('=');
+      if (eq == 0 || eq == std::string::npos || eq + 1 == part.size())
+        throw ConfigError("controller '" + spec + "': '" + part +
+                          "' is not key=value (expected name:key=value:key=value)");
+      const std::string key = part.substr(0, eq), text = part.substr(eq + 1);
+      if (values.count(key)) throw ConfigError("controller '" + spec + "': '" + key + "' twice");
+      char* rest = nullptr;
+      const double number = std::strtod(text.c_str(), &rest);
+      if (text == "true" || text == "false")
+        values[key] = text == "true";
+      else if (rest && *rest == '\0')
+        values[key] = number;
+      else
+        values[key] = text;
+    }
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  if (out.name.empty()) throw ConfigError("controller '" + spec + "': no controller name");
+  out.parameters = Parameters(std::move(values));
+  return out;
+}
+
+std::unique_ptr<Controller> Registry::create_from_spec(const std::string& spec) const {
+  ControllerSpec s = parse_controller_spec(spec);
+  return create(s.name, std::move(s.parameters));
 }
 
 std::vector<std::string> Registry::load_plugin(const std::string& path) {

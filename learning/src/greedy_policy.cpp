@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <auvnav/learning/greedy_policy.hpp>
@@ -24,10 +25,10 @@ GreedyPolicy::GreedyPolicy(Actor& actor) {
   for (const auto& module : actor->body->children())
     if (const auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(module))
       copy_linear(torch::nn::Linear(linear), linear->weight.size(0), weights_, biases_);
-  copy_linear(actor->head, actor->act_dim, weights_, biases_);  // the mean half of the head
+  copy_linear(actor->head, 2 * actor->act_dim, weights_, biases_);  // means and log stds
 }
 
-Action GreedyPolicy::act(const Observation& observation) {
+void GreedyPolicy::forward(const Observation& observation) {
   x_ = Eigen::Map<const Eigen::VectorXf>(observation.data(), kObservationWidth);
   for (std::size_t l = 0; l < weights_.size(); ++l) {
     y_.noalias() = weights_[l] * x_;
@@ -35,9 +36,25 @@ Action GreedyPolicy::act(const Observation& observation) {
     if (l + 1 < weights_.size()) y_ = y_.cwiseMax(0.0f);
     x_.swap(y_);
   }
+}
+
+Action GreedyPolicy::act(const Observation& observation) {
+  forward(observation);
   Action a;
   for (int i = 0; i < kActionWidth; ++i)
     a[static_cast<std::size_t>(i)] = std::tanh(x_[i]);
+  return a;
+}
+
+Action GreedyPolicy::sample(const Observation& observation, sim::Rng& rng) {
+  forward(observation);
+  Action a;
+  for (int i = 0; i < kActionWidth; ++i) {
+    const double log_std = std::clamp(static_cast<double>(x_[kActionWidth + i]),
+                                      ActorImpl::kMinLogStd, ActorImpl::kMaxLogStd);
+    a[static_cast<std::size_t>(i)] =
+        static_cast<float>(std::tanh(x_[i] + std::exp(log_std) * rng.normal()));
+  }
   return a;
 }
 

@@ -21,7 +21,10 @@ class LearnedController : public controllers::Controller {
     return c;
   }
 
-  void reset(const controllers::MissionContext&) override { steps_ = 0; }
+  void reset(const controllers::MissionContext& context) override {
+    steps_ = 0;
+    restart(context);
+  }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
     // apply_action clips to [-1, 1] and zeroes non-finite actions.
@@ -31,6 +34,7 @@ class LearnedController : public controllers::Controller {
 
  protected:
   virtual Action decide(const Observation& observation) = 0;
+  virtual void restart(const controllers::MissionContext&) {}
 
   int repeat_ = 1;
 
@@ -39,21 +43,38 @@ class LearnedController : public controllers::Controller {
   Action held_{};
 };
 
+// `explore`: draw each action from the actor's distribution rather than take its mean, from a
+// generator seeded by the mission's seed and `seed`, so that logged flights vary around the
+// policy's choices (offline data with more than one action per situation) and stay
+// reproducible whatever the thread or order they are flown in.
+struct PolicyOptions {
+  bool explore = false;
+  std::uint64_t seed = 0;
+};
+
 class PolicyController final : public LearnedController {
  public:
-  explicit PolicyController(const std::string& dir)
+  PolicyController(const std::string& dir, const PolicyOptions& options)
       : policy_([&] {
           Actor actor = load_actor(dir);
           return GreedyPolicy(actor);
-        }()) {
+        }()),
+        options_(options) {
     repeat_ = load_action_repeat(dir);
   }
 
  protected:
-  Action decide(const Observation& observation) override { return policy_.act(observation); }
+  Action decide(const Observation& observation) override {
+    return options_.explore ? policy_.sample(observation, rng_) : policy_.act(observation);
+  }
+  void restart(const controllers::MissionContext& context) override {
+    rng_ = sim::Rng(sim::mix_seed(context.seed, 0xac7 + options_.seed));
+  }
 
  private:
   GreedyPolicy policy_;
+  PolicyOptions options_;
+  sim::Rng rng_;
 };
 
 // A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
@@ -126,9 +147,12 @@ std::string resolve_model(const controllers::Parameters& p, const std::string& f
 controllers::Factory policy_factory(const std::string& fallback) {
   return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
     const std::string dir = resolve_model(p, fallback);
+    PolicyOptions options;
+    options.explore = p.flag("explore", false);
+    options.seed = static_cast<std::uint64_t>(p.number_in("seed", 0, 0, 1e15));
     p.require_all_used();
     try {
-      return std::make_unique<PolicyController>(dir);
+      return std::make_unique<PolicyController>(dir, options);
     } catch (const std::exception& e) {
       throw controllers::ConfigError(std::string("model ") + dir + ": " + e.what());
     }

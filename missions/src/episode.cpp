@@ -137,7 +137,8 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
   Episode episode(mission, std::move(vehicle), world,
                   std::max(caps.nearest_obstacles, options.min_nearest_obstacles));
   EpisodeResult result;
-  controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world()};
+  controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world(),
+                                      mission.seed};
   try {
     controller.reset(context);
     controller.on_target(0);

@@ -2,6 +2,7 @@
 // learned (SAC, CQL, TorchScript) or a user's plugin.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct MissionContext {
   const std::vector<Target>* targets = nullptr;  // in order
   const sim::Remus100* vehicle = nullptr;        // model, limits, control step
   const maps::WorldMap* map = nullptr;           // static and moving obstacles
+  std::uint64_t seed = 0;  // the mission's: a controller that draws random numbers seeds from it
 };
 
 // What a controller sees at each control step. Everything is measured, nothing is predicted.

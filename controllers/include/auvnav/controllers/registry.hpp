@@ -12,12 +12,22 @@
 
 // Bumped whenever Controller, Perception, MissionContext or Registry change in a way that breaks
 // binary compatibility; a plugin built against another version is refused.
-#define AUVNAV_CONTROLLER_INTERFACE_VERSION 1
+#define AUVNAV_CONTROLLER_INTERFACE_VERSION 2
 
 namespace auvnav::controllers {
 
 // Builds a configured controller, or throws ConfigError naming the parameter.
 using Factory = std::function<std::unique_ptr<Controller>(const Parameters&)>;
+
+// A controller and its parameters as one command-line word: "name" or
+// "name:key=value:key=value", e.g. "sac:explore=true:seed=2". A value is a flag (true/false),
+// a number, or else text.
+struct ControllerSpec {
+  std::string name;
+  Parameters parameters;
+};
+// Throws ConfigError naming the spec and the part that is not key=value.
+ControllerSpec parse_controller_spec(const std::string& spec);
 
 class Registry {
  public:
@@ -27,6 +37,9 @@ class Registry {
   // A configured controller. Throws ConfigError for an unknown name (listing the known ones) or
   // for bad or unknown parameters.
   std::unique_ptr<Controller> create(const std::string& name, Parameters params) const;
+
+  // The same from a command line's controller spec (parse_controller_spec).
+  std::unique_ptr<Controller> create_from_spec(const std::string& spec) const;
 
   bool contains(const std::string& name) const { return entries_.count(name) > 0; }
   std::vector<std::string> names() const;
