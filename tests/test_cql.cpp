@@ -148,6 +148,7 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 2;
   c.sac = tiny();
+  c.sac.policy_average = 0.1;  // the averaged policy is what ships: it must resume too
   c.cql.sampled_actions = 3;
   c.cql.bc_steps = 45;  // the resume at 30 falls inside the cloning warm start
   c.total_updates = 60;

@@ -2,6 +2,7 @@
 // updates and files, and resume giving the same result as an uninterrupted run.
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -199,6 +200,60 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   again.load((dir / "replay.bin").string());
   sim::Rng r1(5), r2(5);
   EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
+}
+
+// The shipped policy as a moving average of the actor: after each update it moves the given
+// fraction of the way to the actor (checked against the average kept here), and it is saved and
+// loaded with the agent.
+TEST(Sac, ThePolicyAverageFollowsTheActor) {
+  SacConfig c = tiny();
+  c.policy_average = 0.25;
+  SacAgent agent(c, 1);
+  EXPECT_NE(agent.policy().get(), agent.actor().get());
+  ReplayBuffer replay(100);
+  sim::Rng rng(3);
+  Observation o{}, n{};
+  for (int i = 0; i < 64; ++i) {
+    for (float& x : o)
+      x = static_cast<float>(rng.uniform(-1, 1));
+    for (float& x : n)
+      x = static_cast<float>(rng.uniform(-1, 1));
+    const Action a{static_cast<float>(rng.uniform(-1, 1)), 0.5f, -0.5f};
+    replay.add(o.data(), a.data(), a[1], n.data(), false);
+  }
+  std::vector<torch::Tensor> expected;
+  for (const torch::Tensor& p : agent.actor()->parameters())
+    expected.push_back(p.detach().clone());
+  for (int step = 0; step < 5; ++step) {
+    agent.update(replay.sample(32, rng), rng);
+    const auto actor = agent.actor()->parameters();
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      expected[i] = 0.75 * expected[i] + 0.25 * actor[i].detach();
+  }
+  const auto averaged = agent.policy()->parameters();
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_TRUE(torch::allclose(averaged[i], expected[i], 1e-5, 1e-6)) << i;
+    EXPECT_FALSE(torch::equal(averaged[i], agent.actor()->parameters()[i])) << i;
+  }
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav_test_average_" + std::to_string(::getpid()));
+  agent.save(dir.string());
+  SacAgent other(c, 9);
+  other.load(dir.string());
+  const auto loaded = other.policy()->parameters();
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_TRUE(torch::equal(loaded[i], averaged[i])) << i;
+  SacAgent plain(tiny(), 1);
+  EXPECT_EQ(plain.policy().get(), plain.actor().get());
+  SacAgent needs_average(c, 1);
+  plain.save((dir / "plain").string());
+  try {
+    needs_average.load((dir / "plain").string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no actor_average.pt"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 // The hand-written actor passes against ActorImpl's own forward and LibTorch's autograd, with

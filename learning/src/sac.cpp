@@ -34,7 +34,8 @@ nlohmann::json SacConfig::to_json() const {
           {"initial_alpha", initial_alpha},
           {"batch", batch},
           {"action_repeat", action_repeat},
-          {"bfloat16", bfloat16}};
+          {"bfloat16", bfloat16},
+          {"policy_average", policy_average}};
 }
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) {
@@ -68,14 +69,17 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
       c.batch = value.get<int>();
     else if (key == "action_repeat")
       c.action_repeat = value.get<int>();
+    else if (key == "policy_average")
+      c.policy_average = value.get<double>();
     else
       throw std::runtime_error("sac." + key + ": unknown key");
   }
   if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.action_repeat < 1 || c.gamma <= 0 ||
       c.gamma >= 1 || c.tau <= 0 || c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 ||
-      c.alpha_lr <= 0 || c.initial_alpha <= 0) {
+      c.alpha_lr <= 0 || c.initial_alpha <= 0 || c.policy_average < 0 || c.policy_average > 1) {
     throw std::runtime_error(
-        "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0");
+        "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0, "
+        "0 <= policy_average <= 1");
   }
   if (c.bfloat16 && !cpu_has_bf16_matmul())
     throw std::runtime_error(
@@ -147,6 +151,14 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
   cql_weight_opt_ =
       std::make_unique<Optimized>(std::vector<torch::Tensor>{log_cql_weight_}, c.critic_lr);
   target_params_ = FlatParameters(critics_.target->parameters());
+  if (c.policy_average > 0) {
+    averaged_ = Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
+    for (auto& p : averaged_->parameters())
+      p.set_requires_grad(false);
+    averaged_params_ = FlatParameters(averaged_->parameters());
+    torch::NoGradGuard guard;
+    averaged_params_.values().copy_(actor_opt_->params.values());
+  }
 }
 
 // The CQL(H) term for both critics, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
@@ -199,6 +211,8 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   alpha_opt_->adam.step();
 
   polyak_update(target_params_, critic_opt_->params, config_.tau);
+  if (config_.policy_average > 0)
+    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
   stats.entropy = -mean_logp;
   return stats;
 }
@@ -314,6 +328,7 @@ void SacAgent::save(const std::string& dir) const {
   actor_opt_->adam.save((fs::path(dir) / "actor_adam.pt").string());
   critic_opt_->adam.save((fs::path(dir) / "critic_adam.pt").string());
   alpha_opt_->adam.save((fs::path(dir) / "alpha_adam.pt").string());
+  if (config_.policy_average > 0) save_atomically(averaged_, fs::path(dir) / "actor_average.pt");
   if (cql_.enabled) {
     save_atomically(torch::full({1}, static_cast<double>(updates_), torch::kFloat64),
                     fs::path(dir) / "updates.pt");
@@ -338,6 +353,17 @@ void SacAgent::load(const std::string& dir) {
   actor_opt_->params.rebind();
   critic_opt_->params.rebind();
   target_params_.rebind();
+  if (config_.policy_average > 0) {
+    const fs::path file = fs::path(dir) / "actor_average.pt";
+    if (!fs::exists(file))
+      throw std::runtime_error(dir +
+                               ": no actor_average.pt (a checkpoint of a run without "
+                               "sac.policy_average cannot continue with it)");
+    torch::load(averaged_, file.string());
+    for (auto& p : averaged_->parameters())
+      p.set_requires_grad(false);
+    averaged_params_.rebind();
+  }
   actor_opt_->adam.load((fs::path(dir) / "actor_adam.pt").string());
   critic_opt_->adam.load((fs::path(dir) / "critic_adam.pt").string());
   alpha_opt_->adam.load((fs::path(dir) / "alpha_adam.pt").string());

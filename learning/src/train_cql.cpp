@@ -138,7 +138,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
          {{"episodes", eval.episodes},
           {"success", eval.successes},
           {"collisions", eval.collisions}}}};
-    save_actor(agent.actor(), c.sac, prov, (out / "policy").string());
+    save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
   };
 
   UpdateStats last;
@@ -164,8 +164,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       }
     }
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
-      const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
-                                           {}, c.sac.action_repeat);
+      const EvalResult e = evaluate_policy(agent.policy(), c.validation_suite,
+                                           c.validation_episodes, {}, c.sac.action_repeat);
       char row[256];
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,

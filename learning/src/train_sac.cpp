@@ -325,7 +325,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       prov["validation"] = {{"episodes", eval->episodes},
                             {"success", eval->successes},
                             {"collisions", eval->collisions}};
-    save_actor(agent.actor(), c.sac, prov, (out / "policy").string());
+    save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
   };
 
   if (!resume) {
@@ -459,8 +459,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     }
     if (result.env_steps >= next_eval) {
       next_eval += c.eval_every;
-      const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
-                                           c.reward, c.sac.action_repeat);
+      const EvalResult e = evaluate_policy(agent.policy(), c.validation_suite,
+                                           c.validation_episodes, c.reward, c.sac.action_repeat);
       result.validation_success = static_cast<double>(e.successes) / e.episodes;
       result.validation_collision = static_cast<double>(e.collisions) / e.episodes;
       char row[256];
@@ -485,7 +485,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
   result.interrupted = g_interrupted;
   result.wall_seconds = wall();
   save_checkpoint();
-  const EvalResult e = evaluate_policy(agent.actor(), c.validation_suite, c.validation_episodes,
+  const EvalResult e = evaluate_policy(agent.policy(), c.validation_suite, c.validation_episodes,
                                        c.reward, c.sac.action_repeat);
   result.validation_success = static_cast<double>(e.successes) / e.episodes;
   result.validation_collision = static_cast<double>(e.collisions) / e.episodes;

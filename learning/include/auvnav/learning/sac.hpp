@@ -26,6 +26,11 @@ struct SacConfig {
   // The critics' passes in bfloat16 (critic_pass.hpp); refused on a CPU without bfloat16
   // matrix instructions. The actor and every stored weight stay float32.
   bool bfloat16 = false;
+  // Not in the paper: the policy that is evaluated and shipped is an exponential moving average
+  // of the actor's weights, each update moving it this fraction of the way (0 = the actor
+  // itself). Offline, the actor keeps changing as much at the end as in the middle; the average
+  // over the last ~1/rate updates changes less between evaluations.
+  double policy_average = 0.0;
 
   nlohmann::json to_json() const;
   static SacConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -76,6 +81,9 @@ class SacAgent {
   torch::Tensor greedy(const torch::Tensor& obs);
 
   Actor& actor() { return actor_; }
+  // What evaluation flies and training ships: the averaged actor (SacConfig::policy_average)
+  // or the actor itself.
+  Actor& policy() { return config_.policy_average > 0 ? averaged_ : actor_; }
   const SacConfig& config() const { return config_; }
   double alpha() const { return log_alpha_.exp().item<double>(); }
 
@@ -105,6 +113,8 @@ class SacAgent {
   };
   std::unique_ptr<Optimized> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
   FlatParameters target_params_;  // the target critics, for the Polyak update
+  Actor averaged_{nullptr};       // policy_average > 0 only
+  FlatParameters averaged_params_;
 };
 
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
