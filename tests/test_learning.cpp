@@ -159,12 +159,10 @@ SacConfig tiny() {
   return c;
 }
 
-TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
-  SacAgent agent(tiny(), 1);
-  ReplayBuffer replay(1000);
-  sim::Rng rng(2);
+// Uniform observations, a random thrust increment as action and reward, an episode end every 50.
+void add_random_transitions(ReplayBuffer& replay, int count, sim::Rng& rng) {
   Observation o{}, n{};
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < count; ++i) {
     for (float& x : o)
       x = static_cast<float>(rng.uniform(-1, 1));
     for (float& x : n)
@@ -172,6 +170,13 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
     const Action a{static_cast<float>(rng.uniform(-1, 1)), 0.f, 0.f};
     replay.add(o.data(), a.data(), a[0], n.data(), i % 50 == 0);
   }
+}
+
+TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
+  SacAgent agent(tiny(), 1);
+  ReplayBuffer replay(1000);
+  sim::Rng rng(2);
+  add_random_transitions(replay, 200, rng);
   const torch::Tensor probe = torch::ones({1, kObservationWidth});
   const torch::Tensor before = agent.greedy(probe).clone();
   UpdateStats st;
@@ -212,15 +217,7 @@ TEST(Sac, ThePolicyAverageFollowsTheActor) {
   EXPECT_NE(agent.policy().get(), agent.actor().get());
   ReplayBuffer replay(100);
   sim::Rng rng(3);
-  Observation o{}, n{};
-  for (int i = 0; i < 64; ++i) {
-    for (float& x : o)
-      x = static_cast<float>(rng.uniform(-1, 1));
-    for (float& x : n)
-      x = static_cast<float>(rng.uniform(-1, 1));
-    const Action a{static_cast<float>(rng.uniform(-1, 1)), 0.5f, -0.5f};
-    replay.add(o.data(), a.data(), a[1], n.data(), false);
-  }
+  add_random_transitions(replay, 64, rng);
   std::vector<torch::Tensor> expected;
   for (const torch::Tensor& p : agent.actor()->parameters())
     expected.push_back(p.detach().clone());
