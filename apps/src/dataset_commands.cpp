@@ -1,5 +1,6 @@
 #include "dataset_commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -52,10 +53,14 @@ namespace {
 void print_info(const std::string& path, const learning::Dataset& d) {
   std::printf("%s: %zu episodes, %zu transitions, layout %s v%d\n", path.c_str(), d.episodes.size(),
               d.size(), learning::kPaperLayout.name, learning::kPaperLayout.version);
-  std::printf("  %-16s %9s %10s %9s %12s\n", "source", "episodes", "steps", "success",
+  const std::vector<learning::SourceSummary> sources = learning::summarize_dataset(d);
+  int width = 16;  // the source column fits the longest spec ("sac:explore=true:seed=1")
+  for (const learning::SourceSummary& s : sources)
+    width = std::max(width, static_cast<int>(s.source.size()));
+  std::printf("  %-*s %9s %10s %9s %12s\n", width, "source", "episodes", "steps", "success",
               "mean return");
-  for (const learning::SourceSummary& s : learning::summarize_dataset(d)) {
-    std::printf("  %-16s %9ld %10ld %8.1f%% %12.2f\n", s.source.c_str(), s.episodes, s.steps,
+  for (const learning::SourceSummary& s : sources) {
+    std::printf("  %-*s %9ld %10ld %8.1f%% %12.2f\n", width, s.source.c_str(), s.episodes, s.steps,
                 s.episodes
                     ? 100.0 * static_cast<double>(s.successes) / static_cast<double>(s.episodes)
                     : 0.0,

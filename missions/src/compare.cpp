@@ -351,33 +351,40 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
 std::string comparison_table(const std::vector<ControllerStats>& stats,
                              const std::vector<std::vector<int>>& paired,
                              const std::vector<std::string>& controllers) {
+  // Columns as wide as the longest name: controllers with parameters ("sac:explore=true").
+  int name_w = 10, column_w = 9;
+  for (const std::string& c : controllers) {
+    name_w = std::max(name_w, static_cast<int>(c.size()));
+    column_w = std::max(column_w, static_cast<int>(c.size()) + 1);
+  }
   std::ostringstream t;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-10s %4s %17s %8s %8s %9s %10s %8s %8s\n", "controller", "n",
-                "success [95% CI]", "collide", "timeout", "clear(m)", "path(m)", "x line",
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s %4s %17s %8s %8s %9s %10s %8s %8s\n", name_w, "controller",
+                "n", "success [95% CI]", "collide", "timeout", "clear(m)", "path(m)", "x line",
                 "us/step");
   t << line;
   for (const ControllerStats& s : stats) {
     const double n = std::max(1, s.episodes);
     std::snprintf(line, sizeof line,
-                  "%-10s %4d %4.0f%% [%3.0f,%3.0f] %7.0f%% %7.0f%% %9.2f %10.1f %8.2f %8.1f\n",
-                  s.controller.c_str(), s.episodes, 100 * s.success_rate, 100 * s.success_ci_low,
-                  100 * s.success_ci_high, 100 * s.collisions / n, 100 * s.timeouts / n,
-                  s.min_clearance.median, s.path_length.median, s.path_ratio.median,
-                  s.us_per_step.median);
+                  "%-*s %4d %4.0f%% [%3.0f,%3.0f] %7.0f%% %7.0f%% %9.2f %10.1f %8.2f %8.1f\n",
+                  name_w, s.controller.c_str(), s.episodes, 100 * s.success_rate,
+                  100 * s.success_ci_low, 100 * s.success_ci_high, 100 * s.collisions / n,
+                  100 * s.timeouts / n, s.min_clearance.median, s.path_length.median,
+                  s.path_ratio.median, s.us_per_step.median);
     t << line;
   }
-  t << "paired: row succeeded where column did not\n" << std::string(11, ' ');
+  t << "paired: row succeeded where column did not\n"
+    << std::string(static_cast<std::size_t>(name_w + 1), ' ');
   for (const std::string& c : controllers) {
-    std::snprintf(line, sizeof line, "%9s", c.c_str());
+    std::snprintf(line, sizeof line, "%*s", column_w, c.c_str());
     t << line;
   }
   t << '\n';
   for (std::size_t a = 0; a < controllers.size(); ++a) {
-    std::snprintf(line, sizeof line, "%-11s", controllers[a].c_str());
+    std::snprintf(line, sizeof line, "%-*s", name_w + 1, controllers[a].c_str());
     t << line;
     for (std::size_t b = 0; b < controllers.size(); ++b) {
-      std::snprintf(line, sizeof line, "%9d", paired[a][b]);
+      std::snprintf(line, sizeof line, "%*d", column_w, paired[a][b]);
       t << line;
     }
     t << '\n';
