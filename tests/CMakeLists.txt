@@ -64,7 +64,13 @@ add_test(NAME cli_run_reports_bad_mission
          COMMAND auvnav_cli run ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mission.yaml)
 set_tests_properties(cli_run_reports_bad_mission PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_mission.yaml:4:[0-9]+: targets\\[0\\].capture_radius")
-set_tests_properties(cli_run_mission cli_run_reports_bad_mission PROPERTIES LABELS cli)
+add_test(NAME cli_run_names_a_bad_controller_parameter
+         COMMAND auvnav_cli run ${PROJECT_SOURCE_DIR}/examples/missions/fig10_dynamic.yaml
+                 --controller pid_apf:influnce=3 --quiet)
+set_tests_properties(cli_run_names_a_bad_controller_parameter PROPERTIES
+  PASS_REGULAR_EXPRESSION "controller pid_apf: unknown parameter 'influnce'")
+set_tests_properties(cli_run_mission cli_run_reports_bad_mission
+                     cli_run_names_a_bad_controller_parameter PROPERTIES LABELS cli)
 
 add_test(NAME cli_plan_benchmark_log_parses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_benchmark.sh $<TARGET_FILE:auvnav_cli>

@@ -17,7 +17,8 @@ void add_run_command(CLI::App& app, RunOptions& o) {
                                  "Fly a mission file: targets in order, until success, "
                                  "collision, timeout or divergence");
   run->add_option("mission", o.mission, "Mission file (YAML, docs/mission-format.md)")->required();
-  run->add_option("--controller", o.controller, "Controller name, instead of the mission's");
+  run->add_option("--controller", o.controller,
+                  "Controller, instead of the mission's (name or name:key=value:...)");
   run->add_option("--plugin", o.plugins,
                   "Shared library registering more controllers (repeatable)");
   run->add_option("--out", o.out, "Folder for trajectory.csv and summary.json");
@@ -32,9 +33,13 @@ int run_mission_command(const RunOptions& o) {
 
   controllers::Parameters params = mission.controller.parameters;
   std::string name = mission.controller.name;
-  if (!o.controller.empty() && o.controller != name) {
-    name = o.controller;
-    params = {};  // the mission's parameters belong to its own controller
+  if (!o.controller.empty()) {
+    controllers::ControllerSpec spec = controllers::parse_controller_spec(o.controller);
+    // The mission's parameters belong to its own controller; the spec's are added to them.
+    if (spec.name != name) params = {};
+    name = spec.name;
+    for (const auto& [key, value] : spec.parameters.values())
+      params.set(key, value);
   }
   std::unique_ptr<controllers::Controller> controller = registry.create(name, params);
 

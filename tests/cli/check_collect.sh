@@ -14,6 +14,10 @@ if "$AUVNAV" collect --suite "$SUITE" --controllers pid_apf --shard 2/2 --out "$
   echo "a bad --shard was accepted"; exit 1
 fi
 grep -q "expected K/N" "$OUT/err"
+# A controller with parameters is its own source, beside the same controller without them.
+"$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,pid_apf:influence=12 --episodes 2 \
+  --out "$OUT/variants.h5" > /dev/null
+"$AUVNAV" dataset info "$OUT/variants.h5" | grep -q "pid_apf:influence=12 .* 2 "
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, sys
 import h5py
