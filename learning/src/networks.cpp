@@ -90,7 +90,11 @@ Critics::Critics(int obs, int act, int hidden, int layers, int members)
   auto src = online->parameters(), dst = target->parameters();
   for (std::size_t i = 0; i < src.size(); ++i)
     dst[i].copy_(src[i]);
-  for (auto& p : dst)
+  freeze(*target);
+}
+
+void freeze(torch::nn::Module& module) {
+  for (auto& p : module.parameters())
     p.set_requires_grad(false);
 }
 

@@ -21,10 +21,7 @@ class LearnedController : public controllers::Controller {
     return c;
   }
 
-  void reset(const controllers::MissionContext& context) override {
-    steps_ = 0;
-    restart(context);
-  }
+  void reset(const controllers::MissionContext&) override { steps_ = 0; }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
     // apply_action clips to [-1, 1] and zeroes non-finite actions.
@@ -34,7 +31,6 @@ class LearnedController : public controllers::Controller {
 
  protected:
   virtual Action decide(const Observation& observation) = 0;
-  virtual void restart(const controllers::MissionContext&) {}
 
   int repeat_ = 1;
 
@@ -63,12 +59,14 @@ class PolicyController final : public LearnedController {
     repeat_ = load_action_repeat(dir);
   }
 
+  void reset(const controllers::MissionContext& context) override {
+    LearnedController::reset(context);
+    rng_ = sim::Rng(sim::mix_seed(context.seed, 0xac7 + options_.seed));
+  }
+
  protected:
   Action decide(const Observation& observation) override {
     return options_.explore ? policy_.sample(observation, rng_) : policy_.act(observation);
-  }
-  void restart(const controllers::MissionContext& context) override {
-    rng_ = sim::Rng(sim::mix_seed(context.seed, 0xac7 + options_.seed));
   }
 
  private:

@@ -153,8 +153,7 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
   target_params_ = FlatParameters(critics_.target->parameters());
   if (c.policy_average > 0) {
     averaged_ = Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
-    for (auto& p : averaged_->parameters())
-      p.set_requires_grad(false);
+    freeze(*averaged_);
     averaged_params_ = FlatParameters(averaged_->parameters());
     torch::NoGradGuard guard;
     averaged_params_.values().copy_(actor_opt_->params.values());
@@ -347,8 +346,7 @@ void SacAgent::load(const std::string& dir) {
     torch::NoGradGuard guard;
     log_alpha_.copy_(la);
   }
-  for (auto& p : critics_.target->parameters())
-    p.set_requires_grad(false);
+  freeze(*critics_.target);
   // torch::load gave the parameters new storage: back into the flat buffers.
   actor_opt_->params.rebind();
   critic_opt_->params.rebind();
@@ -360,8 +358,7 @@ void SacAgent::load(const std::string& dir) {
                                ": no actor_average.pt (a checkpoint of a run without "
                                "sac.policy_average cannot continue with it)");
     torch::load(averaged_, file.string());
-    for (auto& p : averaged_->parameters())
-      p.set_requires_grad(false);
+    freeze(*averaged_);
     averaged_params_.rebind();
   }
   actor_opt_->adam.load((fs::path(dir) / "actor_adam.pt").string());

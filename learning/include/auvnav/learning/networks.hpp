@@ -51,6 +51,10 @@ TORCH_MODULE(Actor);
 // (actor_pass.hpp, critic_pass.hpp) way of handing gradients to the optimizers.
 void add_to_grad(const torch::Tensor& param, const torch::Tensor& grad);
 
+// Marks every parameter of a module as needing no gradient: the copies that only follow another
+// network (target critics, the averaged policy). Again after torch::load, which resets the flag.
+void freeze(torch::nn::Module& module);
+
 struct Critics {
   EnsembleMlp online{nullptr}, target{nullptr};
   Critics(int obs, int act, int hidden, int layers, int members = 2);
