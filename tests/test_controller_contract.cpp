@@ -37,9 +37,9 @@ std::vector<Mission> contract_missions() {
   return {open, cluttered};
 }
 
-// An untrained actor, so that the learned controllers run the contract without a shipped model.
-// One folder per process: ctest runs these tests in parallel processes, and a shared folder let
-// one process replace the actor between the two loads of another (CI saw that race).
+// An untrained actor (and critics), so that the learned controllers run the contract without a
+// shipped model. One folder per process: ctest runs these tests in parallel processes, and a shared
+// folder let one process replace the actor between the two loads of another (CI saw that race).
 const std::string& untrained_policy() {
   static const std::string dir = [] {
     const std::string d = (std::filesystem::temp_directory_path() /
@@ -48,6 +48,9 @@ const std::string& untrained_policy() {
     learning::SacConfig c;
     learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, c.hidden, c.layers);
     learning::save_actor(actor, c, {{"purpose", "contract test"}}, d);
+    learning::Critics critics(learning::kObservationWidth, learning::kActionWidth, c.hidden,
+                              c.layers);
+    learning::save_critics(critics.online, d);
     learning::export_torchscript(actor, 1, {{"purpose", "contract test"}}, d + "/policy.ts.pt");
     return d;
   }();
@@ -139,6 +142,7 @@ std::vector<std::string> registered() {
   register_all(r);
   std::vector<std::string> specs = r.names();
   specs.push_back("policy:explore=true");
+  specs.push_back("cql:proposals=4");  // the critics choose among the actor's proposals
   return specs;
 }
 

@@ -8,8 +8,10 @@
 
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/critic_choice.hpp>
 #include <auvnav/learning/critic_pass.hpp>
 #include <auvnav/learning/greedy_policy.hpp>
+#include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/torchscript.hpp>
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/missions/scenario.hpp>
@@ -121,6 +123,13 @@ TEST(GreedyPolicy, ActsAsTheActorsGreedyForward) {
   }
 }
 
+Observation test_observation(int trial) {
+  Observation o;
+  for (float& x : o)
+    x = static_cast<float>(3 * std::sin(trial + 0.37 * (&x - o.data())));
+  return o;
+}
+
 // Exploring draws tanh(mean + std * n) from the actor's own Gaussian, n from the given generator.
 TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
   torch::manual_seed(5);
@@ -128,9 +137,7 @@ TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
   GreedyPolicy policy(actor);
   sim::Rng rng(3), noise(3);
   for (int trial = 0; trial < 20; ++trial) {
-    Observation o;
-    for (float& x : o)
-      x = static_cast<float>(3 * std::sin(trial + 0.37 * (&x - o.data())));
+    Observation o = test_observation(trial);
     const torch::Tensor in = torch::from_blob(o.data(), {1, kObservationWidth}).clone();
     const auto [mean, log_std] = actor->forward(in);
     const Action a = policy.sample(o, rng);
@@ -141,6 +148,76 @@ TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
     }
     EXPECT_NE(a, policy.act(o));
   }
+}
+
+// The proposals are the greedy action, then what `sample` would have drawn from the same
+// generator.
+TEST(GreedyPolicy, ProposalsAreTheMeanThenTheActorsDraws) {
+  torch::manual_seed(6);
+  Actor actor(kObservationWidth, kActionWidth, 32, 2);
+  GreedyPolicy policy(actor), reference(actor);
+  sim::Rng rng(9), same(9);
+  const Observation o = test_observation(1);
+  const std::vector<Action> p = policy.candidates(o, 4, rng);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], reference.act(o));
+  for (std::size_t k = 1; k < p.size(); ++k)
+    EXPECT_EQ(p[k], reference.sample(o, same)) << k;
+}
+
+// A policy folder with its critics: actor.json, actor.pt and critics.pt.
+fs::path policy_with_critics(EnsembleMlp& critics) {
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_choice_" + std::to_string(::getpid()));
+  Actor actor(kObservationWidth, kActionWidth, 32, 2);
+  save_actor(actor, tiny(), {{"purpose", "test"}}, dir.string());
+  save_critics(critics, dir.string());
+  return dir;
+}
+
+// The value of a proposal is the smaller twin's Q(s, a), computed here by the ensemble module's
+// own forward on [s, a] (not the hand-written pass CriticChoice uses); the choice is its argmax.
+TEST(CriticChoice, TakesTheProposalOfHighestValueByTheSmallerTwin) {
+  torch::manual_seed(8);
+  EnsembleMlp critics(2, kObservationWidth + kActionWidth, 32, 2, 1);
+  const fs::path dir = policy_with_critics(critics);
+  CriticChoice choice(dir.string());
+  const Observation o = test_observation(2);
+  std::vector<Action> proposals;
+  for (int k = 0; k < 6; ++k)
+    proposals.push_back({0.3f * k - 0.8f, std::sin(1.0f * k), 0.5f - 0.2f * k});
+  torch::NoGradGuard guard;
+  const torch::Tensor s = torch::from_blob(const_cast<float*>(o.data()), {1, kObservationWidth})
+                              .expand({6, kObservationWidth});
+  const torch::Tensor a =
+      torch::from_blob(proposals.data(), {6, kActionWidth}, torch::kFloat).clone();
+  const torch::Tensor want = std::get<0>(critics->forward(torch::cat({s, a}, 1)).min(0)).view({6});
+  const std::vector<float> got = choice.values(o, proposals);
+  ASSERT_EQ(got.size(), 6u);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(got[static_cast<std::size_t>(k)], want[k].item<float>(), 1e-5) << k;
+  const long best = want.argmax().item<long>();
+  EXPECT_EQ(choice.choose(o, proposals), proposals[static_cast<std::size_t>(best)]);
+  fs::remove_all(dir);
+}
+
+TEST(CriticChoice, APolicyWithoutCriticsIsRefusedNamingTheFile) {
+  torch::manual_seed(8);
+  EnsembleMlp critics(2, kObservationWidth + kActionWidth, 32, 2, 1);
+  const fs::path dir = policy_with_critics(critics);
+  fs::remove(dir / "critics.pt");
+  controllers::Registry registry;
+  register_learning_controllers(registry);
+  try {
+    registry.create_from_spec("policy:model=" + dir.string() + ":proposals=4");
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const controllers::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("critics.pt"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(registry.create_from_spec("policy:model=" + dir.string()));
+  EXPECT_THROW(
+      registry.create_from_spec("policy:model=" + dir.string() + ":proposals=4:explore=true"),
+      controllers::ConfigError);
+  fs::remove_all(dir);
 }
 
 TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
@@ -163,6 +240,7 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   train_cql(half, small_dataset(), (root / "resumed").string(), false, "test");
   const TrainResult r = train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
   EXPECT_EQ(r.updates, 60);
+  EXPECT_TRUE(fs::exists(root / "straight" / "policy" / "critics.pt"));
   Actor a = load_actor((root / "straight" / "policy").string());
   Actor b = load_actor((root / "resumed" / "policy").string());
   const auto pa = a->parameters(), pb = b->parameters();

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include <auvnav/learning/collect.hpp>
 #include <auvnav/learning/train_sac.hpp>
@@ -99,9 +100,24 @@ learning::Dataset fly(const CollectJob& job, const learning::CollectSettings& s)
 
 void report(const std::string& path, const learning::Dataset& d) {
   print_info(path, d);
-  if (const auto& skipped = d.metadata.at("skipped_episodes"); !skipped.empty())
-    std::printf("skipped %zu episodes that ended before their first step: %s\n", skipped.size(),
-                skipped.dump().c_str());
+  const auto& skipped = d.metadata.at("skipped_episodes");
+  if (skipped.empty()) return;
+  // Tasks, not episodes: every controller skips the same ones. A few on the terminal, all in
+  // the file.
+  std::set<long> tasks;
+  for (const auto& e : skipped)
+    tasks.insert(e.at("task").get<long>());
+  std::string listed;
+  int shown = 0;
+  for (const long t : tasks) {
+    if (shown++ == 8) break;
+    listed += (listed.empty() ? "" : ", ") + std::to_string(t);
+  }
+  if (tasks.size() > 8) listed += " and " + std::to_string(tasks.size() - 8) + " more";
+  std::printf(
+      "skipped %zu episodes that ended before their first step, on %zu tasks (%s); all are "
+      "listed in the file's skipped_episodes metadata\n",
+      skipped.size(), tasks.size(), listed.c_str());
 }
 
 // Whether `path` is a complete part k of n of this very collection (not one of another suite,

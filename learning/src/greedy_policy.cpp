@@ -38,16 +38,19 @@ void GreedyPolicy::forward(const Observation& observation) {
   }
 }
 
-Action GreedyPolicy::act(const Observation& observation) {
-  forward(observation);
+Action GreedyPolicy::mean() const {
   Action a;
   for (int i = 0; i < kActionWidth; ++i)
     a[static_cast<std::size_t>(i)] = std::tanh(x_[i]);
   return a;
 }
 
-Action GreedyPolicy::sample(const Observation& observation, sim::Rng& rng) {
+Action GreedyPolicy::act(const Observation& observation) {
   forward(observation);
+  return mean();
+}
+
+Action GreedyPolicy::draw(sim::Rng& rng) const {
   Action a;
   for (int i = 0; i < kActionWidth; ++i) {
     const double log_std = std::clamp(static_cast<double>(x_[kActionWidth + i]),
@@ -56,6 +59,22 @@ Action GreedyPolicy::sample(const Observation& observation, sim::Rng& rng) {
         static_cast<float>(std::tanh(x_[i] + std::exp(log_std) * rng.normal()));
   }
   return a;
+}
+
+Action GreedyPolicy::sample(const Observation& observation, sim::Rng& rng) {
+  forward(observation);
+  return draw(rng);
+}
+
+std::vector<Action> GreedyPolicy::candidates(const Observation& observation, int count,
+                                             sim::Rng& rng) {
+  forward(observation);
+  std::vector<Action> out;
+  out.reserve(static_cast<std::size_t>(std::max(count, 1)));
+  out.push_back(mean());
+  for (int k = 1; k < count; ++k)
+    out.push_back(draw(rng));
+  return out;
 }
 
 }  // namespace auvnav::learning

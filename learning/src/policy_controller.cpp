@@ -1,7 +1,9 @@
 #include <filesystem>
+#include <optional>
 
 #include <torch/script.h>
 
+#include <auvnav/learning/critic_choice.hpp>
 #include <auvnav/learning/environment.hpp>
 #include <auvnav/learning/greedy_policy.hpp>
 #include <auvnav/learning/policy_controller.hpp>
@@ -43,9 +45,12 @@ class LearnedController : public controllers::Controller {
 // generator seeded by the mission's seed and `seed`, so that logged flights vary around the
 // policy's choices (offline data with more than one action per situation) and stay
 // reproducible whatever the thread or order they are flown in.
+// `proposals` > 1: each decision is the best, by the policy folder's critics, of the mean action
+// and proposals - 1 draws from the actor (critic_choice.hpp), drawn from the same generator.
 struct PolicyOptions {
   bool explore = false;
   std::uint64_t seed = 0;
+  int proposals = 1;
 };
 
 class PolicyController final : public LearnedController {
@@ -57,6 +62,7 @@ class PolicyController final : public LearnedController {
         }()),
         options_(options) {
     repeat_ = load_action_repeat(dir);
+    if (options_.proposals > 1) choice_.emplace(dir);
   }
 
   void reset(const controllers::MissionContext& context) override {
@@ -66,12 +72,16 @@ class PolicyController final : public LearnedController {
 
  protected:
   Action decide(const Observation& observation) override {
+    if (choice_)
+      return choice_->choose(observation,
+                             policy_.candidates(observation, options_.proposals, rng_));
     return options_.explore ? policy_.sample(observation, rng_) : policy_.act(observation);
   }
 
  private:
   GreedyPolicy policy_;
   PolicyOptions options_;
+  std::optional<CriticChoice> choice_;
   sim::Rng rng_;
 };
 
@@ -148,7 +158,12 @@ controllers::Factory policy_factory(const std::string& fallback) {
     PolicyOptions options;
     options.explore = p.flag("explore", false);
     options.seed = static_cast<std::uint64_t>(p.number_in("seed", 0, 0, 1e15));
+    options.proposals = static_cast<int>(p.number_in("proposals", 1, 1, 1024));
     p.require_all_used();
+    if (options.explore && options.proposals > 1)
+      throw controllers::ConfigError(
+          "parameters 'explore' and 'proposals': choose one (explore draws one action from the "
+          "actor, proposals > 1 lets the critics choose among several)");
     try {
       return std::make_unique<PolicyController>(dir, options);
     } catch (const std::exception& e) {

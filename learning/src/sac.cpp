@@ -391,17 +391,9 @@ void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& pro
   sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
 }
 
-int load_action_repeat(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "actor.json");
-  if (!in) return 1;
-  try {
-    return nlohmann::json::parse(in).value("action_repeat", 1);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(dir + "/actor.json: " + e.what());
-  }
-}
+namespace {
 
-Actor load_actor(const std::string& dir) {
+nlohmann::json load_policy_meta(const std::string& dir) {
   const fs::path meta_path = fs::path(dir) / "actor.json";
   std::ifstream in(meta_path);
   if (!in)
@@ -414,9 +406,47 @@ Actor load_actor(const std::string& dir) {
     require_layout(meta.at("observation_layout").get<std::string>(),
                    meta.at("observation_version").get<int>(),
                    meta.at("observation_width").get<int>(), meta_path.string());
+    meta.at("hidden").get<int>();
+    meta.at("layers").get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(meta_path.string() + ": " + e.what());
   }
+  return meta;
+}
+
+}  // namespace
+
+void save_critics(EnsembleMlp& critics, const std::string& dir) {
+  fs::create_directories(dir);
+  save_atomically(critics, fs::path(dir) / "critics.pt");
+}
+
+EnsembleMlp load_critics(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "critics.pt";
+  if (!fs::exists(file))
+    throw std::runtime_error(file.string() +
+                             ": no such file (a policy folder written before critics were "
+                             "exported with the actor; train-cql and train-sac write it)");
+  const nlohmann::json meta = load_policy_meta(dir);
+  EnsembleMlp critics(2, kObservationWidth + kActionWidth, meta.at("hidden").get<int>(),
+                      meta.at("layers").get<int>(), 1);
+  torch::load(critics, file.string());
+  freeze(*critics);
+  return critics;
+}
+
+int load_action_repeat(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "actor.json");
+  if (!in) return 1;
+  try {
+    return nlohmann::json::parse(in).value("action_repeat", 1);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(dir + "/actor.json: " + e.what());
+  }
+}
+
+Actor load_actor(const std::string& dir) {
+  const nlohmann::json meta = load_policy_meta(dir);
   Actor actor(kObservationWidth, kActionWidth, meta.at("hidden").get<int>(),
               meta.at("layers").get<int>());
   torch::load(actor, (fs::path(dir) / "actor.pt").string());

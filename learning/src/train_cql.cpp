@@ -139,6 +139,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
           {"success", eval.successes},
           {"collisions", eval.collisions}}}};
     save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
+    save_critics(agent.critics(), (out / "policy").string());
   };
 
   UpdateStats last;

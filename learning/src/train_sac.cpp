@@ -326,6 +326,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
                             {"success", eval->successes},
                             {"collisions", eval->collisions}};
     save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
+    save_critics(agent.critics(), (out / "policy").string());
   };
 
   if (!resume) {

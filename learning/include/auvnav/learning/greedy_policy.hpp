@@ -22,6 +22,9 @@ class GreedyPolicy {
   Action act(const Observation& observation);
   // tanh(mean + std * n) with n standard normal from `rng`, std the actor's (its clamp).
   Action sample(const Observation& observation, sim::Rng& rng);
+  // The mean action tanh(mean) first, then count - 1 draws as `sample` makes them, from one
+  // forward pass: the proposals a critic chooses among (critic_choice.hpp).
+  std::vector<Action> candidates(const Observation& observation, int count, sim::Rng& rng);
 
  private:
   std::vector<Eigen::MatrixXf> weights_;  // [out, in], as torch::nn::Linear stores them
@@ -30,6 +33,9 @@ class GreedyPolicy {
 
   // Leaves the head's output (means, then log stds) in x_.
   void forward(const Observation& observation);
+  // From the Gaussian forward left in x_: its mean through tanh, or one draw.
+  Action mean() const;
+  Action draw(sim::Rng& rng) const;
 };
 
 }  // namespace auvnav::learning

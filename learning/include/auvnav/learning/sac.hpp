@@ -81,6 +81,7 @@ class SacAgent {
   torch::Tensor greedy(const torch::Tensor& obs);
 
   Actor& actor() { return actor_; }
+  EnsembleMlp& critics() { return critics_.online; }
   // What evaluation flies and training ships: the averaged actor (SacConfig::policy_average)
   // or the actor itself.
   Actor& policy() { return config_.policy_average > 0 ? averaged_ : actor_; }
@@ -125,6 +126,10 @@ torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
 void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
                 const std::string& dir);
 Actor load_actor(const std::string& dir);
+// The twin critics beside a shipped actor (critics.pt), for controllers that choose among the
+// actor's proposals by their value (critic_choice.hpp). load_critics throws naming the file.
+void save_critics(EnsembleMlp& critics, const std::string& dir);
+EnsembleMlp load_critics(const std::string& dir);
 // The action repeat a shipped policy was trained with (1 when actor.json does not say).
 int load_action_repeat(const std::string& dir);
 

@@ -1,0 +1,32 @@
+#include <algorithm>
+
+#include <auvnav/learning/critic_choice.hpp>
+#include <auvnav/learning/critic_pass.hpp>
+#include <auvnav/learning/sac.hpp>
+
+namespace auvnav::learning {
+
+CriticChoice::CriticChoice(const std::string& policy_dir) : critics_(load_critics(policy_dir)) {}
+
+std::vector<float> CriticChoice::values(const Observation& observation,
+                                        const std::vector<Action>& proposals) {
+  torch::NoGradGuard guard;
+  const long k = static_cast<long>(proposals.size());
+  const torch::Tensor s = torch::from_blob(const_cast<float*>(observation.data()),
+                                           {1, kObservationWidth}, torch::kFloat);
+  torch::Tensor a = torch::empty({1, k, kActionWidth});
+  float* ap = a.data_ptr<float>();
+  for (const Action& p : proposals)
+    ap = std::copy(p.begin(), p.end(), ap);
+  // [E, 1, K] -> the smaller twin for each proposal.
+  const torch::Tensor q =
+      std::get<0>(critic_forward(*critics_, s, a, nullptr, false).min(0)).reshape({k}).contiguous();
+  return {q.data_ptr<float>(), q.data_ptr<float>() + k};
+}
+
+Action CriticChoice::choose(const Observation& observation, const std::vector<Action>& proposals) {
+  const std::vector<float> q = values(observation, proposals);
+  return proposals[static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin())];
+}
+
+}  // namespace auvnav::learning
