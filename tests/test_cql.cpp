@@ -200,23 +200,27 @@ TEST(CriticChoice, TakesTheProposalOfHighestValueByTheSmallerTwin) {
   fs::remove_all(dir);
 }
 
-TEST(CriticChoice, APolicyWithoutCriticsIsRefusedNamingTheFile) {
+// Options that cannot work are refused when the controller is made: explore with proposals, a
+// fractional count, and proposals without critics (naming the missing file).
+TEST(CriticChoice, BadProposalsAreRefusedNamingWhatIsWrong) {
   torch::manual_seed(8);
   EnsembleMlp critics(2, kObservationWidth + kActionWidth, 32, 2, 1);
   const fs::path dir = policy_with_critics(critics);
-  fs::remove(dir / "critics.pt");
   controllers::Registry registry;
   register_learning_controllers(registry);
+  const std::string spec = "policy:model=" + dir.string();
+  EXPECT_NO_THROW(registry.create_from_spec(spec + ":proposals=4"));
+  EXPECT_THROW(registry.create_from_spec(spec + ":proposals=4:explore=true"),
+               controllers::ConfigError);
+  EXPECT_THROW(registry.create_from_spec(spec + ":proposals=2.5"), controllers::ConfigError);
+  fs::remove(dir / "critics.pt");
   try {
-    registry.create_from_spec("policy:model=" + dir.string() + ":proposals=4");
+    registry.create_from_spec(spec + ":proposals=4");
     ADD_FAILURE() << "expected a refusal";
   } catch (const controllers::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("critics.pt"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(registry.create_from_spec("policy:model=" + dir.string()));
-  EXPECT_THROW(
-      registry.create_from_spec("policy:model=" + dir.string() + ":proposals=4:explore=true"),
-      controllers::ConfigError);
+  EXPECT_NO_THROW(registry.create_from_spec(spec));  // greedy needs no critics
   fs::remove_all(dir);
 }
 
@@ -240,7 +244,14 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   train_cql(half, small_dataset(), (root / "resumed").string(), false, "test");
   const TrainResult r = train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
   EXPECT_EQ(r.updates, 60);
-  EXPECT_TRUE(fs::exists(root / "straight" / "policy" / "critics.pt"));
+  {  // the exported critics resume too
+    EnsembleMlp qa = load_critics((root / "straight" / "policy").string());
+    EnsembleMlp qb = load_critics((root / "resumed" / "policy").string());
+    const auto ca = qa->parameters(), cb = qb->parameters();
+    ASSERT_EQ(ca.size(), cb.size());
+    for (std::size_t i = 0; i < ca.size(); ++i)
+      EXPECT_TRUE(torch::equal(ca[i], cb[i])) << "critics " << i;
+  }
   Actor a = load_actor((root / "straight" / "policy").string());
   Actor b = load_actor((root / "resumed" / "policy").string());
   const auto pa = a->parameters(), pb = b->parameters();

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <stdexcept>
 
 #include <auvnav/learning/critic_choice.hpp>
 #include <auvnav/learning/critic_pass.hpp>
@@ -25,6 +26,7 @@ std::vector<float> CriticChoice::values(const Observation& observation,
 }
 
 Action CriticChoice::choose(const Observation& observation, const std::vector<Action>& proposals) {
+  if (proposals.empty()) throw std::invalid_argument("CriticChoice::choose: no proposals");
   const std::vector<float> q = values(observation, proposals);
   return proposals[static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin())];
 }

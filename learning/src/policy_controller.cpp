@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -152,13 +153,24 @@ std::string resolve_model(const controllers::Parameters& p, const std::string& f
                                  "models/sac, written by auvnav train-sac or auvnav export)");
 }
 
+// A count or a seed: a number of the range with nothing after the point (2.5 proposals is a
+// mistake to report, not to truncate).
+long whole_number(const controllers::Parameters& p, const std::string& key, double fallback,
+                  double lo, double hi) {
+  const double v = p.number_in(key, fallback, lo, hi);
+  if (v != std::floor(v))
+    throw controllers::ConfigError("parameter '" + key + "' = " + std::to_string(v) +
+                                   ": expected a whole number");
+  return static_cast<long>(v);
+}
+
 controllers::Factory policy_factory(const std::string& fallback) {
   return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
     const std::string dir = resolve_model(p, fallback);
     PolicyOptions options;
     options.explore = p.flag("explore", false);
-    options.seed = static_cast<std::uint64_t>(p.number_in("seed", 0, 0, 1e15));
-    options.proposals = static_cast<int>(p.number_in("proposals", 1, 1, 1024));
+    options.seed = static_cast<std::uint64_t>(whole_number(p, "seed", 0, 0, 1e15));
+    options.proposals = static_cast<int>(whole_number(p, "proposals", 1, 1, 1024));
     p.require_all_used();
     if (options.explore && options.proposals > 1)
       throw controllers::ConfigError(

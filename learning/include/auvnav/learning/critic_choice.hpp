@@ -1,9 +1,10 @@
 // Acting by the learned critics as well as the actor: of a few proposals for one observation,
 // take the one whose value min_i Q_i(s, a) is highest. BCQ (Fujimoto et al. 2019) and EMaQ
 // (Ghasemipour et al. 2021) act this way offline: proposals from a policy that stays near the
-// data, the choice among them by the critics, so the critics' improvement over the data reaches
-// the actions without the actor having to represent it. CQL's critics are trained to be low
-// away from the data, which is what makes their maximum over near-data proposals trustworthy.
+// data, the choice among them by the critics, so that what the critics know beyond the data can
+// reach the actions without the actor having to represent it. That holds only as far as the
+// critics rank nearby actions correctly; measured here, CQL's do not, and the choice makes
+// flights worse (docs/learning.md). An option for critics that can be trusted further.
 #pragma once
 
 #include <string>
@@ -21,7 +22,7 @@ class CriticChoice {
   explicit CriticChoice(const std::string& policy_dir);
   // min over the twins of Q(observation, a) for each proposal.
   std::vector<float> values(const Observation& observation, const std::vector<Action>& proposals);
-  // The proposal of highest value (the first of equals).
+  // The proposal of highest value (the first of equals); at least one proposal.
   Action choose(const Observation& observation, const std::vector<Action>& proposals);
 
  private:
