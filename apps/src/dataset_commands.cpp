@@ -104,16 +104,14 @@ void report(const std::string& path, const learning::Dataset& d) {
   if (skipped.empty()) return;
   // Tasks, not episodes: every controller skips the same ones. A few on the terminal, all in
   // the file.
+  constexpr std::size_t kShown = 8;
   std::set<long> tasks;
   for (const auto& e : skipped)
     tasks.insert(e.at("task").get<long>());
   std::string listed;
-  int shown = 0;
-  for (const long t : tasks) {
-    if (shown++ == 8) break;
-    listed += (listed.empty() ? "" : ", ") + std::to_string(t);
-  }
-  if (tasks.size() > 8) listed += " and " + std::to_string(tasks.size() - 8) + " more";
+  for (auto t = tasks.begin(); t != tasks.end() && std::distance(tasks.begin(), t) < kShown; ++t)
+    listed += (listed.empty() ? "" : ", ") + std::to_string(*t);
+  if (tasks.size() > kShown) listed += " and " + std::to_string(tasks.size() - kShown) + " more";
   std::printf(
       "skipped %zu episodes that ended before their first step, on %zu tasks (%s); all are "
       "listed in the file's skipped_episodes metadata\n",

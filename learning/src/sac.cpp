@@ -406,6 +406,7 @@ nlohmann::json load_policy_meta(const std::string& dir) {
     require_layout(meta.at("observation_layout").get<std::string>(),
                    meta.at("observation_version").get<int>(),
                    meta.at("observation_width").get<int>(), meta_path.string());
+    // Read here so that a missing or mistyped size is reported with the file's name.
     meta.at("hidden").get<int>();
     meta.at("layers").get<int>();
   } catch (const nlohmann::json::exception& e) {
