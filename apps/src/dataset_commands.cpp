@@ -109,7 +109,8 @@ void report(const std::string& path, const learning::Dataset& d) {
   for (const auto& e : skipped)
     tasks.insert(e.at("task").get<long>());
   std::string listed;
-  for (auto t = tasks.begin(); t != tasks.end() && std::distance(tasks.begin(), t) < kShown; ++t)
+  std::size_t shown = 0;
+  for (auto t = tasks.begin(); t != tasks.end() && shown < kShown; ++t, ++shown)
     listed += (listed.empty() ? "" : ", ") + std::to_string(*t);
   if (tasks.size() > kShown) listed += " and " + std::to_string(tasks.size() - kShown) + " more";
   std::printf(
