@@ -260,6 +260,44 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   fs::remove_all(root);
 }
 
+TEST(CqlConfig, ACollisionPenaltyIsKeptOnlyWhenGivenAndMustBeANumber) {
+  EXPECT_FALSE(CqlConfig::from_json(nlohmann::json::object()).collision_penalty);
+  EXPECT_FALSE(
+      CqlConfig::from_json(nlohmann::json::object()).to_json().contains("collision_penalty"));
+  const CqlConfig dear = CqlConfig::from_json({{"collision_penalty", -10000}});
+  ASSERT_TRUE(dear.collision_penalty);
+  EXPECT_EQ(*dear.collision_penalty, -10000.0);
+  EXPECT_EQ(*CqlConfig::from_json(dear.to_json()).collision_penalty, -10000.0);
+  try {
+    CqlConfig::from_json({{"collision_penalty", "dear"}});
+    FAIL() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cql.collision_penalty: expected a number"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// SAC-N: more than the twins train, export and load back as one ensemble.
+TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
+  TrainCqlConfig c = load_train_cql_config("");
+  c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  c.validation_episodes = 1;
+  c.sac = tiny();
+  c.sac.critics = 4;
+  c.cql.sampled_actions = 2;
+  c.total_updates = c.eval_every = c.checkpoint_every = 10;
+  const fs::path out = fs::temp_directory_path() / ("auvnav_cql_n_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  train_cql(c, small_dataset(), out.string(), false, "test");
+  EnsembleMlp critics = load_critics((out / "policy").string());
+  const torch::Tensor q = critics->forward(torch::zeros({1, kObservationWidth + kActionWidth}));
+  EXPECT_EQ(q.size(0), 4);
+  EXPECT_TRUE(torch::isfinite(q).all().item<bool>());
+  EXPECT_THROW(SacConfig::from_json({{"critics", 1}}), std::runtime_error);
+  fs::remove_all(out);
+}
+
 TEST(TrainCql, RefusesADatasetWithMissingKeysBeforeTraining) {
   const std::string bad = (fs::temp_directory_path() / "auvnav_cql_not_h5.h5").string();
   std::ofstream(bad) << "x";

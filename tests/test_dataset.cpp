@@ -252,5 +252,51 @@ TEST(Dataset, GroupsStepsIntoDecisionsWithinEpisodes) {
   EXPECT_EQ(same.rewards, d.rewards);
 }
 
+// Repricing failures offline gives the rewards a collection logged with that penalty records.
+TEST(Dataset, RepricedFailuresEqualFlightsLoggedWithThatPenalty) {
+  auto fly = [](double penalty) {
+    controllers::Registry registry;
+    controllers::register_builtin_controllers(registry);
+    CollectSettings s;
+    s.controllers = {"los_pid"};  // no avoidance: many of its flights collide
+    s.episodes = 12;
+    s.threads = 1;
+    s.progress = false;
+    s.reward.collision_penalty = penalty;
+    return collect_dataset(small_suite(), s,
+                           [&](const std::string& n) { return registry.create(n, {}); }, {});
+  };
+  const Dataset logged = fly(RewardSettings{}.collision_penalty), wanted = fly(-12345.0);
+  const Dataset repriced = with_collision_penalty(logged, -12345.0);
+  ASSERT_EQ(repriced.size(), wanted.size());
+  int failed = 0;
+  for (const DatasetEpisode& e : wanted.episodes)
+    failed += end_flags(static_cast<missions::EpisodeStatus>(e.status)).failed;
+  ASSERT_GT(failed, 0) << "the test needs flights that fail";
+  int moved = 0;
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    EXPECT_NEAR(repriced.rewards[i], wanted.rewards[i], 1e-4f * std::abs(wanted.rewards[i]))
+        << "row " << i;
+    moved += repriced.rewards[i] != logged.rewards[i];
+  }
+  EXPECT_EQ(moved, failed);  // one reward per failed flight, no other
+  for (std::size_t i = 0; i < wanted.episodes.size(); ++i)
+    EXPECT_NEAR(repriced.episodes[i].episode_return, wanted.episodes[i].episode_return, 1e-3);
+  EXPECT_EQ(repriced.metadata.at("reward").at("collision_penalty"), -12345.0);
+  EXPECT_EQ(repriced.observations, logged.observations);
+  EXPECT_EQ(repriced.actions, logged.actions);
+}
+
+TEST(Dataset, RepricingWithoutTheRewardConstantsIsRefusedNamingThem) {
+  Dataset d;
+  d.metadata["reward"] = {{"scale", 0.01}};
+  try {
+    with_collision_penalty(d, -1.0);
+    FAIL() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("collision_penalty"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace auvnav::learning

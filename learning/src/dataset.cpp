@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <auvnav/learning/dataset.hpp>
+#include <auvnav/learning/environment.hpp>
 
 namespace auvnav::learning {
 namespace {
@@ -226,6 +227,27 @@ Dataset group_decisions(const Dataset& data, int repeat) {
   return out;
 }
 
+Dataset with_collision_penalty(Dataset data, double collision_penalty) {
+  const nlohmann::json reward = data.metadata.value("reward", nlohmann::json::object());
+  for (const char* key : {"scale", "collision_penalty"})
+    if (!reward.contains(key) || !reward.at(key).is_number())
+      throw std::runtime_error(std::string("metadata 'reward' has no number '") + key +
+                               "': cannot reprice failures");
+  const double change = reward.at("scale").get<double>() *
+                        (collision_penalty - reward.at("collision_penalty").get<double>());
+  for (DatasetEpisode& e : data.episodes) {
+    if (e.steps == 0 || !end_flags(static_cast<missions::EpisodeStatus>(e.status)).failed) continue;
+    const auto last = static_cast<std::size_t>(e.first + e.steps - 1);
+    if (!data.terminals[last])
+      throw std::runtime_error("episode " + std::to_string(e.id) +
+                               " failed but its last transition is not terminal");
+    data.rewards[last] = static_cast<float>(data.rewards[last] + change);
+    e.episode_return += change;
+  }
+  data.metadata["reward"]["collision_penalty"] = collision_penalty;
+  return data;
+}
+
 void write_dataset(const std::string& path, const Dataset& d) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr dumps
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -414,17 +436,16 @@ Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std:
     }
     for (int k = 0; k < count; ++k)
       if (seen[static_cast<std::size_t>(k)] != 1)
-        throw std::runtime_error("merge: shard " + std::to_string(k) + "/" +
-                                 std::to_string(count) + " is given " +
-                                 std::to_string(seen[static_cast<std::size_t>(k)]) +
+        throw std::runtime_error("merge: shard " + std::to_string(k) + "/" + std::to_string(count) +
+                                 " is given " + std::to_string(seen[static_cast<std::size_t>(k)]) +
                                  " times (each shard exactly once)");
     // Sources in the collection's order, as an unsharded run lists them.
     out.sources = parts.front().metadata.value("controllers", std::vector<std::string>());
     const auto order = [&](const nlohmann::json& e) {
       const auto name = e.at("controller").get<std::string>();
-      return std::make_pair(e.at("task").get<int>(),
-                            std::find(out.sources.begin(), out.sources.end(), name) -
-                                out.sources.begin());
+      return std::make_pair(
+          e.at("task").get<int>(),
+          std::find(out.sources.begin(), out.sources.end(), name) - out.sources.begin());
     };
     std::sort(skipped.begin(), skipped.end(),
               [&](const auto& a, const auto& b) { return order(a) < order(b); });

@@ -33,6 +33,7 @@ nlohmann::json SacConfig::to_json() const {
           {"target_entropy", target_entropy},
           {"initial_alpha", initial_alpha},
           {"batch", batch},
+          {"critics", critics},
           {"action_repeat", action_repeat},
           {"bfloat16", bfloat16},
           {"policy_average", policy_average}};
@@ -67,6 +68,8 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
       c.initial_alpha = value.get<double>();
     else if (key == "batch")
       c.batch = value.get<int>();
+    else if (key == "critics")
+      c.critics = value.get<int>();
     else if (key == "action_repeat")
       c.action_repeat = value.get<int>();
     else if (key == "policy_average")
@@ -74,6 +77,7 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
     else
       throw std::runtime_error("sac." + key + ": unknown key");
   }
+  if (c.critics < 2) throw std::runtime_error("sac.critics: expected at least 2 (the twins)");
   if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.action_repeat < 1 || c.gamma <= 0 ||
       c.gamma >= 1 || c.tau <= 0 || c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 ||
       c.alpha_lr <= 0 || c.initial_alpha <= 0 || c.policy_average < 0 || c.policy_average > 1) {
@@ -89,9 +93,12 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json CqlConfig::to_json() const {
-  return {{"weight", weight},         {"sampled_actions", sampled_actions}, {"lagrange", lagrange},
-          {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps},
-          {"bc_weight", bc_weight},   {"reward_scale", reward_scale}};
+  nlohmann::json j = {
+      {"weight", weight},         {"sampled_actions", sampled_actions}, {"lagrange", lagrange},
+      {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps},
+      {"bc_weight", bc_weight},   {"reward_scale", reward_scale}};
+  if (collision_penalty) j["collision_penalty"] = *collision_penalty;
+  return j;
 }
 
 CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
@@ -118,6 +125,8 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
       c.bc_steps = static_cast<long>(value.get<double>());
     else if (key == "bc_weight")
       c.bc_weight = value.get<double>();
+    else if (key == "collision_penalty")
+      c.collision_penalty = value.get<double>();
     else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
@@ -142,7 +151,7 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
         torch::manual_seed(seed);  // initial weights only; every later draw is our Rng's
         return Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
       }()),
-      critics_(kObservationWidth, kActionWidth, c.hidden, c.layers) {
+      critics_(kObservationWidth, kActionWidth, c.hidden, c.layers, c.critics) {
   log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
   log_cql_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
   actor_opt_ = std::make_unique<Optimized>(actor_->parameters(), c.actor_lr);
@@ -216,8 +225,8 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   return stats;
 }
 
-// Critics: soft Bellman backup from the target twins' minimum, and for CQL the penalty over
-// sampled actions, all M = 1 + 3k actions of a state in one pass through both twins.
+// Critics: soft Bellman backup from the target critics' minimum, and for CQL the penalty over
+// sampled actions, all M = 1 + 3k actions of a state in one pass through every critic.
 void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha,
                            sim::Rng& rng, UpdateStats& stats) {
   const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
@@ -287,7 +296,7 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
     loss -= pi.data_log_prob.mean().item<double>();
     grad_data = -per_row;
   } else {
-    // d(-mean_B min_E Q)/dQ: -1/B on the smaller twin of each state.
+    // d(-mean_B min_E Q)/dQ: -1/B on the smallest critic of each state.
     const torch::Tensor grad_pi =
         -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) *
         per_row;
@@ -386,6 +395,7 @@ void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& pro
                          {"action_width", kActionWidth},
                          {"hidden", config.hidden},
                          {"layers", config.layers},
+                         {"critics", config.critics},
                          {"action_repeat", config.action_repeat},
                          {"provenance", provenance}};
   sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
@@ -429,8 +439,9 @@ EnsembleMlp load_critics(const std::string& dir) {
                              ": no such file (a policy folder written before critics were "
                              "exported with the actor; train-cql and train-sac write it)");
   const nlohmann::json meta = load_policy_meta(dir);
-  EnsembleMlp critics(2, kObservationWidth + kActionWidth, meta.at("hidden").get<int>(),
-                      meta.at("layers").get<int>(), 1);
+  // Folders written before the count was recorded hold the twins.
+  EnsembleMlp critics(meta.value("critics", 2), kObservationWidth + kActionWidth,
+                      meta.at("hidden").get<int>(), meta.at("layers").get<int>(), 1);
   torch::load(critics, file.string());
   freeze(*critics);
   return critics;

@@ -67,8 +67,17 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   set_compute_threads(c.threads);
   const fs::path out(out_dir);
   fs::create_directories(out / "checkpoints");
-  // Validated before anything trains; grouped into decisions when the policy holds them.
-  const Dataset data = group_decisions(read_dataset(dataset_path), c.sac.action_repeat);
+  // Validated before anything trains; repriced if asked; grouped into decisions when the
+  // policy holds them.
+  const Dataset data = [&] {
+    Dataset logged = read_dataset(dataset_path);
+    if (c.cql.collision_penalty) try {
+        logged = with_collision_penalty(std::move(logged), *c.cql.collision_penalty);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(dataset_path + ": " + e.what());
+      }
+    return group_decisions(logged, c.sac.action_repeat);
+  }();
   if (data.size() < static_cast<std::size_t>(c.sac.batch))
     throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                              " transitions, fewer than one batch");

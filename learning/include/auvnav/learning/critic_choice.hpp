@@ -17,10 +17,11 @@ namespace auvnav::learning {
 
 class CriticChoice {
  public:
-  // The twin critics of a policy folder (critics.pt, written beside actor.pt by train-cql and
-  // train-sac; the network size from actor.json). Throws naming the file when there is none.
+  // The critics of a policy folder (critics.pt, written beside actor.pt by train-cql and
+  // train-sac; the network size and count from actor.json). Throws naming the file when there is
+  // none.
   explicit CriticChoice(const std::string& policy_dir);
-  // min over the twins of Q(observation, a) for each proposal.
+  // min over the critics of Q(observation, a) for each proposal.
   std::vector<float> values(const Observation& observation, const std::vector<Action>& proposals);
   // The proposal of highest value (the first of equals); at least one proposal.
   Action choose(const Observation& observation, const std::vector<Action>& proposals);

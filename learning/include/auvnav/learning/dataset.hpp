@@ -64,6 +64,15 @@ Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std:
 // last step. A block is cut short where its episode ends. repeat 1 returns the data unchanged.
 Dataset group_decisions(const Dataset& data, int repeat);
 
+// The same episodes priced as if logged with `collision_penalty` (the reward's constant, before
+// its scale) in place of the metadata's: the last reward of every failed episode (collision or
+// divergence, the episodes the penalty was charged to) and its return move by
+// scale * (new - old), and the metadata records the new constant. Lets offline training weigh a
+// failure against the dense terms differently from the reward the data were logged with. Throws
+// std::runtime_error naming the key when the metadata's `reward` lacks `scale` or
+// `collision_penalty`, or when a failed episode does not end in a terminal.
+Dataset with_collision_penalty(Dataset data, double collision_penalty);
+
 struct SourceSummary {
   std::string source;
   long episodes = 0, steps = 0, successes = 0;

@@ -2,6 +2,7 @@
 // entropy tuning; the paper's Table 2 as defaults. CQL (Learning II) builds on the same pieces.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,9 @@ struct SacConfig {
   double target_entropy = -3.0;
   double initial_alpha = 1.0;
   int batch = 256;
+  // Critics in the ensemble; targets and the actor take their minimum. 2 = SAC's twins (the
+  // paper); more is SAC-N's pessimism (An et al. 2021), a lower bound that grows with N.
+  int critics = 2;
   // Not in the paper: each decision is held for this many 0.1 s steps (an increment a step,
   // as in eq. 23-24), so one action moves a fin up to this many degrees and the credit of a
   // decision is not lost in the noise of a single step. 1 = the paper. Stored in actor.json.
@@ -55,6 +59,10 @@ struct CqlConfig {
   // weight only means something relative to the rewards' size: beta 5 was tuned on D4RL's
   // rewards of a few units a step, ours are about 0.02 (docs/learning.md).
   double reward_scale = 1.0;
+  // The reward's collision_penalty to train with, in place of the one the dataset was logged
+  // with (with_collision_penalty); unset = the dataset's. Success is what is measured, and the
+  // logged penalty prices a collision at about as much as flying slowly enough to avoid it.
+  std::optional<double> collision_penalty;
 
   nlohmann::json to_json() const;
   static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -126,8 +134,9 @@ torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
 void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
                 const std::string& dir);
 Actor load_actor(const std::string& dir);
-// The twin critics beside a shipped actor (critics.pt), for controllers that choose among the
-// actor's proposals by their value (critic_choice.hpp). load_critics throws naming the file.
+// The critics beside a shipped actor (critics.pt; actor.json says how many), for controllers that
+// choose among the actor's proposals by their value (critic_choice.hpp). load_critics throws naming
+// the file.
 void save_critics(EnsembleMlp& critics, const std::string& dir);
 EnsembleMlp load_critics(const std::string& dir);
 // The action repeat a shipped policy was trained with (1 when actor.json does not say).
