@@ -1,6 +1,7 @@
 // CQL on logged data, and the TorchScript export of an actor.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -278,15 +279,21 @@ TEST(CqlConfig, ACollisionPenaltyIsKeptOnlyWhenGivenAndMustBeANumber) {
   }
 }
 
-// SAC-N: more than the twins train, export and load back as one ensemble.
-TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
+// Ten updates of a tiny network, one evaluation and one checkpoint at the end.
+TrainCqlConfig ten_updates() {
   TrainCqlConfig c = load_train_cql_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 1;
   c.sac = tiny();
-  c.sac.critics = 4;
   c.cql.sampled_actions = 2;
   c.total_updates = c.eval_every = c.checkpoint_every = 10;
+  return c;
+}
+
+// SAC-N: more than the twins train, export and load back as one ensemble.
+TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
+  TrainCqlConfig c = ten_updates();
+  c.sac.critics = 4;
   const fs::path out = fs::temp_directory_path() / ("auvnav_cql_n_" + std::to_string(::getpid()));
   fs::remove_all(out);
   train_cql(c, small_dataset(), out.string(), false, "test");
@@ -295,6 +302,52 @@ TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
   EXPECT_EQ(q.size(0), 4);
   EXPECT_TRUE(torch::isfinite(q).all().item<bool>());
   EXPECT_THROW(SacConfig::from_json({{"critics", 1}}), std::runtime_error);
+  fs::remove_all(out);
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
+TEST(TrainCql, AResumeWithOtherCriticsOrAnotherCollisionPriceIsRefusedNamingTheSetting) {
+  const TrainCqlConfig c = ten_updates();
+  const fs::path out =
+      fs::temp_directory_path() / ("auvnav_cql_resume_bad_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  train_cql(c, small_dataset(), out.string(), false, "test");
+  TrainCqlConfig more = c;
+  more.total_updates = 20;
+  more.sac.critics = 4;
+  auto resume = [&] { train_cql(more, small_dataset(), out.string(), true, "test"); };
+  const std::string other_critics = message_of(resume);
+  EXPECT_NE(other_critics.find("sac.critics"), std::string::npos) << other_critics;
+  more.sac.critics = 2;
+  more.cql.collision_penalty = -5000.0;
+  const std::string other_price = message_of(resume);
+  EXPECT_NE(other_price.find("cql.collision_penalty"), std::string::npos) << other_price;
+  fs::remove_all(out);
+}
+
+TEST(TrainCql, RepricingADatasetWithoutRewardConstantsIsRefusedNamingTheFile) {
+  Dataset d = read_dataset(small_dataset());
+  d.metadata.erase("reward");
+  const std::string path =
+      (fs::temp_directory_path() / ("auvnav_cql_no_reward_" + std::to_string(::getpid()) + ".h5"))
+          .string();
+  write_dataset(path, d);
+  TrainCqlConfig c = load_train_cql_config("");
+  c.cql.collision_penalty = -10000.0;
+  const fs::path out = fs::temp_directory_path() / "auvnav_cql_no_reward_out";
+  const std::string why = message_of([&] { train_cql(c, path, out.string(), false, "test"); });
+  EXPECT_NE(why.find(path), std::string::npos) << why;
+  EXPECT_NE(why.find("metadata 'reward'"), std::string::npos) << why;
+  EXPECT_FALSE(fs::exists(out / "train.csv"));
+  fs::remove(path);
   fs::remove_all(out);
 }
 

@@ -287,6 +287,23 @@ TEST(Dataset, RepricedFailuresEqualFlightsLoggedWithThatPenalty) {
   EXPECT_EQ(repriced.actions, logged.actions);
 }
 
+TEST(Dataset, AFailedFlightThatDoesNotEndInATerminalIsNotRepriced) {
+  Dataset d;
+  d.metadata["reward"] = {{"scale", 0.01}, {"collision_penalty", -3000.0}};
+  d.rewards = {1.0f, 2.0f};
+  d.terminals = {0, 0};  // a collision must end in a terminal
+  d.episodes = {
+      {7, 0, 0, static_cast<std::int32_t>(missions::EpisodeStatus::diverged), false, 3.0, 0, 2}};
+  try {
+    with_collision_penalty(d, -1.0);
+    FAIL() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("episode 7"), std::string::npos) << e.what();
+  }
+  d.terminals = {0, 1};  // diverged flights pay the penalty too
+  EXPECT_FLOAT_EQ(with_collision_penalty(d, -1000.0).rewards[1], 2.0f + 0.01f * 2000.0f);
+}
+
 TEST(Dataset, RepricingWithoutTheRewardConstantsIsRefusedNamingThem) {
   Dataset d;
   d.metadata["reward"] = {{"scale", 0.01}};

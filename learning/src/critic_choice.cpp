@@ -19,7 +19,7 @@ std::vector<float> CriticChoice::values(const Observation& observation,
   float* ap = a.data_ptr<float>();
   for (const Action& p : proposals)
     ap = std::copy(p.begin(), p.end(), ap);
-  // [E, 1, K] -> the smaller twin for each proposal.
+  // [E, 1, K] -> the smallest critic for each proposal.
   const torch::Tensor q =
       std::get<0>(critic_forward(*critics_, s, a, nullptr, false).min(0)).reshape({k}).contiguous();
   return {q.data_ptr<float>(), q.data_ptr<float>() + k};

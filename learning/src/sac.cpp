@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,6 +19,30 @@ void save_atomically(const T& thing, const fs::path& path) {
   std::ostringstream out(std::ios::binary);
   torch::save(thing, out);
   sim::write_file_atomically(path, out.str());
+}
+
+std::string shape_of(const torch::Tensor& t) {
+  std::string s = "[";
+  for (long i = 0; i < t.dim(); ++i)
+    s += (i ? ", " : "") + std::to_string(t.size(i));
+  return s + "]";
+}
+
+// torch::load into a built module, refusing a file of other sizes: torch::load itself swaps in
+// whatever shapes the file holds and the mismatch surfaces later, far from its cause.
+template <class Module>
+void load_same_sizes(Module& module, const fs::path& path, const std::string& sizes) {
+  std::vector<std::vector<std::int64_t>> built;
+  for (const torch::Tensor& p : module->parameters())
+    built.push_back(p.sizes().vec());
+  torch::load(module, path.string());
+  const auto loaded = module->parameters();
+  for (std::size_t i = 0; i < loaded.size(); ++i)
+    if (i >= built.size() || loaded[i].sizes().vec() != built[i])
+      throw std::runtime_error(path.string() + ": parameter " + std::to_string(i) + " is " +
+                               shape_of(loaded[i]) + ", this configuration's is " +
+                               (i < built.size() ? shape_of(torch::empty(built[i])) : "absent") +
+                               " (" + sizes + " must be those it was written with)");
 }
 
 }  // namespace
@@ -125,9 +150,11 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
       c.bc_steps = static_cast<long>(value.get<double>());
     else if (key == "bc_weight")
       c.bc_weight = value.get<double>();
-    else if (key == "collision_penalty")
+    else if (key == "collision_penalty") {
       c.collision_penalty = value.get<double>();
-    else
+      if (!std::isfinite(*c.collision_penalty))
+        throw std::runtime_error("cql.collision_penalty: expected a finite number");
+    } else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
   if (c.weight <= 0 || c.sampled_actions < 1 || c.reward_scale <= 0 || c.bc_weight < 0)
@@ -169,7 +196,7 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
   }
 }
 
-// The CQL(H) term for both critics, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
+// The CQL(H) term for every critic, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
 // Each sampled action enters the log-sum-exp divided by its proposal density (uniform: 0.5^3,
 // policy: pi(a|.)), so the sum estimates log of the integral of exp Q over the action box.
 // `q` [E, B, 1 + 3k] holds Q of the logged action, then of k uniform, k pi(s) and k pi(s')
@@ -346,9 +373,10 @@ void SacAgent::save(const std::string& dir) const {
 }
 
 void SacAgent::load(const std::string& dir) {
-  torch::load(actor_, (fs::path(dir) / "actor.pt").string());
-  torch::load(critics_.online, (fs::path(dir) / "critics.pt").string());
-  torch::load(critics_.target, (fs::path(dir) / "critics_target.pt").string());
+  const std::string sizes = "sac.hidden, sac.layers and sac.critics";
+  load_same_sizes(actor_, fs::path(dir) / "actor.pt", sizes);
+  load_same_sizes(critics_.online, fs::path(dir) / "critics.pt", sizes);
+  load_same_sizes(critics_.target, fs::path(dir) / "critics_target.pt", sizes);
   torch::Tensor la;
   torch::load(la, (fs::path(dir) / "log_alpha.pt").string());
   {
@@ -366,7 +394,7 @@ void SacAgent::load(const std::string& dir) {
       throw std::runtime_error(dir +
                                ": no actor_average.pt (a checkpoint of a run without "
                                "sac.policy_average cannot continue with it)");
-    torch::load(averaged_, file.string());
+    load_same_sizes(averaged_, file, sizes);
     freeze(*averaged_);
     averaged_params_.rebind();
   }
@@ -419,6 +447,7 @@ nlohmann::json load_policy_meta(const std::string& dir) {
     // Read here so that a missing or mistyped size is reported with the file's name.
     meta.at("hidden").get<int>();
     meta.at("layers").get<int>();
+    meta.value("critics", 2);  // folders written before the count was recorded hold the twins
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(meta_path.string() + ": " + e.what());
   }
@@ -439,10 +468,9 @@ EnsembleMlp load_critics(const std::string& dir) {
                              ": no such file (a policy folder written before critics were "
                              "exported with the actor; train-cql and train-sac write it)");
   const nlohmann::json meta = load_policy_meta(dir);
-  // Folders written before the count was recorded hold the twins.
   EnsembleMlp critics(meta.value("critics", 2), kObservationWidth + kActionWidth,
                       meta.at("hidden").get<int>(), meta.at("layers").get<int>(), 1);
-  torch::load(critics, file.string());
+  load_same_sizes(critics, file, "actor.json's hidden, layers and critics");
   freeze(*critics);
   return critics;
 }

@@ -100,6 +100,12 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                                " transitions, but the checkpoint was trained on " +
                                st.at("dataset_transitions").dump());
+    // Checkpoints written before the rewards were recorded resume as before.
+    if (st.contains("reward") && st.at("reward") != data.metadata.value("reward", nlohmann::json()))
+      throw std::runtime_error(dataset_path + ": rewards " +
+                               data.metadata.value("reward", nlohmann::json()).dump() +
+                               ", but the checkpoint was trained on " + st.at("reward").dump() +
+                               " (cql.collision_penalty must be the one it was trained with)");
     result.updates = st.at("updates");
     previous_wall = st.at("wall_seconds");
     rng.set_state(st.at("rng"));
@@ -125,7 +131,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     const nlohmann::json st = {{"updates", result.updates},
                                {"wall_seconds", wall()},
                                {"rng", rng.state()},
-                               {"dataset_transitions", data.size()}};
+                               {"dataset_transitions", data.size()},
+                               {"reward", data.metadata.value("reward", nlohmann::json())}};
     sim::write_file_atomically(dir / "state.json", st.dump() + "\n");
     commit_checkpoint(out, name);
   };

@@ -1,6 +1,6 @@
 // The networks of SAC and CQL (the paper's Table 2: 4 hidden layers of 128 units).
-// Critics are one ensemble module: both twins run as one batched matrix multiply per layer, half
-// the kernel launches of two separate MLPs.
+// Critics are one ensemble module: all members (the twins, or more) run as one batched matrix
+// multiply per layer, a fraction of the kernel launches of separate MLPs.
 #pragma once
 
 #include <vector>

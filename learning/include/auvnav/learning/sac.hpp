@@ -1,5 +1,6 @@
-// Soft Actor-Critic (Haarnoja et al. 2018) with twin critics, target networks and automatic
-// entropy tuning; the paper's Table 2 as defaults. CQL (Learning II) builds on the same pieces.
+// Soft Actor-Critic (Haarnoja et al. 2018) with twin (or more) critics, target networks and
+// automatic entropy tuning; the paper's Table 2 as defaults. CQL (Learning II) builds on the same
+// pieces.
 #pragma once
 
 #include <optional>
@@ -21,7 +22,8 @@ struct SacConfig {
   double initial_alpha = 1.0;
   int batch = 256;
   // Critics in the ensemble; targets and the actor take their minimum. 2 = SAC's twins (the
-  // paper); more is SAC-N's pessimism (An et al. 2021), a lower bound that grows with N.
+  // paper); more is SAC-N's pessimism (An et al. 2021), which grows with N. The logged critic
+  // loss and CQL term are sums over the critics.
   int critics = 2;
   // Not in the paper: each decision is held for this many 0.1 s steps (an increment a step,
   // as in eq. 23-24), so one action moves a fin up to this many degrees and the credit of a
