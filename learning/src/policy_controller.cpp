@@ -116,9 +116,9 @@ class TorchScriptController final : public LearnedController {
           std::to_string(kPaperLayout.version) + ") to an action: " + first_line(e.what()));
     }
     if (out.dim() != 2 || out.size(0) != 1 || out.size(1) != kActionWidth)
-      throw controllers::ConfigError("model " + path + ": maps [1, " +
-                                     std::to_string(kObservationWidth) + "] to " + shape(out) +
-                                     ", expected [1, " + std::to_string(kActionWidth) + "]");
+      throw controllers::ConfigError(
+          "model " + path + ": maps [1, " + std::to_string(kObservationWidth) + "] to " +
+          c10::str(out.sizes()) + ", expected [1, " + std::to_string(kActionWidth) + "]");
   }
 
  protected:
@@ -132,12 +132,6 @@ class TorchScriptController final : public LearnedController {
 
  private:
   static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-  static std::string shape(const torch::Tensor& t) {
-    std::string s = "[";
-    for (int64_t i = 0; i < t.dim(); ++i)
-      s += (i ? ", " : "") + std::to_string(t.size(i));
-    return s + "]";
-  }
 
   torch::jit::Module module_;
   torch::Tensor input_ = torch::zeros({1, kObservationWidth});

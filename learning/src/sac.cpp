@@ -21,13 +21,6 @@ void save_atomically(const T& thing, const fs::path& path) {
   sim::write_file_atomically(path, out.str());
 }
 
-std::string shape_of(const torch::Tensor& t) {
-  std::string s = "[";
-  for (long i = 0; i < t.dim(); ++i)
-    s += (i ? ", " : "") + std::to_string(t.size(i));
-  return s + "]";
-}
-
 // torch::load into a built module, refusing a file of other sizes: torch::load itself swaps in
 // whatever shapes the file holds and the mismatch surfaces later, far from its cause.
 template <class Module>
@@ -39,10 +32,11 @@ void load_same_sizes(Module& module, const fs::path& path, const std::string& si
   const auto loaded = module->parameters();
   for (std::size_t i = 0; i < loaded.size(); ++i)
     if (i >= built.size() || loaded[i].sizes().vec() != built[i])
-      throw std::runtime_error(path.string() + ": parameter " + std::to_string(i) + " is " +
-                               shape_of(loaded[i]) + ", this configuration's is " +
-                               (i < built.size() ? shape_of(torch::empty(built[i])) : "absent") +
-                               " (" + sizes + " must be those it was written with)");
+      throw std::runtime_error(
+          path.string() + ": parameter " + std::to_string(i) + " is " +
+          c10::str(loaded[i].sizes()) + ", this configuration's is " +
+          (i < built.size() ? c10::str(c10::IntArrayRef(built[i])) : "absent") + " (" + sizes +
+          " must be those it was written with)");
 }
 
 }  // namespace

@@ -78,6 +78,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       }
     return group_decisions(logged, c.sac.action_repeat);
   }();
+  // The reward's constants, repricing included: a checkpoint resumes only on the same.
+  const nlohmann::json rewards = data.metadata.value("reward", nlohmann::json());
   if (data.size() < static_cast<std::size_t>(c.sac.batch))
     throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                              " transitions, fewer than one batch");
@@ -101,9 +103,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                                " transitions, but the checkpoint was trained on " +
                                st.at("dataset_transitions").dump());
     // Checkpoints written before the rewards were recorded resume as before.
-    if (st.contains("reward") && st.at("reward") != data.metadata.value("reward", nlohmann::json()))
-      throw std::runtime_error(dataset_path + ": rewards " +
-                               data.metadata.value("reward", nlohmann::json()).dump() +
+    if (st.contains("reward") && st.at("reward") != rewards)
+      throw std::runtime_error(dataset_path + ": rewards " + rewards.dump() +
                                ", but the checkpoint was trained on " + st.at("reward").dump() +
                                " (cql.collision_penalty must be the one it was trained with)");
     result.updates = st.at("updates");
@@ -132,7 +133,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                                {"wall_seconds", wall()},
                                {"rng", rng.state()},
                                {"dataset_transitions", data.size()},
-                               {"reward", data.metadata.value("reward", nlohmann::json())}};
+                               {"reward", rewards}};
     sim::write_file_atomically(dir / "state.json", st.dump() + "\n");
     commit_checkpoint(out, name);
   };
