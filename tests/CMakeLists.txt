@@ -130,3 +130,7 @@ if(AUVNAV_HAVE_MPI AND AUVNAV_MPIRUN)
 else()
   message(STATUS "auvnav: no MPI or no mpirun: the MPI scale-out test is not built")
 endif()
+auvnav_test(test_iql test_iql.cpp LIBS auvnav::learning)
+target_compile_definitions(test_iql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                            AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_options(test_iql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

@@ -68,7 +68,7 @@ class ControllerContract : public ::testing::TestWithParam<std::string> {
   std::unique_ptr<controllers::Controller> make() {
     controllers::ControllerSpec spec = controllers::parse_controller_spec(GetParam());
     const std::string& name = spec.name;
-    if (name == "sac" || name == "cql" || name == "policy")
+    if (name == "sac" || name == "cql" || name == "iql" || name == "policy" || name == "select")
       spec.parameters.set("model", untrained_policy());
     if (name == "torchscript") spec.parameters.set("model", untrained_policy() + "/policy.ts.pt");
     return registry_.create(name, spec.parameters);

@@ -17,38 +17,16 @@
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "offline_fixtures.hpp"
+
 namespace auvnav::learning {
 namespace {
 
 namespace fs = std::filesystem;
 
-SacConfig tiny() {
-  SacConfig c;
-  c.hidden = 32;
-  c.layers = 2;
-  c.batch = 64;
-  c.critic_lr = c.actor_lr = 1e-3;
-  return c;
-}
-
-const std::string& small_dataset() {
-  static const std::string path = [] {
-    controllers::Registry registry;
-    controllers::register_builtin_controllers(registry);
-    CollectSettings s;
-    s.controllers = {"pid_apf"};
-    s.episodes = 4;
-    s.progress = false;
-    const Dataset d =
-        collect_dataset(missions::load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml"), s,
-                        [&](const std::string& n) { return registry.create(n, {}); }, {});
-    const std::string p =
-        (fs::temp_directory_path() / ("auvnav_cql_" + std::to_string(::getpid()) + ".h5")).string();
-    write_dataset(p, d);
-    return p;
-  }();
-  return path;
-}
+using testing::message_of;
+using testing::small_dataset;
+using testing::tiny;
 
 TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
   const Dataset d = read_dataset(small_dataset());
@@ -238,12 +216,7 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.checkpoint_every = 30;
   const fs::path root =
       fs::temp_directory_path() / ("auvnav_cql_resume_" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  train_cql(c, small_dataset(), (root / "straight").string(), false, "test");
-  TrainCqlConfig half = c;
-  half.total_updates = 30;
-  train_cql(half, small_dataset(), (root / "resumed").string(), false, "test");
-  const TrainResult r = train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
+  const TrainResult r = testing::train_straight_and_resumed(c, root);
   EXPECT_EQ(r.updates, 60);
   {  // the exported critics resume too
     EnsembleMlp qa = load_critics((root / "straight" / "policy").string());
@@ -303,15 +276,6 @@ TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
   EXPECT_TRUE(torch::isfinite(q).all().item<bool>());
   EXPECT_THROW(SacConfig::from_json({{"critics", 1}}), std::runtime_error);
   fs::remove_all(out);
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(nothing thrown)";
 }
 
 TEST(TrainCql, AResumeWithOtherCriticsOrAnotherCollisionPriceIsRefusedNamingTheSetting) {

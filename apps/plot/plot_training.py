@@ -37,14 +37,19 @@ def main():
     axes[0].set_ylabel("rate")
     axes[0].set_ylim(-0.02, 1.02)
     axes[0].legend(fontsize=8)
+    # IQL's runs (train-cql with an iql section) log the value's loss and no temperature.
+    iql = "value_loss" in train and any(v != 0 for v in train["value_loss"])
     if "return_mean100" in train:
         axes[1].plot(train[x], train["return_mean100"])
         axes[1].set_ylabel("return (last 100 episodes)")
     else:
         axes[1].plot(train[x], train["q_mean"])
-        axes[1].set_ylabel("mean Q of the policy's actions")
-    axes[2].plot(train[x], train["alpha"], label="alpha")
-    if "cql_gap" in train:
+        axes[1].set_ylabel("mean Q of the logged actions" if iql else "mean Q of the policy's actions")
+    if iql:  # no temperature and no penalty: the value's expectile loss instead
+        axes[2].plot(train[x], train["value_loss"], label="value (expectile) loss")
+    else:
+        axes[2].plot(train[x], train["alpha"], label="alpha")
+    if "cql_gap" in train and not iql:
         axes[2].plot(train[x], train["cql_gap"], label="CQL gap")
     axes[2].set_yscale("symlog", linthresh=1e-2)
     axes[2].legend(fontsize=8)

@@ -17,6 +17,21 @@ std::vector<torch::nn::LinearImpl*> linear_layers(ActorImpl& actor) {
   return layers;
 }
 
+// From the gradients with respect to the head's mean and (clamped) log std to the parameters.
+void head_and_body_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& g_mean,
+                            torch::Tensor g_log_std) {
+  g_log_std.mul_((tape.log_std_raw >= kMinLogStd).logical_and_(tape.log_std_raw <= kMaxLogStd));
+  torch::Tensor g = torch::cat({g_mean, g_log_std}, 1);
+  const auto layers = linear_layers(actor);
+  for (std::size_t l = layers.size(); l-- > 0;) {
+    const torch::Tensor& input = l == 0 ? tape.input : tape.hidden[l - 1];
+    add_to_grad(layers[l]->weight, g.t().mm(input));
+    add_to_grad(layers[l]->bias, g.sum(0));
+    // Through the layer, then the ReLU that made its input (zero where it cut).
+    if (l > 0) g = torch::threshold_backward(g.mm(layers[l]->weight), input, 0);
+  }
+}
+
 }  // namespace
 
 ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torch::Tensor& noise,
@@ -87,16 +102,16 @@ void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor
     g_mean = g_mean + (grad_data_log_prob * tape.data_z) / tape.std;
     g_log_std.add_(tape.data_z * tape.data_z - 1.0, grad_data_log_prob);
   }
-  g_log_std.mul_((tape.log_std_raw >= kMinLogStd).logical_and_(tape.log_std_raw <= kMaxLogStd));
-  torch::Tensor g = torch::cat({g_mean, g_log_std}, 1);
-  const auto layers = linear_layers(actor);
-  for (std::size_t l = layers.size(); l-- > 0;) {
-    const torch::Tensor& input = l == 0 ? tape.input : tape.hidden[l - 1];
-    add_to_grad(layers[l]->weight, g.t().mm(input));
-    add_to_grad(layers[l]->bias, g.sum(0));
-    // Through the layer, then the ReLU that made its input (zero where it cut).
-    if (l > 0) g = torch::threshold_backward(g.mm(layers[l]->weight), input, 0);
-  }
+  head_and_body_backward(actor, tape, g_mean, g_log_std);
+}
+
+void actor_backward_weighted(ActorImpl& actor, const ActorTape& tape,
+                             const torch::Tensor& grad_data_log_prob) {
+  torch::NoGradGuard guard;
+  const torch::Tensor& z = tape.data_z;
+  const torch::Tensor g_mean = grad_data_log_prob * z / tape.std;
+  torch::Tensor g_log_std = grad_data_log_prob * (z * z - 1.0);
+  head_and_body_backward(actor, tape, g_mean, g_log_std);
 }
 
 }  // namespace auvnav::learning

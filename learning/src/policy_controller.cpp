@@ -9,6 +9,7 @@
 #include <auvnav/learning/greedy_policy.hpp>
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/selector_controller.hpp>
 
 namespace auvnav::learning {
 namespace {
@@ -137,16 +138,6 @@ class TorchScriptController final : public LearnedController {
   torch::Tensor input_ = torch::zeros({1, kObservationWidth});
 };
 
-std::string resolve_model(const controllers::Parameters& p, const std::string& fallback) {
-  const std::string dir = p.text("model", fallback);
-  if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) return dir;
-  const std::filesystem::path installed = std::filesystem::path(AUVNAV_DATA_DIR) / dir;
-  if (std::filesystem::exists(installed / "actor.json")) return installed.string();
-  throw controllers::ConfigError("parameter 'model' = \"" + dir +
-                                 "\": no actor.json there (expected a policy folder, e.g. "
-                                 "models/sac, written by auvnav train-sac or auvnav export)");
-}
-
 // A count or a seed: a number of the range with nothing after the point (2.5 proposals is a
 // mistake to report, not to truncate).
 long whole_number(const controllers::Parameters& p, const std::string& key, double fallback,
@@ -160,7 +151,7 @@ long whole_number(const controllers::Parameters& p, const std::string& key, doub
 
 controllers::Factory policy_factory(const std::string& fallback) {
   return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
-    const std::string dir = resolve_model(p, fallback);
+    const std::string dir = resolve_policy_folder(p, fallback);
     PolicyOptions options;
     options.explore = p.flag("explore", false);
     options.seed = static_cast<std::uint64_t>(whole_number(p, "seed", 0, 0, 1e15));
@@ -180,11 +171,25 @@ controllers::Factory policy_factory(const std::string& fallback) {
 
 }  // namespace
 
+std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback) {
+  const std::string dir = p.text("model", fallback);
+  if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) return dir;
+  const std::filesystem::path installed = std::filesystem::path(AUVNAV_DATA_DIR) / dir;
+  if (std::filesystem::exists(installed / "actor.json")) return installed.string();
+  throw controllers::ConfigError("parameter 'model' = \"" + dir +
+                                 "\": no actor.json there (expected a policy folder, e.g. "
+                                 "models/sac, written by auvnav train-sac or auvnav export)");
+}
+
 void register_learning_controllers(controllers::Registry& registry) {
   registry.add("sac", "the shipped SAC policy (online RL, the paper's sec. 4.1)",
                policy_factory("models/sac"));
   registry.add("cql", "the shipped CQL policy (offline RL from logged data, the paper's method)",
                policy_factory("models/cql"));
+  registry.add("iql",
+               "the shipped IQL policy (offline RL from pid_apf's and sac's flights; its critics "
+               "drive select)",
+               policy_factory("models/iql"));
   registry.add("policy", "any trained actor folder (parameter model)",
                policy_factory("models/sac"));
   registry.add("torchscript",
@@ -202,6 +207,7 @@ void register_learning_controllers(controllers::Registry& registry) {
                                                   "policy, e.g. written by auvnav export)");
                  return std::make_unique<TorchScriptController>(path);
                });
+  register_selector_controller(registry);
 }
 
 }  // namespace auvnav::learning

@@ -157,6 +157,31 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
   return c;
 }
 
+nlohmann::json IqlConfig::to_json() const {
+  return {{"expectile", expectile}, {"temperature", temperature}, {"max_weight", max_weight}};
+}
+
+IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
+  IqlConfig c;
+  c.enabled = true;
+  for (const auto& [key, value] : j.items()) {
+    if (!value.is_number()) throw std::runtime_error("iql." + key + ": expected a number");
+    if (key == "expectile")
+      c.expectile = value.get<double>();
+    else if (key == "temperature")
+      c.temperature = value.get<double>();
+    else if (key == "max_weight")
+      c.max_weight = value.get<double>();
+    else
+      throw std::runtime_error("iql." + key + ": unknown key");
+  }
+  if (!(c.expectile > 0 && c.expectile < 1) || !(c.temperature >= 0) || !(c.max_weight > 0) ||
+      !std::isfinite(c.temperature) || !std::isfinite(c.max_weight))
+    throw std::runtime_error(
+        "iql: expected 0 < expectile < 1, a finite temperature >= 0 and max_weight > 0");
+  return c;
+}
+
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng) {
   torch::Tensor t = torch::empty({rows, cols});
   float* p = t.data_ptr<float>();
@@ -165,9 +190,11 @@ torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng) {
   return t;
 }
 
-SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
+SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql,
+                   const IqlConfig& iql)
     : config_(c),
       cql_(cql),
+      iql_(iql),
       actor_([&] {
         torch::manual_seed(seed);  // initial weights only; every later draw is our Rng's
         return Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
@@ -181,6 +208,12 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql)
   cql_weight_opt_ =
       std::make_unique<Optimized>(std::vector<torch::Tensor>{log_cql_weight_}, c.critic_lr);
   target_params_ = FlatParameters(critics_.target->parameters());
+  if (cql.enabled && iql.enabled)
+    throw std::invalid_argument("SacAgent: CQL and IQL are two methods, enable one");
+  if (iql.enabled) {
+    value_ = EnsembleMlp(1, kObservationWidth, c.hidden, c.layers, 1);
+    value_opt_ = std::make_unique<Optimized>(value_->parameters(), c.critic_lr);
+  }
   if (c.policy_average > 0) {
     averaged_ = Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
     freeze(*averaged_);
@@ -223,6 +256,7 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
 }
 
 UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
+  if (iql_.enabled) return iql_update(b);
   const long n = b.obs.size(0);
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
@@ -279,6 +313,13 @@ void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, doub
                                1);
     }
   }
+  fit_critics(b, actions, target, log_density, stats);
+}
+
+void SacAgent::fit_critics(const Batch& b, const torch::Tensor& actions,
+                           const torch::Tensor& target, const torch::Tensor& log_density,
+                           UpdateStats& stats) {
+  const long n = b.obs.size(0);
   CriticTape tape;
   const torch::Tensor q =
       critic_forward(*critics_.online, b.obs, actions, &tape, config_.bfloat16);  // [E, B, M]
@@ -338,6 +379,56 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
   return mean_logp;
 }
 
+// IQL in the authors' order: the value towards the expectile of the target critics' Q on the
+// logged actions, the actor by advantage-weighted regression on the new value, the critics
+// towards r + gamma V(s'), then the target critics. No sampling: the update draws nothing.
+UpdateStats SacAgent::iql_update(const Batch& b) {
+  const long n = b.obs.size(0);
+  UpdateStats stats;
+  torch::Tensor q_data;  // min over the target critics of Q(s, a_data) [B, 1]
+  {
+    torch::NoGradGuard guard;
+    q_data = std::get<0>(
+        critic_forward(*critics_.target, b.obs, b.act.unsqueeze(1), nullptr, config_.bfloat16)
+            .min(0));
+  }
+  {
+    const torch::Tensor u = q_data - value_->forward(b.obs).view({n, 1});
+    const torch::Tensor weight = torch::where(u < 0, 1.0 - iql_.expectile, iql_.expectile);
+    const torch::Tensor loss = (weight * u.pow(2)).mean();
+    value_opt_->params.zero_grad();
+    loss.backward();
+    value_opt_->adam.step();
+    stats.value_loss = loss.item<double>();
+  }
+  torch::Tensor v_now, v_next;
+  {
+    torch::NoGradGuard guard;
+    v_now = value_->forward(b.obs).view({n, 1});
+    v_next = value_->forward(b.next_obs).view({n, 1});
+  }
+  // Actor: -mean(w log pi(a_data | s)), w = min(exp(temperature (Q - V)), max_weight).
+  const torch::Tensor w =
+      ((q_data - v_now) * iql_.temperature).exp().clamp_max(iql_.max_weight);  // [B, 1]
+  ActorTape tape;
+  const ActorSample pi =
+      actor_forward(*actor_, b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);
+  actor_opt_->params.zero_grad();
+  actor_backward_weighted(*actor_, tape, -w / static_cast<double>(n));
+  actor_opt_->adam.step();
+  stats.actor_loss = -(w * pi.data_log_prob).mean().item<double>();
+  stats.entropy = -pi.data_log_prob.mean().item<double>();  // of the logged actions
+
+  const torch::Tensor target = b.reward + config_.gamma * (1.0 - b.done) * v_next;
+  fit_critics(b, b.act.unsqueeze(1), target, torch::Tensor(), stats);
+  ++updates_;
+  polyak_update(target_params_, critic_opt_->params, config_.tau);
+  if (config_.policy_average > 0)
+    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
+  stats.q_mean = q_data.mean().item<double>();
+  return stats;
+}
+
 torch::Tensor SacAgent::explore(const torch::Tensor& obs, sim::Rng& rng) {
   torch::NoGradGuard guard;
   return actor_->sample(obs, normal_noise(obs.size(0), kActionWidth, rng)).first;
@@ -363,6 +454,10 @@ void SacAgent::save(const std::string& dir) const {
                     fs::path(dir) / "updates.pt");
     save_atomically(log_cql_weight_, fs::path(dir) / "log_cql_weight.pt");
     cql_weight_opt_->adam.save((fs::path(dir) / "cql_weight_adam.pt").string());
+  }
+  if (iql_.enabled) {
+    save_atomically(value_, fs::path(dir) / "value.pt");
+    value_opt_->adam.save((fs::path(dir) / "value_adam.pt").string());
   }
 }
 
@@ -404,6 +499,14 @@ void SacAgent::load(const std::string& dir) {
     torch::NoGradGuard guard;
     log_cql_weight_.copy_(w);
     cql_weight_opt_->adam.load((fs::path(dir) / "cql_weight_adam.pt").string());
+  }
+  if (iql_.enabled) {
+    const fs::path file = fs::path(dir) / "value.pt";
+    if (!fs::exists(file))
+      throw std::runtime_error(dir + ": no value.pt (not a checkpoint of an IQL run)");
+    load_same_sizes(value_, file, "sac.hidden and sac.layers");
+    value_opt_->params.rebind();
+    value_opt_->adam.load((fs::path(dir) / "value_adam.pt").string());
   }
 }
 

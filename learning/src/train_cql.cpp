@@ -23,7 +23,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   c.source = path;
   check_keys(root,
              {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
-              "sac", "cql"},
+              "sac", "cql", "iql"},
              path, "");
   read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
@@ -53,6 +53,17 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   try {
     if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(section("sac"));
     if (root["cql"].IsDefined()) c.cql = CqlConfig::from_json(section("cql"));
+    if (root["iql"].IsDefined()) {
+      c.iql = IqlConfig::from_json(section("iql"));
+      c.cql.enabled = false;
+      const nlohmann::json cql =
+          root["cql"].IsDefined() ? section("cql") : nlohmann::json::object();
+      for (const auto& [key, value] : cql.items())
+        if (key != "reward_scale" && key != "collision_penalty")
+          throw std::runtime_error("cql." + key +
+                                   ": not used with an iql section (only reward_scale and "
+                                   "collision_penalty are, the dataset's handling)");
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   } catch (const std::runtime_error& e) {
@@ -89,7 +100,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                static_cast<float>(c.cql.reward_scale * data.rewards[i]),
                &data.next_observations[i * kObservationWidth], data.terminals[i] != 0);
 
-  SacAgent agent(c.sac, c.seed, c.cql);
+  SacAgent agent(c.sac, c.seed, c.cql, c.iql);
+  const char* method = c.iql.enabled ? "iql" : "cql";
   sim::Rng rng(sim::mix_seed(c.seed, 7));
   TrainResult result;
   double previous_wall = 0;
@@ -139,9 +151,9 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   };
   auto export_policy = [&](const EvalResult& eval) {
     const nlohmann::json prov = {
-        {"algorithm", "cql"},
+        {"algorithm", method},
         {"config", c.source},
-        {"cql", c.cql.to_json()},
+        {method, c.iql.enabled ? c.iql.to_json() : c.cql.to_json()},
         {"seed", c.seed},
         {"command", command_line},
         {"dataset", dataset_path},
@@ -166,18 +178,20 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     result.wall_seconds = wall();
     if (result.updates % 1000 == 0) {
       char row[256];
-      std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.1f", result.updates,
-                    last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
-                    last.cql_gap, last.cql_weight, result.wall_seconds);
-      append_csv_row(
-          out / "train.csv",
-          "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,wall_s", row);
+      std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.1f",
+                    result.updates, last.critic_loss, last.actor_loss, last.alpha, last.q_mean,
+                    last.entropy, last.cql_gap, last.cql_weight, last.value_loss,
+                    result.wall_seconds);
+      append_csv_row(out / "train.csv",
+                     "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,"
+                     "value_loss,wall_s",
+                     row);
       if (tty) {
         const double rate = (result.updates - updates_at_start) /
                             std::max(1e-9, result.wall_seconds - previous_wall);
         std::fprintf(
-            stderr, "\r[train-cql] %ld/%ld updates  %.1f updates/s  Q %.2f  gap %.2f  ETA %s   ",
-            result.updates, c.total_updates, rate, last.q_mean, last.cql_gap,
+            stderr, "\r[train-%s] %ld/%ld updates  %.1f updates/s  Q %.2f  gap %.2f  ETA %s   ",
+            method, result.updates, c.total_updates, rate, last.q_mean, last.cql_gap,
             fmt_duration((c.total_updates - result.updates) / std::max(rate, 1e-9)).c_str());
       }
     }

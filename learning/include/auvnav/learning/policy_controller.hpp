@@ -11,7 +11,12 @@ namespace auvnav::learning {
 
 // Registers `sac`, `cql` and `policy` (parameter `model`: a folder with actor.json and actor.pt,
 // and critics.pt for `proposals`; defaults models/sac and models/cql, resolved against the
-// current folder and then the installed data folder) and `torchscript`.
+// current folder and then the installed data folder) and `torchscript`, and `select`
+// (selector_controller.hpp).
 void register_learning_controllers(controllers::Registry& registry);
+
+// Parameter `model` (or `fallback`) as a policy folder: as given, else in the installed data
+// folder. Throws ConfigError when neither has an actor.json.
+std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback);
 
 }  // namespace auvnav::learning

@@ -70,14 +70,33 @@ struct CqlConfig {
   static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
 };
 
+// IQL (Kostrikov et al. 2022), the other offline method: no action outside the data is ever
+// evaluated. A value V(s) is fitted to an upper expectile of the target critics' Q(s, a_data),
+// the critics to r + gamma V(s'), and the actor by advantage-weighted regression (Peng et al.
+// 2019): maximize exp(temperature (Q - V)) log pi(a_data | s), the weight capped. The actor
+// clones the logged actions that beat the value, whichever controller logged them, rather than
+// climbing the critics' gradient from its own actions.
+struct IqlConfig {
+  bool enabled = false;
+  double expectile = 0.7;     // tau of the value's asymmetric loss (the IQL paper, MuJoCo)
+  double temperature = 3.0;   // beta of the advantage weights (the IQL paper, MuJoCo)
+  double max_weight = 100.0;  // the weights' cap (the authors' code)
+
+  nlohmann::json to_json() const;
+  static IqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
+};
+
 struct UpdateStats {
   double critic_loss = 0, actor_loss = 0, alpha = 0, q_mean = 0, entropy = 0;
   double cql_gap = 0, cql_weight = 0;  // CQL only: log-sum-exp minus data Q, and beta
+  double value_loss = 0;               // IQL only: the expectile loss of V
 };
 
 class SacAgent {
  public:
-  explicit SacAgent(const SacConfig& config, std::uint64_t seed, const CqlConfig& cql = {});
+  // At most one of cql and iql enabled.
+  SacAgent(const SacConfig& config, std::uint64_t seed, const CqlConfig& cql = {},
+           const IqlConfig& iql = {});
   SacAgent(const SacAgent&) = delete;
   SacAgent& operator=(const SacAgent&) = delete;
 
@@ -92,6 +111,7 @@ class SacAgent {
 
   Actor& actor() { return actor_; }
   EnsembleMlp& critics() { return critics_.online; }
+  EnsembleMlp& value() { return value_; }  // IQL's V(s); null for SAC and CQL
   // What evaluation flies and training ships: the averaged actor (SacConfig::policy_average)
   // or the actor itself.
   Actor& policy() { return config_.policy_average > 0 ? averaged_ : actor_; }
@@ -105,12 +125,18 @@ class SacAgent {
  private:
   void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
                    UpdateStats& stats);
+  // One step of the online critics towards `target` [B, 1] on the logged actions, with the CQL
+  // term when `actions` [B, M, A] holds sampled ones after them (log_density: theirs).
+  void fit_critics(const Batch& b, const torch::Tensor& actions, const torch::Tensor& target,
+                   const torch::Tensor& log_density, UpdateStats& stats);
   double actor_step(const Batch& b, const torch::Tensor& noise, double alpha, UpdateStats& stats);
   double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
                               torch::Tensor& grad_q, UpdateStats& stats);
+  UpdateStats iql_update(const Batch& b);
 
   SacConfig config_;
   CqlConfig cql_;
+  IqlConfig iql_;
   Actor actor_;
   Critics critics_;
   torch::Tensor log_alpha_;
@@ -123,6 +149,8 @@ class SacAgent {
     Optimized(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
   };
   std::unique_ptr<Optimized> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
+  EnsembleMlp value_{nullptr};  // IQL only: V(s), one member
+  std::unique_ptr<Optimized> value_opt_;
   FlatParameters target_params_;  // the target critics, for the Polyak update
   Actor averaged_{nullptr};       // policy_average > 0 only
   FlatParameters averaged_params_;

@@ -21,7 +21,10 @@ struct TrainCqlConfig {
   long checkpoint_every = 10000;
   int threads = 1;
   SacConfig sac;  // action_repeat > 1 groups the dataset's steps into decisions
-  CqlConfig cql;  // enabled
+  CqlConfig cql;  // enabled, unless iql is
+  // An `iql:` section trains IQL instead; `cql:` may then hold only the dataset's handling
+  // (reward_scale, collision_penalty).
+  IqlConfig iql;
 };
 
 // Reads a CQL config (docs/learning.md); an empty path gives the defaults (Table 2, beta 5).

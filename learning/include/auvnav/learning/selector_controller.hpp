@@ -1,0 +1,24 @@
+// `select`: a learned switch among controllers. Every decision (the policy folder's action
+// repeat) each member proposes its next command, read as the increment it would apply after
+// the vehicle's limits (what a dataset records for it), and the folder's critics choose the
+// proposal of highest min_i Q(s, a); that member flies until the next decision. Every member
+// sees every step, chosen or not, so its own state (integrators, plans) stays current.
+//
+// Policy selection by a learned value over several behaviours is generalized policy
+// improvement (Barreto et al. 2017): with each behaviour's own value it is at least as good as
+// the best of them. Here one value learned from all their flights (IQL's, which only evaluates
+// logged actions: critics that extrapolate, as CQL's or SAC's, rank unseen proposals arbitrarily).
+#pragma once
+
+#include <auvnav/controllers/registry.hpp>
+
+namespace auvnav::learning {
+
+// Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
+// among, member controller names joined by '+', "actor" for the folder's own actor, default
+// "actor+pid_apf+sac"; margin, how much more in the critics' units another member must be worth
+// to take over, default 1, chosen for models/iql on validation_dynamic.yaml). Members are built
+// from `registry`, which must outlive the controllers.
+void register_selector_controller(controllers::Registry& registry);
+
+}  // namespace auvnav::learning

@@ -1,0 +1,113 @@
+#include <algorithm>
+#include <sstream>
+
+#include <auvnav/learning/critic_choice.hpp>
+#include <auvnav/learning/environment.hpp>
+#include <auvnav/learning/policy_controller.hpp>
+#include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/selector_controller.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+class SelectorController final : public controllers::Controller {
+ public:
+  SelectorController(const std::string& dir,
+                     std::vector<std::unique_ptr<controllers::Controller>> members, double margin)
+      : members_(std::move(members)),
+        choice_(dir),
+        repeat_(load_action_repeat(dir)),
+        margin_(margin) {}
+
+  // What the most demanding member needs; the critics read the observation.
+  controllers::Capabilities capabilities() const override {
+    controllers::Capabilities c;
+    c.observation = true;
+    for (const auto& m : members_) {
+      const controllers::Capabilities mine = m->capabilities();
+      c.map_access = c.map_access || mine.map_access;
+      c.global_plan = c.global_plan || mine.global_plan;
+      c.nearest_obstacles = std::max(c.nearest_obstacles, mine.nearest_obstacles);
+    }
+    return c;
+  }
+
+  void reset(const controllers::MissionContext& context) override {
+    for (auto& m : members_)
+      m->reset(context);
+    vehicle_ = context.vehicle;
+    steps_ = 0;
+    chosen_ = 0;
+  }
+
+  sim::ActuatorCommand act(const controllers::Perception& p) override {
+    std::vector<sim::ActuatorCommand> commands;
+    for (auto& m : members_)
+      commands.push_back(m->act(p));
+    if (steps_++ % repeat_ == 0) {
+      std::vector<Action> proposals;
+      for (const sim::ActuatorCommand& c : commands)
+        proposals.push_back(
+            action_between(p.vehicle->actuators, vehicle_->apply_limits(p.vehicle->actuators, c)));
+      const std::vector<float> q = choice_.values(encode_observation(p), proposals);
+      const auto best = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
+      // The flying member keeps the vehicle unless another is worth `margin` more: two
+      // controllers taking turns each undo the other's manoeuvre.
+      if (steps_ == 1 || q[best] > q[chosen_] + margin_) chosen_ = best;
+    }
+    return commands[chosen_];
+  }
+
+ private:
+  std::vector<std::unique_ptr<controllers::Controller>> members_;
+  CriticChoice choice_;
+  int repeat_;
+  double margin_;
+  const sim::Remus100* vehicle_ = nullptr;
+  long steps_ = 0;
+  std::size_t chosen_ = 0;
+};
+
+std::vector<std::string> split_members(const std::string& among) {
+  std::vector<std::string> names;
+  std::stringstream in(among);
+  for (std::string name; std::getline(in, name, '+');)
+    names.push_back(name);
+  return names;
+}
+
+}  // namespace
+
+void register_selector_controller(controllers::Registry& registry) {
+  registry.add(
+      "select",
+      "the critics of a policy folder choose, every decision, which of several controllers flies "
+      "(parameters model, among: names joined by '+')",
+      [&registry](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+        const std::string dir = resolve_policy_folder(p, "models/iql");
+        const std::string among = p.text("among", "actor+pid_apf+sac");
+        const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
+        p.require_all_used();
+        const std::vector<std::string> names = split_members(among);
+        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
+          throw controllers::ConfigError(
+              "parameter 'among' = \"" + among +
+              "\": expected two or more controller names joined by '+' (e.g. pid_apf+sac)");
+        std::vector<std::unique_ptr<controllers::Controller>> members;
+        for (const std::string& name : names) {
+          if (name == "select")
+            throw controllers::ConfigError(
+                "parameter 'among': 'select' cannot choose among itself");
+          controllers::Parameters own;
+          if (name == "actor") own.set("model", dir);
+          members.push_back(registry.create(name == "actor" ? "policy" : name, own));
+        }
+        try {
+          return std::make_unique<SelectorController>(dir, std::move(members), margin);
+        } catch (const std::exception& e) {
+          throw controllers::ConfigError("model " + dir + ": " + e.what());
+        }
+      });
+}
+
+}  // namespace auvnav::learning

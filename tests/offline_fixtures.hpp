@@ -1,0 +1,70 @@
+// What the offline-learning tests (test_cql.cpp, test_iql.cpp) share: networks small enough to
+// train in milliseconds, and a few real pid_apf flights logged to an HDF5 file once per process.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <unistd.h>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+namespace auvnav::learning::testing {
+
+inline SacConfig tiny() {
+  SacConfig c;
+  c.hidden = 32;
+  c.layers = 2;
+  c.batch = 64;
+  c.critic_lr = c.actor_lr = 1e-3;
+  return c;
+}
+
+// pid_apf over the first four tasks of dynamic100, in a file of this process's own.
+inline const std::string& small_dataset() {
+  static const std::string path = [] {
+    controllers::Registry registry;
+    controllers::register_builtin_controllers(registry);
+    CollectSettings s;
+    s.controllers = {"pid_apf"};
+    s.episodes = 4;
+    s.progress = false;
+    const Dataset d =
+        collect_dataset(missions::load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml"), s,
+                        [&](const std::string& n) { return registry.create(n, {}); }, {});
+    const std::string p = (std::filesystem::temp_directory_path() /
+                           ("auvnav_offline_" + std::to_string(::getpid()) + ".h5"))
+                              .string();
+    write_dataset(p, d);
+    return p;
+  }();
+  return path;
+}
+
+// What `f` threw, or "(nothing thrown)".
+inline std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
+// Trains `c` into root/straight in one go, and into root/resumed stopped at checkpoint_every and
+// resumed; returns the resumed run's result. The caller compares the two folders.
+inline TrainResult train_straight_and_resumed(const TrainCqlConfig& c,
+                                              const std::filesystem::path& root) {
+  std::filesystem::remove_all(root);
+  train_cql(c, small_dataset(), (root / "straight").string(), false, "test");
+  TrainCqlConfig half = c;
+  half.total_updates = c.checkpoint_every;
+  train_cql(half, small_dataset(), (root / "resumed").string(), false, "test");
+  return train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
+}
+
+}  // namespace auvnav::learning::testing

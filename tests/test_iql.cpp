@@ -1,0 +1,241 @@
+// IQL on logged data: the weighted regression's backward pass, what the method learns from a
+// dataset whose answer is known, and its configuration and checkpoints.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/actor_pass.hpp>
+#include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/policy_controller.hpp>
+#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/missions/episode.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+#include "offline_fixtures.hpp"
+
+namespace auvnav::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::message_of;
+using testing::small_dataset;
+using testing::tiny;
+
+IqlConfig iql(double temperature) {
+  IqlConfig c;
+  c.enabled = true;
+  c.temperature = temperature;
+  return c;
+}
+
+TEST(ActorPass, WeightedRegressionMatchesAutograd) {
+  torch::manual_seed(21);
+  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  const long n = 9;
+  const torch::Tensor obs = torch::randn({n, kObservationWidth});
+  const torch::Tensor data = torch::rand({n, kActionWidth}) * 1.8 - 0.9;
+  const torch::Tensor grad = torch::randn({n, 1});
+  (actor->log_prob(obs, data) * grad).sum().backward();
+  std::vector<torch::Tensor> reference;
+  for (const auto& p : actor->parameters()) {
+    reference.push_back(p.grad().clone());
+    p.mutable_grad().zero_();
+  }
+  ActorTape tape;
+  actor_forward(*actor, obs, torch::zeros({n, kActionWidth}), data, &tape);
+  actor_backward_weighted(*actor, tape, grad);
+  const auto params = actor->parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    EXPECT_GT(reference[i].abs().max().item<double>(), 0.0) << i;
+    EXPECT_TRUE(torch::allclose(params[i].grad(), reference[i], 1e-4, 1e-5)) << i;
+  }
+}
+
+// One state, two logged actions in equal numbers ending the episode: +0.5 on the first
+// actuator earning 1, -0.5 earning 0. Worked by hand: the value is the 0.7-expectile of
+// {0, 1}, 0.7 (0.7 (1 - V) = 0.3 V); the advantages are 0.3 and -0.7; the actor's Gaussian
+// fitted to the weights exp(3 A) has the pre-squash mean atanh(0.5) (e^0.9 - e^-2.1) /
+// (e^0.9 + e^-2.1), so its greedy action is tanh of that, 0.460. At temperature 0 the weights
+// are equal and the actor clones both: 0.
+// Half of each, so that no batch leans either way.
+Batch two_actions() {
+  const long n = 64;
+  Batch b;
+  b.obs = torch::zeros({n, kObservationWidth});
+  b.obs.select(1, 0).fill_(1);
+  b.next_obs = b.obs.clone();
+  b.act = torch::zeros({n, kActionWidth});
+  b.reward = torch::zeros({n, 1});
+  for (long i = 0; i < n; ++i) {
+    const bool good = i % 2 == 0;
+    b.act[i][0] = good ? 0.5f : -0.5f;
+    b.reward[i][0] = good ? 1.0f : 0.0f;
+  }
+  b.done = torch::ones({n, 1});
+  return b;
+}
+
+double greedy_first_actuator(SacAgent& agent) {
+  torch::Tensor obs = torch::zeros({1, kObservationWidth});
+  obs[0][0] = 1;
+  return agent.greedy(obs)[0][0].item<double>();
+}
+
+TEST(Iql, ClonesTheLoggedActionThatPaysMoreByItsWorkedOutWeight) {
+  const Batch b = two_actions();
+  SacConfig c = tiny();
+  c.tau = 0.05;
+  SacAgent sharp(c, 3, {}, iql(3)), even(c, 3, {}, iql(0));
+  sim::Rng rng(4);
+  UpdateStats last;
+  for (int i = 0; i < 3000; ++i) {
+    last = sharp.update(b, rng);
+    even.update(b, rng);
+  }
+  EXPECT_NEAR(last.q_mean, 0.5, 0.05);  // Q(s, a_data): 1 and 0
+  torch::Tensor obs = torch::zeros({1, kObservationWidth});
+  obs[0][0] = 1;
+  EXPECT_NEAR(sharp.value()->forward(obs).item<double>(), 0.7, 0.03);
+  EXPECT_NEAR(greedy_first_actuator(sharp), 0.460, 0.03);
+  EXPECT_NEAR(greedy_first_actuator(even), 0.0, 0.03);
+}
+
+TEST(Iql, SacAndCqlHaveNoValueAndBothMethodsAtOnceAreRefused) {
+  CqlConfig cql;
+  cql.enabled = true;
+  EXPECT_THROW(SacAgent(tiny(), 1, cql, iql(3)), std::invalid_argument);
+  SacAgent sac(tiny(), 1);
+  EXPECT_FALSE(sac.value());
+}
+
+fs::path config_file(const std::string& text) {
+  const fs::path p =
+      fs::temp_directory_path() / ("auvnav_iql_" + std::to_string(::getpid()) + "_" +
+                                   std::to_string(std::hash<std::string>{}(text)) + ".yaml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
+  const IqlConfig d = IqlConfig::from_json(nlohmann::json::object());
+  EXPECT_TRUE(d.enabled);
+  EXPECT_EQ(IqlConfig::from_json(d.to_json()).to_json(), d.to_json());
+  for (const auto& [j, want] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{{"expectile", 1.0}}, "0 < expectile < 1"},
+           {{{"temperature", -1}}, "temperature >= 0"},
+           {{{"max_weigth", 10}}, "iql.max_weigth: unknown key"},
+           {{{"expectile", "high"}}, "iql.expectile: expected a number"}}) {
+    const std::string why = message_of([&] { IqlConfig::from_json(j); });
+    EXPECT_NE(why.find(want), std::string::npos) << why;
+  }
+  // With an iql section, cql may only say how the dataset is read.
+  const fs::path ok = config_file("cql: {reward_scale: 20}\niql: {temperature: 10}\n");
+  const TrainCqlConfig c = load_train_cql_config(ok.string());
+  EXPECT_TRUE(c.iql.enabled);
+  EXPECT_FALSE(c.cql.enabled);
+  EXPECT_EQ(c.cql.reward_scale, 20.0);
+  EXPECT_EQ(c.iql.temperature, 10.0);
+  const fs::path bad = config_file("cql: {weight: 5}\niql: {temperature: 10}\n");
+  const std::string why = message_of([&] { load_train_cql_config(bad.string()); });
+  EXPECT_NE(why.find(bad.string()), std::string::npos) << why;
+  EXPECT_NE(why.find("cql.weight: not used with an iql section"), std::string::npos) << why;
+  fs::remove(ok);
+  fs::remove(bad);
+}
+
+// The value and its optimizer are in the checkpoint: a resumed run ends where a straight one does.
+TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
+  TrainCqlConfig c = load_train_cql_config("");
+  c.cql.enabled = false;
+  c.iql = iql(3);
+  c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  c.validation_episodes = 1;
+  c.sac = tiny();
+  c.sac.policy_average = 0.1;
+  c.total_updates = c.eval_every = 40;
+  c.checkpoint_every = 20;
+  const fs::path root =
+      fs::temp_directory_path() / ("auvnav_iql_resume_" + std::to_string(::getpid()));
+  testing::train_straight_and_resumed(c, root);
+  for (const char* file : {"value.pt", "critics.pt"})
+    EXPECT_TRUE(fs::exists(root / "resumed" / "checkpoints" / "update-40" / file)) << file;
+  Actor a = load_actor((root / "straight" / "policy").string());
+  Actor b = load_actor((root / "resumed" / "policy").string());
+  const auto pa = a->parameters(), pb = b->parameters();
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+  std::ifstream meta(root / "straight" / "policy" / "actor.json");
+  const nlohmann::json j = nlohmann::json::parse(meta);
+  EXPECT_EQ(j.at("provenance").at("algorithm"), "iql");
+  EXPECT_EQ(j.at("provenance").at("iql").at("temperature"), 3.0);
+  // A CQL checkpoint has no value to continue from: refused, naming what is missing.
+  TrainCqlConfig cql = c;
+  cql.iql.enabled = false;
+  cql.cql.enabled = true;
+  cql.cql.sampled_actions = 2;
+  cql.total_updates = cql.eval_every = cql.checkpoint_every = 10;
+  train_cql(cql, small_dataset(), (root / "cql").string(), false, "test");
+  const std::string why =
+      message_of([&] { train_cql(c, small_dataset(), (root / "cql").string(), true, "test"); });
+  EXPECT_NE(why.find("no value.pt"), std::string::npos) << why;
+  fs::remove_all(root);
+}
+
+// `select` with the shipped models/iql critics on the paper's dynamic scene.
+struct Flights {
+  controllers::Registry registry;
+  missions::Mission mission =
+      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig10_dynamic.yaml");
+  std::shared_ptr<const sim::Remus100> vehicle = std::make_shared<const sim::Remus100>();
+  Flights() {
+    controllers::register_builtin_controllers(registry);
+    register_learning_controllers(registry);
+  }
+  std::vector<sim::Vec3> track(const std::string& spec) {
+    auto c = registry.create_from_spec(spec);
+    const missions::EpisodeResult r =
+        missions::run_episode(mission, *c, vehicle, maps::WorldMap(mission.world));
+    std::vector<sim::Vec3> out;
+    for (const auto& s : r.trajectory)
+      out.push_back(s.state.position);
+    return out;
+  }
+};
+
+// With a margin no value can pass, the first decision's member flies the whole mission: the
+// track is exactly that member's own, though every member sees every step.
+TEST(Select, AMemberThatIsNeverOvertakenFliesExactlyAsItDoesAlone) {
+  Flights f;
+  const auto stuck =
+      f.track("select:model=" AUVNAV_MODELS_DIR "/iql:among=pid_apf+los_pid:margin=1e9");
+  const auto pid = f.track("pid_apf"), los = f.track("los_pid");
+  EXPECT_TRUE(pid != los);
+  EXPECT_TRUE(stuck == pid || stuck == los);
+  // Switching at will flies neither.
+  const auto free =
+      f.track("select:model=" AUVNAV_MODELS_DIR "/iql:among=pid_apf+los_pid:margin=0");
+  EXPECT_TRUE(free != pid);
+  EXPECT_TRUE(free != los);
+}
+
+TEST(Select, BadMembersAreRefusedNamingTheParameter) {
+  Flights f;
+  const std::string m = "select:model=" AUVNAV_MODELS_DIR "/iql:among=";
+  for (const auto& [spec, want] : std::vector<std::pair<std::string, std::string>>{
+           {m + "sac", "two or more controller names"},
+           {m + "sac++pid_apf", "two or more controller names"},
+           {m + "sac+select", "'select' cannot choose among itself"},
+           {m + "sac+warp_drive", "warp_drive"}}) {
+    const std::string why = message_of([&] { f.registry.create_from_spec(spec); });
+    EXPECT_NE(why.find(want), std::string::npos) << spec << ": " << why;
+  }
+}
+
+}  // namespace
+}  // namespace auvnav::learning
