@@ -13,7 +13,7 @@
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/missions/scenario.hpp>
 
-namespace auvnav::learning::testing {
+namespace auvnav::learning::fixtures {
 
 inline SacConfig tiny() {
   SacConfig c;
@@ -67,4 +67,4 @@ inline TrainResult train_straight_and_resumed(const TrainCqlConfig& c,
   return train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
 }
 
-}  // namespace auvnav::learning::testing
+}  // namespace auvnav::learning::fixtures

@@ -24,9 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using testing::message_of;
-using testing::small_dataset;
-using testing::tiny;
+using fixtures::message_of;
+using fixtures::small_dataset;
+using fixtures::tiny;
 
 TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
   const Dataset d = read_dataset(small_dataset());
@@ -216,7 +216,7 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.checkpoint_every = 30;
   const fs::path root =
       fs::temp_directory_path() / ("auvnav_cql_resume_" + std::to_string(::getpid()));
-  const TrainResult r = testing::train_straight_and_resumed(c, root);
+  const TrainResult r = fixtures::train_straight_and_resumed(c, root);
   EXPECT_EQ(r.updates, 60);
   {  // the exported critics resume too
     EnsembleMlp qa = load_critics((root / "straight" / "policy").string());

@@ -23,9 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using testing::message_of;
-using testing::small_dataset;
-using testing::tiny;
+using fixtures::message_of;
+using fixtures::small_dataset;
+using fixtures::tiny;
 
 IqlConfig iql(double temperature) {
   IqlConfig c;
@@ -162,7 +162,7 @@ TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.checkpoint_every = 20;
   const fs::path root =
       fs::temp_directory_path() / ("auvnav_iql_resume_" + std::to_string(::getpid()));
-  testing::train_straight_and_resumed(c, root);
+  fixtures::train_straight_and_resumed(c, root);
   for (const char* file : {"value.pt", "critics.pt"})
     EXPECT_TRUE(fs::exists(root / "resumed" / "checkpoints" / "update-40" / file)) << file;
   Actor a = load_actor((root / "straight" / "policy").string());
@@ -187,11 +187,11 @@ TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   fs::remove_all(root);
 }
 
-// `select` with the shipped models/iql critics on the paper's dynamic scene.
+// `select` with the shipped models/iql critics on one of the paper's multi-target missions.
 struct Flights {
   controllers::Registry registry;
   missions::Mission mission =
-      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig10_dynamic.yaml");
+      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig13_multi_target_a.yaml");
   std::shared_ptr<const sim::Remus100> vehicle = std::make_shared<const sim::Remus100>();
   Flights() {
     controllers::register_builtin_controllers(registry);
@@ -209,7 +209,8 @@ struct Flights {
 };
 
 // With a margin no value can pass, the first decision's member flies the whole mission: the
-// track is exactly that member's own, though every member sees every step.
+// track is exactly that member's own, though every member sees every step and every change of
+// target (pid_apf plans anew at each).
 TEST(Select, AMemberThatIsNeverOvertakenFliesExactlyAsItDoesAlone) {
   Flights f;
   const auto stuck =
@@ -230,6 +231,7 @@ TEST(Select, BadMembersAreRefusedNamingTheParameter) {
   for (const auto& [spec, want] : std::vector<std::pair<std::string, std::string>>{
            {m + "sac", "two or more controller names"},
            {m + "sac++pid_apf", "two or more controller names"},
+           {m + "sac+pid_apf+", "two or more controller names"},
            {m + "sac+select", "'select' cannot choose among itself"},
            {m + "sac+warp_drive", "warp_drive"}}) {
     const std::string why = message_of([&] { f.registry.create_from_spec(spec); });

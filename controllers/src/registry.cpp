@@ -27,6 +27,17 @@ const std::string& Registry::description(const std::string& name) const {
   return entries_.at(name).description;
 }
 
+namespace {
+// The registries whose create() is running on this thread, innermost last.
+thread_local std::vector<const Registry*> g_creating;
+}  // namespace
+
+const Registry& Registry::creating() {
+  if (g_creating.empty())
+    throw std::logic_error("Registry::creating: called outside a factory run by Registry::create");
+  return *g_creating.back();
+}
+
 std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters params) const {
   const auto it = entries_.find(name);
   if (it == entries_.end()) {
@@ -36,6 +47,10 @@ std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters
     throw ConfigError("unknown controller '" + name + "' (known: " + known + ")");
   }
   params.set_owner("controller " + name);
+  struct Creating {
+    explicit Creating(const Registry* r) { g_creating.push_back(r); }
+    ~Creating() { g_creating.pop_back(); }
+  } creating(this);
   std::unique_ptr<Controller> controller = it->second.factory(params);
   params.require_all_used();
   return controller;

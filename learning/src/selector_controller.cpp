@@ -40,6 +40,11 @@ class SelectorController final : public controllers::Controller {
     chosen_ = 0;
   }
 
+  void on_target(int index) override {
+    for (auto& m : members_)
+      m->on_target(index);
+  }
+
   sim::ActuatorCommand act(const controllers::Perception& p) override {
     std::vector<sim::ActuatorCommand> commands;
     for (auto& m : members_)
@@ -83,13 +88,15 @@ void register_selector_controller(controllers::Registry& registry) {
       "select",
       "the critics of a policy folder choose, every decision, which of several controllers flies "
       "(parameters model, among: names joined by '+')",
-      [&registry](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+      [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+        const controllers::Registry& registry = controllers::Registry::creating();
         const std::string dir = resolve_policy_folder(p, "models/iql");
         const std::string among = p.text("among", "actor+pid_apf+sac");
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
         p.require_all_used();
         const std::vector<std::string> names = split_members(among);
-        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
+        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0 ||
+            among.back() == '+')
           throw controllers::ConfigError(
               "parameter 'among' = \"" + among +
               "\": expected two or more controller names joined by '+' (e.g. pid_apf+sac)");

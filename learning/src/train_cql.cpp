@@ -73,6 +73,15 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   return c;
 }
 
+// IQL's settings and how the dataset was read for it (the cql section's reward_scale and
+// collision_penalty).
+nlohmann::json iql_provenance(const TrainCqlConfig& c) {
+  nlohmann::json j = c.iql.to_json();
+  j["reward_scale"] = c.cql.reward_scale;
+  if (c.cql.collision_penalty) j["collision_penalty"] = *c.cql.collision_penalty;
+  return j;
+}
+
 TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                       const std::string& out_dir, bool resume, const std::string& command_line) {
   set_compute_threads(c.threads);
@@ -153,7 +162,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     const nlohmann::json prov = {
         {"algorithm", method},
         {"config", c.source},
-        {method, c.iql.enabled ? c.iql.to_json() : c.cql.to_json()},
+        {method, c.iql.enabled ? iql_provenance(c) : c.cql.to_json()},
         {"seed", c.seed},
         {"command", command_line},
         {"dataset", dataset_path},
@@ -177,21 +186,30 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     ++result.updates;
     result.wall_seconds = wall();
     if (result.updates % 1000 == 0) {
+      // IQL's rows add the value's loss; CQL's keep the layout older runs resume into.
       char row[256];
-      std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.1f",
-                    result.updates, last.critic_loss, last.actor_loss, last.alpha, last.q_mean,
-                    last.entropy, last.cql_gap, last.cql_weight, last.value_loss,
-                    result.wall_seconds);
+      std::snprintf(row, sizeof row, "%ld,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,", result.updates,
+                    last.critic_loss, last.actor_loss, last.alpha, last.q_mean, last.entropy,
+                    last.cql_gap, last.cql_weight);
+      std::string line = row;
+      if (c.iql.enabled) {
+        std::snprintf(row, sizeof row, "%.5f,", last.value_loss);
+        line += row;
+      }
+      std::snprintf(row, sizeof row, "%.1f", result.wall_seconds);
+      line += row;
       append_csv_row(out / "train.csv",
-                     "updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,cql_weight,"
-                     "value_loss,wall_s",
-                     row);
+                     std::string("updates,critic_loss,actor_loss,alpha,q_mean,entropy,cql_gap,"
+                                 "cql_weight,") +
+                         (c.iql.enabled ? "value_loss," : "") + "wall_s",
+                     line);
       if (tty) {
         const double rate = (result.updates - updates_at_start) /
                             std::max(1e-9, result.wall_seconds - previous_wall);
         std::fprintf(
-            stderr, "\r[train-%s] %ld/%ld updates  %.1f updates/s  Q %.2f  gap %.2f  ETA %s   ",
-            method, result.updates, c.total_updates, rate, last.q_mean, last.cql_gap,
+            stderr, "\r[train-%s] %ld/%ld updates  %.1f updates/s  Q %.2f  %s %.2f  ETA %s   ",
+            method, result.updates, c.total_updates, rate, last.q_mean,
+            c.iql.enabled ? "V loss" : "gap", c.iql.enabled ? last.value_loss : last.cql_gap,
             fmt_duration((c.total_updates - result.updates) / std::max(rate, 1e-9)).c_str());
       }
     }

@@ -41,6 +41,11 @@ class Registry {
   // The same from a command line's controller spec (parse_controller_spec).
   std::unique_ptr<Controller> create_from_spec(const std::string& spec) const;
 
+  // The registry running the factory that calls this, on this thread: for factories that build
+  // other controllers (learning's `select`), so that they hold no registry's address, which a
+  // copy or a move would leave dangling. Throws std::logic_error outside a factory.
+  static const Registry& creating();
+
   bool contains(const std::string& name) const { return entries_.count(name) > 0; }
   std::vector<std::string> names() const;
   const std::string& description(const std::string& name) const;

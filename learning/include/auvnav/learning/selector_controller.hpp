@@ -2,7 +2,8 @@
 // repeat) each member proposes its next command, read as the increment it would apply after
 // the vehicle's limits (what a dataset records for it), and the folder's critics choose the
 // proposal of highest min_i Q(s, a); that member flies until the next decision. Every member
-// sees every step, chosen or not, so its own state (integrators, plans) stays current.
+// sees every step and every change of target, chosen or not, so its own state (integrators,
+// plans) stays current.
 //
 // Policy selection by a learned value over several behaviours is generalized policy
 // improvement (Barreto et al. 2017): with each behaviour's own value it is at least as good as
@@ -18,7 +19,7 @@ namespace auvnav::learning {
 // among, member controller names joined by '+', "actor" for the folder's own actor, default
 // "actor+pid_apf+sac"; margin, how much more in the critics' units another member must be worth
 // to take over, default 1, chosen for models/iql on validation_dynamic.yaml). Members are built
-// from `registry`, which must outlive the controllers.
+// by the registry that builds `select` (Registry::creating), with their default parameters.
 void register_selector_controller(controllers::Registry& registry);
 
 }  // namespace auvnav::learning
