@@ -273,9 +273,7 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
   alpha_opt_->adam.step();
 
-  polyak_update(target_params_, critic_opt_->params, config_.tau);
-  if (config_.policy_average > 0)
-    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
+  follow_online_networks();
   stats.entropy = -mean_logp;
   return stats;
 }
@@ -379,6 +377,13 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
   return mean_logp;
 }
 
+// The target critics, and the averaged policy if there is one, a step towards the online ones.
+void SacAgent::follow_online_networks() {
+  polyak_update(target_params_, critic_opt_->params, config_.tau);
+  if (config_.policy_average > 0)
+    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
+}
+
 // IQL in the authors' order: the value towards the expectile of the target critics' Q on the
 // logged actions, the actor by advantage-weighted regression on the new value, the critics
 // towards r + gamma V(s'), then the target critics. No sampling: the update draws nothing.
@@ -422,9 +427,7 @@ UpdateStats SacAgent::iql_update(const Batch& b) {
   const torch::Tensor target = b.reward + config_.gamma * (1.0 - b.done) * v_next;
   fit_critics(b, b.act.unsqueeze(1), target, torch::Tensor(), stats);
   ++updates_;
-  polyak_update(target_params_, critic_opt_->params, config_.tau);
-  if (config_.policy_average > 0)
-    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
+  follow_online_networks();
   stats.q_mean = q_data.mean().item<double>();
   return stats;
 }

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <sstream>
 
 #include <auvnav/learning/critic_choice.hpp>
 #include <auvnav/learning/environment.hpp>
@@ -15,6 +14,7 @@ class SelectorController final : public controllers::Controller {
   SelectorController(const std::string& dir,
                      std::vector<std::unique_ptr<controllers::Controller>> members, double margin)
       : members_(std::move(members)),
+        commands_(members_.size()),
         choice_(dir),
         repeat_(load_action_repeat(dir)),
         margin_(margin) {}
@@ -46,12 +46,11 @@ class SelectorController final : public controllers::Controller {
   }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
-    std::vector<sim::ActuatorCommand> commands;
-    for (auto& m : members_)
-      commands.push_back(m->act(p));
+    for (std::size_t k = 0; k < members_.size(); ++k)
+      commands_[k] = members_[k]->act(p);
     if (steps_++ % repeat_ == 0) {
       std::vector<Action> proposals;
-      for (const sim::ActuatorCommand& c : commands)
+      for (const sim::ActuatorCommand& c : commands_)
         proposals.push_back(
             action_between(p.vehicle->actuators, vehicle_->apply_limits(p.vehicle->actuators, c)));
       const std::vector<float> q = choice_.values(encode_observation(p), proposals);
@@ -60,11 +59,12 @@ class SelectorController final : public controllers::Controller {
       // controllers taking turns each undo the other's manoeuvre.
       if (steps_ == 1 || q[best] > q[chosen_] + margin_) chosen_ = best;
     }
-    return commands[chosen_];
+    return commands_[chosen_];
   }
 
  private:
   std::vector<std::unique_ptr<controllers::Controller>> members_;
+  std::vector<sim::ActuatorCommand> commands_;  // this step's, one per member
   CriticChoice choice_;
   int repeat_;
   double margin_;
@@ -73,12 +73,15 @@ class SelectorController final : public controllers::Controller {
   std::size_t chosen_ = 0;
 };
 
+// Every piece between '+'s, empty ones included ("a+" is "a" and "").
 std::vector<std::string> split_members(const std::string& among) {
   std::vector<std::string> names;
-  std::stringstream in(among);
-  for (std::string name; std::getline(in, name, '+');)
-    names.push_back(name);
-  return names;
+  for (std::size_t begin = 0;;) {
+    const std::size_t end = among.find('+', begin);
+    names.push_back(among.substr(begin, end - begin));
+    if (end == std::string::npos) return names;
+    begin = end + 1;
+  }
 }
 
 }  // namespace
@@ -95,8 +98,7 @@ void register_selector_controller(controllers::Registry& registry) {
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
         p.require_all_used();
         const std::vector<std::string> names = split_members(among);
-        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0 ||
-            among.back() == '+')
+        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
           throw controllers::ConfigError(
               "parameter 'among' = \"" + among +
               "\": expected two or more controller names joined by '+' (e.g. pid_apf+sac)");

@@ -133,6 +133,7 @@ class SacAgent {
   double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
                               torch::Tensor& grad_q, UpdateStats& stats);
   UpdateStats iql_update(const Batch& b);
+  void follow_online_networks();
 
   SacConfig config_;
   CqlConfig cql_;
