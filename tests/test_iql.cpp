@@ -106,6 +106,42 @@ TEST(Iql, ClonesTheLoggedActionThatPaysMoreByItsWorkedOutWeight) {
   EXPECT_NEAR(greedy_first_actuator(even), 0.0, 0.03);
 }
 
+IqlConfig max_q(double bc_weight) {
+  IqlConfig c = iql(3);
+  c.extraction = IqlConfig::Extraction::kMaxQ;
+  c.bc_weight = bc_weight;
+  return c;
+}
+
+// The same two actions with the actor drawn by max Q. The critics rise from -0.5 (Q 0) to
+// +0.5 (Q 1): without a cloning term the actor climbs them at least to the paying action, past
+// where weighted cloning stops (0.46); a heavy cloning term holds it on the data's mean, 0. The
+// critics and the value never see the actor: they end bit for bit as weighted cloning's.
+TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
+  const Batch b = two_actions();
+  SacConfig c = tiny();
+  c.tau = 0.05;
+  c.initial_alpha = 0.01;  // the entropy's weight small beside Q's range of 1
+  SacAgent cloning(c, 3, {}, iql(3)), climbing(c, 3, {}, max_q(0)), held(c, 3, {}, max_q(100));
+  sim::Rng rng(4);
+  for (int i = 0; i < 3000; ++i) {
+    cloning.update(b, rng);
+    climbing.update(b, rng);
+    held.update(b, rng);
+  }
+  EXPECT_GT(greedy_first_actuator(climbing), 0.49);
+  EXPECT_NEAR(greedy_first_actuator(held), 0.0, 0.05);
+  EXPECT_NEAR(greedy_first_actuator(cloning), 0.460, 0.03);
+  const auto same = [](torch::nn::Module& x, torch::nn::Module& y) {
+    const auto px = x.parameters(), py = y.parameters();
+    for (std::size_t i = 0; i < px.size(); ++i)
+      if (!torch::equal(px[i], py[i])) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(*cloning.critics(), *climbing.critics()));
+  EXPECT_TRUE(same(*cloning.value(), *held.value()));
+}
+
 TEST(Iql, SacAndCqlHaveNoValueAndBothMethodsAtOnceAreRefused) {
   CqlConfig cql;
   cql.enabled = true;
@@ -126,15 +162,27 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
   const IqlConfig d = IqlConfig::from_json(nlohmann::json::object());
   EXPECT_TRUE(d.enabled);
   EXPECT_EQ(IqlConfig::from_json(d.to_json()).to_json(), d.to_json());
+  const IqlConfig q = IqlConfig::from_json({{"extraction", "max_q"}, {"bc_weight", 0.3}});
+  EXPECT_EQ(q.extraction, IqlConfig::Extraction::kMaxQ);
+  EXPECT_EQ(q.bc_weight, 0.3);
+  EXPECT_EQ(IqlConfig::from_json(q.to_json()).to_json(), q.to_json());
   for (const auto& [j, want] : std::vector<std::pair<nlohmann::json, std::string>>{
            {{{"expectile", 1.0}}, "0 < expectile < 1"},
            {{{"temperature", -1}}, "temperature >= 0"},
            {{{"max_weigth", 10}}, "iql.max_weigth: unknown key"},
-           {{{"expectile", "high"}}, "iql.expectile: expected a number"}}) {
+           {{{"expectile", "high"}}, "iql.expectile: expected a number"},
+           {{{"extraction", "awr"}}, "iql.extraction: expected weighted_cloning or max_q"},
+           {{{"bc_weight", 0.5}}, "iql.bc_weight: only used with extraction: max_q"},
+           {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight: expected"}}) {
     const std::string why = message_of([&] { IqlConfig::from_json(j); });
     EXPECT_NE(why.find(want), std::string::npos) << why;
   }
   // With an iql section, cql may only say how the dataset is read.
+  const fs::path words = config_file("iql: {extraction: max_q, bc_weight: 0.2}\n");
+  const TrainCqlConfig w = load_train_cql_config(words.string());
+  EXPECT_EQ(w.iql.extraction, IqlConfig::Extraction::kMaxQ);
+  EXPECT_EQ(w.iql.bc_weight, 0.2);
+  fs::remove(words);
   const fs::path ok = config_file("cql: {reward_scale: 20}\niql: {temperature: 10}\n");
   const TrainCqlConfig c = load_train_cql_config(ok.string());
   EXPECT_TRUE(c.iql.enabled);

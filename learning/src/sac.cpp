@@ -158,15 +158,37 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json IqlConfig::to_json() const {
-  return {{"expectile", expectile}, {"temperature", temperature}, {"max_weight", max_weight}};
+  nlohmann::json j = {
+      {"expectile", expectile}, {"temperature", temperature}, {"max_weight", max_weight}};
+  // Written only for kMaxQ: weighted-cloning runs keep the provenance they had before.
+  if (extraction == Extraction::kMaxQ) {
+    j["extraction"] = "max_q";
+    j["bc_weight"] = bc_weight;
+  }
+  return j;
 }
 
 IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
   IqlConfig c;
   c.enabled = true;
+  bool bc_weight_set = false;
   for (const auto& [key, value] : j.items()) {
+    if (key == "extraction") {
+      const std::string name = value.is_string() ? value.get<std::string>() : "";
+      if (name == "weighted_cloning")
+        c.extraction = Extraction::kWeightedCloning;
+      else if (name == "max_q")
+        c.extraction = Extraction::kMaxQ;
+      else
+        throw std::runtime_error("iql.extraction: expected weighted_cloning or max_q, got " +
+                                 value.dump());
+      continue;
+    }
     if (!value.is_number()) throw std::runtime_error("iql." + key + ": expected a number");
-    if (key == "expectile")
+    if (key == "bc_weight") {
+      c.bc_weight = value.get<double>();
+      bc_weight_set = true;
+    } else if (key == "expectile")
       c.expectile = value.get<double>();
     else if (key == "temperature")
       c.temperature = value.get<double>();
@@ -179,6 +201,10 @@ IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
       !std::isfinite(c.temperature) || !std::isfinite(c.max_weight))
     throw std::runtime_error(
         "iql: expected 0 < expectile < 1, a finite temperature >= 0 and max_weight > 0");
+  if (!(c.bc_weight >= 0) || !std::isfinite(c.bc_weight))
+    throw std::runtime_error("iql.bc_weight: expected a finite number >= 0");
+  if (bc_weight_set && c.extraction != Extraction::kMaxQ)
+    throw std::runtime_error("iql.bc_weight: only used with extraction: max_q");
   return c;
 }
 
@@ -256,7 +282,7 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
 }
 
 UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
-  if (iql_.enabled) return iql_update(b);
+  if (iql_.enabled) return iql_update(b, rng);
   const long n = b.obs.size(0);
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
@@ -266,13 +292,7 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   critic_step(b, noise_next, alpha, rng, stats);
   const double mean_logp = actor_step(b, noise_now, alpha, stats);
   ++updates_;
-
-  // Temperature: keep the policy's entropy near the target. The loss
-  // -mean(log_alpha (log pi + target entropy)) has the gradient -mean(log pi) - target entropy.
-  alpha_opt_->params.zero_grad();
-  log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
-  alpha_opt_->adam.step();
-
+  temperature_step(mean_logp);
   follow_online_networks();
   stats.entropy = -mean_logp;
   return stats;
@@ -334,11 +354,20 @@ void SacAgent::fit_critics(const Batch& b, const torch::Tensor& actions,
 // Actor: maximize min Q - alpha log pi (and, for CQL, clone the data), by the hand-written
 // passes of both networks: dQ/da from the critics' backward pass enters the actor's. Returns
 // the batch's mean log pi, for the temperature.
+void SacAgent::temperature_step(double mean_logp) {
+  // Keep the policy's entropy near the target. The loss
+  // -mean(log_alpha (log pi + target entropy)) has the gradient -mean(log pi) - target entropy.
+  alpha_opt_->params.zero_grad();
+  log_alpha_.mutable_grad().fill_(-(mean_logp + config_.target_entropy));
+  alpha_opt_->adam.step();
+}
+
 double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
                             UpdateStats& stats) {
   const long n = b.obs.size(0);
   const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;  // CQL's warm start
-  const bool clone_term = cql_.enabled && (cloning || cql_.bc_weight > 0);
+  const double bc_weight = cql_.enabled ? cql_.bc_weight : iql_.enabled ? iql_.bc_weight : 0.0;
+  const bool clone_term = cloning || bc_weight > 0;
   ActorTape actor_tape;
   const ActorSample pi =
       actor_forward(*actor_, b.obs, noise, clone_term ? b.act : torch::Tensor(), &actor_tape);
@@ -364,7 +393,7 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
     loss -= q_min.mean().item<double>();
     if (clone_term) {
       // TD3+BC's term: - bc_weight mean|Q| log pi(a_data), |Q| held constant.
-      const double weight = cql_.bc_weight * q_min.abs().mean().item<double>();
+      const double weight = bc_weight * q_min.abs().mean().item<double>();
       loss -= weight * pi.data_log_prob.mean().item<double>();
       grad_data = -weight * per_row;
     }
@@ -387,7 +416,7 @@ void SacAgent::follow_online_networks() {
 // IQL in the authors' order: the value towards the expectile of the target critics' Q on the
 // logged actions, the actor by advantage-weighted regression on the new value, the critics
 // towards r + gamma V(s'), then the target critics. No sampling: the update draws nothing.
-UpdateStats SacAgent::iql_update(const Batch& b) {
+UpdateStats SacAgent::iql_update(const Batch& b, sim::Rng& rng) {
   const long n = b.obs.size(0);
   UpdateStats stats;
   torch::Tensor q_data;  // min over the target critics of Q(s, a_data) [B, 1]
@@ -412,17 +441,25 @@ UpdateStats SacAgent::iql_update(const Batch& b) {
     v_now = value_->forward(b.obs).view({n, 1});
     v_next = value_->forward(b.next_obs).view({n, 1});
   }
-  // Actor: -mean(w log pi(a_data | s)), w = min(exp(temperature (Q - V)), max_weight).
-  const torch::Tensor w =
-      ((q_data - v_now) * iql_.temperature).exp().clamp_max(iql_.max_weight);  // [B, 1]
-  ActorTape tape;
-  const ActorSample pi =
-      actor_forward(*actor_, b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);
-  actor_opt_->params.zero_grad();
-  actor_backward_weighted(*actor_, tape, -w / static_cast<double>(n));
-  actor_opt_->adam.step();
-  stats.actor_loss = -(w * pi.data_log_prob).mean().item<double>();
-  stats.entropy = -pi.data_log_prob.mean().item<double>();  // of the logged actions
+  if (iql_.extraction == IqlConfig::Extraction::kMaxQ) {
+    const double alpha = std::exp(log_alpha_.item<double>());
+    stats.alpha = alpha;
+    const double mean_logp = actor_step(b, normal_noise(n, kActionWidth, rng), alpha, stats);
+    temperature_step(mean_logp);
+    stats.entropy = -mean_logp;
+  } else {
+    // -mean(w log pi(a_data | s)), w = min(exp(temperature (Q - V)), max_weight).
+    const torch::Tensor w =
+        ((q_data - v_now) * iql_.temperature).exp().clamp_max(iql_.max_weight);  // [B, 1]
+    ActorTape tape;
+    const ActorSample pi =
+        actor_forward(*actor_, b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);
+    actor_opt_->params.zero_grad();
+    actor_backward_weighted(*actor_, tape, -w / static_cast<double>(n));
+    actor_opt_->adam.step();
+    stats.actor_loss = -(w * pi.data_log_prob).mean().item<double>();
+    stats.entropy = -pi.data_log_prob.mean().item<double>();  // of the logged actions
+  }
 
   const torch::Tensor target = b.reward + config_.gamma * (1.0 - b.done) * v_next;
   fit_critics(b, b.act.unsqueeze(1), target, torch::Tensor(), stats);

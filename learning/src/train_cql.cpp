@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <unistd.h>
@@ -33,12 +34,15 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   read(root, "threads", c.threads, path);
   if (c.total_updates < 1 || c.eval_every < 1 || c.checkpoint_every < 1 || c.threads < 1)
     throw std::runtime_error(path + ": counts must be >= 1");
-  auto section = [&](const char* name) {
+  // Numbers and booleans, and words for the keys that name a choice.
+  auto section = [&](const char* name, std::initializer_list<std::string> word_keys = {}) {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& kv : root[name]) {
       const std::string key = kv.first.as<std::string>();
       const std::string text = kv.second.Scalar();
-      if (text == "true" || text == "false")
+      if (std::find(word_keys.begin(), word_keys.end(), key) != word_keys.end())
+        j[key] = text;
+      else if (text == "true" || text == "false")
         j[key] = text == "true";
       else
         try {
@@ -54,7 +58,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
     if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(section("sac"));
     if (root["cql"].IsDefined()) c.cql = CqlConfig::from_json(section("cql"));
     if (root["iql"].IsDefined()) {
-      c.iql = IqlConfig::from_json(section("iql"));
+      c.iql = IqlConfig::from_json(section("iql", {"extraction"}));
       c.cql.enabled = false;
       const nlohmann::json cql =
           root["cql"].IsDefined() ? section("cql") : nlohmann::json::object();

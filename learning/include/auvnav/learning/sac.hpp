@@ -81,6 +81,14 @@ struct IqlConfig {
   double expectile = 0.7;     // tau of the value's asymmetric loss (the IQL paper, MuJoCo)
   double temperature = 3.0;   // beta of the advantage weights (the IQL paper, MuJoCo)
   double max_weight = 100.0;  // the weights' cap (the authors' code)
+  // How the actor is drawn from the critics. kWeightedCloning is the IQL paper's (above).
+  // kMaxQ is the CQL / SAC actor on the IQL critics: alpha log pi - min Q(s, pi(s)) -
+  // bc_weight mean|Q| log pi(a_data), with SAC's temperature tuning ("DDPG+BC" extraction, which
+  // Park et al. 2024 found to extract more than weighted cloning from the same value). The critics
+  // and the value are trained as for kWeightedCloning; temperature and max_weight go unused.
+  enum class Extraction { kWeightedCloning, kMaxQ };
+  Extraction extraction = Extraction::kWeightedCloning;
+  double bc_weight = 0.1;  // kMaxQ only
 
   nlohmann::json to_json() const;
   static IqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -132,7 +140,9 @@ class SacAgent {
   double actor_step(const Batch& b, const torch::Tensor& noise, double alpha, UpdateStats& stats);
   double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
                               torch::Tensor& grad_q, UpdateStats& stats);
-  UpdateStats iql_update(const Batch& b);
+  UpdateStats iql_update(const Batch& b, sim::Rng& rng);
+  // The temperature's step from the actor's mean log pi at this update.
+  void temperature_step(double mean_logp);
   void follow_online_networks();
 
   SacConfig config_;
