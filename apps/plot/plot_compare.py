@@ -33,10 +33,15 @@ def success_figure(summary, out):
     rate = [100 * c["success_rate"] for c in cs]
     lo = [max(0.0, 100 * (c["success_rate"] - c["success_ci95"][0])) for c in cs]
     hi = [max(0.0, 100 * (c["success_ci95"][1] - c["success_rate"])) for c in cs]
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.bar(names, rate, yerr=[lo, hi], capsize=6, color="#4c72b0")
+    # Many or long names (controller parameters) would overlap: widen and slant them.
+    crowded = sum(len(n) for n in names) > 60
+    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(names) + 2), 5.5 if crowded else 4))
+    ax.bar(range(len(names)), rate, yerr=[lo, hi], capsize=6, color="#4c72b0")
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels(names, rotation=30 if crowded else 0, ha="right" if crowded else "center", fontsize=8 if crowded else 10)
     ax.set(ylabel="success (%)", ylim=(0, 100), title=f"{os.path.basename(summary['suite'])}: {summary['episodes']} tasks, 95 % intervals")
     ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
     save(fig, os.path.join(out, "success"))
 
 
