@@ -142,6 +142,37 @@ TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
   EXPECT_TRUE(same(*cloning.value(), *held.value()));
 }
 
+double first_actuator_q(SacAgent& agent, float action) {
+  torch::Tensor x = torch::zeros({1, kObservationWidth + kActionWidth});
+  x[0][0] = 1;
+  x[0][kObservationWidth] = action;
+  return std::get<0>(agent.critics()->forward(x).min(0)).item<double>();
+}
+
+// CQL's penalty (a light one, beta 0.1 against rewards of 1) beside IQL's backup: the critics
+// still rank the two logged actions and price the unlogged +0.9 below what the plain critics
+// extrapolate (about 0.3 against 1.1), so the max-Q actor stays near the paying action (0.49)
+// instead of climbing towards the box's edge (0.98). (At beta 1 the penalty, pushing down where the
+// actor goes and up on every logged action, ranks the unpaid -0.5 above the paid +0.5.)
+TEST(Iql, TheConservativePenaltyLowersUnloggedActionsAndHoldsTheActorNearTheData) {
+  const Batch b = two_actions();
+  SacConfig c = tiny();
+  c.tau = 0.05;
+  c.initial_alpha = 0.01;
+  IqlConfig penalized = max_q(0);
+  penalized.conservative_weight = 0.1;
+  penalized.sampled_actions = 2;
+  SacAgent plain(c, 3, {}, max_q(0)), held(c, 3, {}, penalized);
+  sim::Rng rng(4);
+  for (int i = 0; i < 1500; ++i) {
+    plain.update(b, rng);
+    held.update(b, rng);
+  }
+  EXPECT_LT(first_actuator_q(held, 0.9f), first_actuator_q(plain, 0.9f) - 0.5);
+  EXPECT_GT(first_actuator_q(held, 0.5f), first_actuator_q(held, -0.5f) + 0.5);
+  EXPECT_LT(greedy_first_actuator(held), greedy_first_actuator(plain) - 0.2);
+}
+
 TEST(Iql, SacAndCqlHaveNoValueAndBothMethodsAtOnceAreRefused) {
   CqlConfig cql;
   cql.enabled = true;
@@ -166,6 +197,10 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
   EXPECT_EQ(q.extraction, IqlConfig::Extraction::kMaxQ);
   EXPECT_EQ(q.bc_weight, 0.3);
   EXPECT_EQ(IqlConfig::from_json(q.to_json()).to_json(), q.to_json());
+  const IqlConfig cq = IqlConfig::from_json({{"conservative_weight", 2}, {"sampled_actions", 3}});
+  EXPECT_EQ(cq.conservative_weight, 2.0);
+  EXPECT_EQ(cq.sampled_actions, 3);
+  EXPECT_EQ(IqlConfig::from_json(cq.to_json()).to_json(), cq.to_json());
   for (const auto& [j, want] : std::vector<std::pair<nlohmann::json, std::string>>{
            {{{"expectile", 1.0}}, "0 < expectile < 1"},
            {{{"temperature", -1}}, "temperature >= 0"},
@@ -173,7 +208,9 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
            {{{"expectile", "high"}}, "iql.expectile: expected a number"},
            {{{"extraction", "awr"}}, "iql.extraction: expected weighted_cloning or max_q"},
            {{{"bc_weight", 0.5}}, "iql.bc_weight: only used with extraction: max_q"},
-           {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight: expected"}}) {
+           {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight: expected"},
+           {{{"conservative_weight", -1}}, "iql.conservative_weight: expected"},
+           {{{"sampled_actions", 2.5}}, "iql.sampled_actions: expected a whole number"}}) {
     const std::string why = message_of([&] { IqlConfig::from_json(j); });
     EXPECT_NE(why.find(want), std::string::npos) << why;
   }

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <auvnav/learning/actor_pass.hpp>
 #include <auvnav/learning/critic_pass.hpp>
@@ -165,6 +166,10 @@ nlohmann::json IqlConfig::to_json() const {
     j["extraction"] = "max_q";
     j["bc_weight"] = bc_weight;
   }
+  if (conservative_weight > 0) {
+    j["conservative_weight"] = conservative_weight;
+    j["sampled_actions"] = sampled_actions;
+  }
   return j;
 }
 
@@ -188,6 +193,12 @@ IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
     if (key == "bc_weight") {
       c.bc_weight = value.get<double>();
       bc_weight_set = true;
+    } else if (key == "conservative_weight") {
+      c.conservative_weight = value.get<double>();
+    } else if (key == "sampled_actions") {
+      c.sampled_actions = value.get<int>();
+      if (value.get<double>() != c.sampled_actions || c.sampled_actions < 1)
+        throw std::runtime_error("iql.sampled_actions: expected a whole number >= 1");
     } else if (key == "expectile")
       c.expectile = value.get<double>();
     else if (key == "temperature")
@@ -203,6 +214,8 @@ IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
         "iql: expected 0 < expectile < 1, a finite temperature >= 0 and max_weight > 0");
   if (!(c.bc_weight >= 0) || !std::isfinite(c.bc_weight))
     throw std::runtime_error("iql.bc_weight: expected a finite number >= 0");
+  if (!(c.conservative_weight >= 0) || !std::isfinite(c.conservative_weight))
+    throw std::runtime_error("iql.conservative_weight: expected a finite number >= 0");
   if (bc_weight_set && c.extraction != Extraction::kMaxQ)
     throw std::runtime_error("iql.bc_weight: only used with extraction: max_q");
   return c;
@@ -262,8 +275,8 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
   const torch::Tensor lse = logits.logsumexp(2);                             // [E, B]
   const torch::Tensor gap = (lse - q_data).mean(1);                          // [E]
   stats.cql_gap = gap.mean().item<double>();
-  double weight = cql_.weight, offset = 0;
-  if (cql_.lagrange) {
+  double weight = cql_.enabled ? cql_.weight : iql_.conservative_weight, offset = 0;
+  if (cql_.enabled && cql_.lagrange) {
     // Lagrange: the weight grows while the gap exceeds its target and shrinks below it.
     const torch::Tensor w = log_cql_weight_.exp().clamp(0.0, 1e6);
     const torch::Tensor weight_loss = -(w * (gap - cql_.target_gap)).sum();
@@ -302,7 +315,7 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
 // sampled actions, all M = 1 + 3k actions of a state in one pass through every critic.
 void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha,
                            sim::Rng& rng, UpdateStats& stats) {
-  const long n = b.obs.size(0), k = cql_.enabled ? cql_.sampled_actions : 0;
+  const long k = cql_.enabled ? cql_.sampled_actions : 0;
   torch::Tensor target, actions = b.act.unsqueeze(1), log_density;
   {
     torch::NoGradGuard guard;
@@ -314,24 +327,31 @@ void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, doub
     const bool entropy = !cql_.enabled || cql_.backup_entropy;
     target = b.reward + config_.gamma * (1.0 - b.done) *
                             (entropy ? next_q - alpha * next.log_prob : next_q);  // [B, 1]
-    if (cql_.enabled) {
-      torch::Tensor uniform = torch::empty({n, k, kActionWidth});
-      float* p = uniform.data_ptr<float>();
-      for (long i = 0; i < n * k * kActionWidth; ++i)
-        p[i] = static_cast<float>(rng.uniform(-1, 1));
-      const ActorSample now =
-          actor_forward(*actor_, b.obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
-      const ActorSample later =
-          actor_forward(*actor_, b.next_obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
-      actions = torch::cat({actions, uniform, now.action.view({n, k, kActionWidth}),
-                            later.action.view({n, k, kActionWidth})},
-                           1);
-      log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
-                                now.log_prob.view({n, k}), later.log_prob.view({n, k})},
-                               1);
-    }
+    if (cql_.enabled) std::tie(actions, log_density) = with_sampled_actions(b, k, rng);
   }
   fit_critics(b, actions, target, log_density, stats);
+}
+
+std::pair<torch::Tensor, torch::Tensor> SacAgent::with_sampled_actions(const Batch& b, long k,
+                                                                       sim::Rng& rng) {
+  torch::NoGradGuard guard;
+  const long n = b.obs.size(0);
+  torch::Tensor uniform = torch::empty({n, k, kActionWidth});
+  float* p = uniform.data_ptr<float>();
+  for (long i = 0; i < n * k * kActionWidth; ++i)
+    p[i] = static_cast<float>(rng.uniform(-1, 1));
+  const ActorSample now =
+      actor_forward(*actor_, b.obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+  const ActorSample later =
+      actor_forward(*actor_, b.next_obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+  torch::Tensor actions =
+      torch::cat({b.act.unsqueeze(1), uniform, now.action.view({n, k, kActionWidth}),
+                  later.action.view({n, k, kActionWidth})},
+                 1);
+  torch::Tensor log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
+                                          now.log_prob.view({n, k}), later.log_prob.view({n, k})},
+                                         1);
+  return {actions, log_density};
 }
 
 void SacAgent::fit_critics(const Batch& b, const torch::Tensor& actions,
@@ -345,7 +365,8 @@ void SacAgent::fit_critics(const Batch& b, const torch::Tensor& actions,
   stats.critic_loss = 0.5 * diff.pow(2).mean(1).sum().item<double>();
   torch::Tensor grad_q = torch::zeros_like(q);
   grad_q.select(2, 0).copy_(diff / static_cast<double>(n));
-  if (cql_.enabled) stats.critic_loss += conservative_penalty(q, log_density, grad_q, stats);
+  if (log_density.defined())
+    stats.critic_loss += conservative_penalty(q, log_density, grad_q, stats);
   critic_opt_->params.zero_grad();
   critic_backward(*critics_.online, tape, grad_q, true, false);
   critic_opt_->adam.step();
@@ -462,7 +483,12 @@ UpdateStats SacAgent::iql_update(const Batch& b, sim::Rng& rng) {
   }
 
   const torch::Tensor target = b.reward + config_.gamma * (1.0 - b.done) * v_next;
-  fit_critics(b, b.act.unsqueeze(1), target, torch::Tensor(), stats);
+  if (iql_.conservative_weight > 0) {
+    const auto [actions, log_density] = with_sampled_actions(b, iql_.sampled_actions, rng);
+    fit_critics(b, actions, target, log_density, stats);
+  } else {
+    fit_critics(b, b.act.unsqueeze(1), target, torch::Tensor(), stats);
+  }
   ++updates_;
   follow_online_networks();
   stats.q_mean = q_data.mean().item<double>();

@@ -89,6 +89,11 @@ struct IqlConfig {
   enum class Extraction { kWeightedCloning, kMaxQ };
   Extraction extraction = Extraction::kWeightedCloning;
   double bc_weight = 0.1;  // kMaxQ only
+  // Not IQL: CQL's penalty (eq. 22, the same sampled actions as CqlConfig::sampled_actions) on
+  // the critics beside IQL's in-sample backup, weight beta; 0 = IQL. Meant for kMaxQ, whose
+  // actor otherwise climbs the critics where no logged action went.
+  double conservative_weight = 0.0;
+  int sampled_actions = 5;
 
   nlohmann::json to_json() const;
   static IqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -133,6 +138,10 @@ class SacAgent {
  private:
   void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
                    UpdateStats& stats);
+  // The logged actions [B, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
+  // state [B, 1 + 3k, A], and the sampled ones' log densities [B, 3k].
+  std::pair<torch::Tensor, torch::Tensor> with_sampled_actions(const Batch& b, long k,
+                                                               sim::Rng& rng);
   // One step of the online critics towards `target` [B, 1] on the logged actions, with the CQL
   // term when `actions` [B, M, A] holds sampled ones after them (log_density: theirs).
   void fit_critics(const Batch& b, const torch::Tensor& actions, const torch::Tensor& target,
