@@ -46,6 +46,15 @@ inline const std::string& small_dataset() {
 }
 
 // What `f` threw, or "(nothing thrown)".
+// Two networks with the same parameters, bit for bit.
+inline bool same_parameters(torch::nn::Module& x, torch::nn::Module& y) {
+  const auto px = x.parameters(), py = y.parameters();
+  if (px.size() != py.size()) return false;
+  for (std::size_t i = 0; i < px.size(); ++i)
+    if (!torch::equal(px[i], py[i])) return false;
+  return true;
+}
+
 inline std::string message_of(const std::function<void()>& f) {
   try {
     f();

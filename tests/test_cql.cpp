@@ -221,16 +221,11 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   {  // the exported critics resume too
     EnsembleMlp qa = load_critics((root / "straight" / "policy").string());
     EnsembleMlp qb = load_critics((root / "resumed" / "policy").string());
-    const auto ca = qa->parameters(), cb = qb->parameters();
-    ASSERT_EQ(ca.size(), cb.size());
-    for (std::size_t i = 0; i < ca.size(); ++i)
-      EXPECT_TRUE(torch::equal(ca[i], cb[i])) << "critics " << i;
+    EXPECT_TRUE(fixtures::same_parameters(*qa, *qb));
   }
   Actor a = load_actor((root / "straight" / "policy").string());
   Actor b = load_actor((root / "resumed" / "policy").string());
-  const auto pa = a->parameters(), pb = b->parameters();
-  for (std::size_t i = 0; i < pa.size(); ++i)
-    EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+  EXPECT_TRUE(fixtures::same_parameters(*a, *b));
   fs::remove_all(root);
 }
 

@@ -132,14 +132,8 @@ TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
   EXPECT_GT(greedy_first_actuator(climbing), 0.49);
   EXPECT_NEAR(greedy_first_actuator(held), 0.0, 0.05);
   EXPECT_NEAR(greedy_first_actuator(cloning), 0.460, 0.03);
-  const auto same = [](torch::nn::Module& x, torch::nn::Module& y) {
-    const auto px = x.parameters(), py = y.parameters();
-    for (std::size_t i = 0; i < px.size(); ++i)
-      if (!torch::equal(px[i], py[i])) return false;
-    return true;
-  };
-  EXPECT_TRUE(same(*cloning.critics(), *climbing.critics()));
-  EXPECT_TRUE(same(*cloning.value(), *held.value()));
+  EXPECT_TRUE(fixtures::same_parameters(*cloning.critics(), *climbing.critics()));
+  EXPECT_TRUE(fixtures::same_parameters(*cloning.value(), *held.value()));
 }
 
 double first_actuator_q(SacAgent& agent, float action) {
@@ -252,9 +246,7 @@ TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
     EXPECT_TRUE(fs::exists(root / "resumed" / "checkpoints" / "update-40" / file)) << file;
   Actor a = load_actor((root / "straight" / "policy").string());
   Actor b = load_actor((root / "resumed" / "policy").string());
-  const auto pa = a->parameters(), pb = b->parameters();
-  for (std::size_t i = 0; i < pa.size(); ++i)
-    EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+  EXPECT_TRUE(fixtures::same_parameters(*a, *b));
   std::ifstream meta(root / "straight" / "policy" / "actor.json");
   const nlohmann::json j = nlohmann::json::parse(meta);
   EXPECT_EQ(j.at("provenance").at("algorithm"), "iql");

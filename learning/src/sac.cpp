@@ -196,9 +196,10 @@ IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
     } else if (key == "conservative_weight") {
       c.conservative_weight = value.get<double>();
     } else if (key == "sampled_actions") {
-      c.sampled_actions = value.get<int>();
-      if (value.get<double>() != c.sampled_actions || c.sampled_actions < 1)
-        throw std::runtime_error("iql.sampled_actions: expected a whole number >= 1");
+      const double count = value.get<double>();
+      if (count != std::floor(count) || count < 1 || count > 1024)
+        throw std::runtime_error("iql.sampled_actions: expected a whole number from 1 to 1024");
+      c.sampled_actions = static_cast<int>(count);
     } else if (key == "expectile")
       c.expectile = value.get<double>();
     else if (key == "temperature")
