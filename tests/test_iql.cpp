@@ -302,6 +302,17 @@ TEST(Select, AMemberThatIsNeverOvertakenFliesExactlyAsItDoesAlone) {
   EXPECT_TRUE(free != los);
 }
 
+// A member written as a path is that policy folder's actor, flown as `policy:model=PATH` flies.
+TEST(Select, AMemberGivenAsAFolderFliesThatFoldersActor) {
+  Flights f;
+  const auto stuck = f.track("select:model=" AUVNAV_MODELS_DIR "/iql:among=" AUVNAV_MODELS_DIR
+                             "/cql+los_pid:margin=1e9");
+  const auto cql = f.track("policy:model=" AUVNAV_MODELS_DIR "/cql"), los = f.track("los_pid");
+  EXPECT_TRUE(cql != los);
+  EXPECT_TRUE(stuck == cql || stuck == los);
+  EXPECT_TRUE(cql != f.track("iql"));  // not the folder of `model`
+}
+
 TEST(Select, BadMembersAreRefusedNamingTheParameter) {
   Flights f;
   const std::string m = "select:model=" AUVNAV_MODELS_DIR "/iql:among=";
@@ -310,7 +321,8 @@ TEST(Select, BadMembersAreRefusedNamingTheParameter) {
            {m + "sac++pid_apf", "two or more controller names"},
            {m + "sac+pid_apf+", "two or more controller names"},
            {m + "sac+select", "'select' cannot choose among itself"},
-           {m + "sac+warp_drive", "warp_drive"}}) {
+           {m + "sac+warp_drive", "warp_drive"},
+           {m + "sac+no/such/folder", "no/such/folder\": no actor.json"}}) {
     const std::string why = message_of([&] { f.registry.create_from_spec(spec); });
     EXPECT_NE(why.find(want), std::string::npos) << spec << ": " << why;
   }

@@ -107,9 +107,11 @@ void register_selector_controller(controllers::Registry& registry) {
           if (name == "select")
             throw controllers::ConfigError(
                 "parameter 'among': 'select' cannot choose among itself");
+          // "actor" is the folder's own actor, a path (it has a '/') another policy folder.
+          const bool folder = name == "actor" || name.find('/') != std::string::npos;
           controllers::Parameters own;
-          if (name == "actor") own.set("model", dir);
-          members.push_back(registry.create(name == "actor" ? "policy" : name, own));
+          if (folder) own.set("model", name == "actor" ? dir : name);
+          members.push_back(registry.create(folder ? "policy" : name, own));
         }
         try {
           return std::make_unique<SelectorController>(dir, std::move(members), margin);

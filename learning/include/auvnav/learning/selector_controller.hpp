@@ -16,10 +16,11 @@
 namespace auvnav::learning {
 
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
-// among, member controller names joined by '+', "actor" for the folder's own actor, default
-// "actor+pid_apf+sac"; margin, how much more in the critics' units another member must be worth
-// to take over, default 1, chosen for models/iql on validation_dynamic.yaml). Members are built
-// by the registry that builds `select` (Registry::creating), with their default parameters.
+// among, members joined by '+': controller names, "actor" for the folder's own actor, or a
+// path with a '/' to another policy folder (e.g. models/x), default "actor+pid_apf+sac"; margin,
+// how much more in the critics' units another member must be worth to take over, default 1, chosen
+// for models/iql on validation_dynamic.yaml). Members are built by the registry that builds
+// `select` (Registry::creating), with their default parameters.
 void register_selector_controller(controllers::Registry& registry);
 
 }  // namespace auvnav::learning
