@@ -136,6 +136,25 @@ TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
   EXPECT_TRUE(fixtures::same_parameters(*cloning.value(), *held.value()));
 }
 
+// The same two actions with only the paying one's rows open to cloning (Batch::clone, as
+// `clone_sources` marks a source's rows): cloning alone (temperature 0) and a heavy max-Q
+// cloning term both follow +0.5 where, with every row, they settle on the data's mean, 0.
+TEST(Iql, CloningOnlyTheMarkedRowsFollowsThoseRowsActions) {
+  Batch marked = two_actions();
+  marked.clone = (marked.act.narrow(1, 0, 1) > 0).to(torch::kFloat);
+  SacConfig c = tiny();
+  c.tau = 0.05;
+  c.initial_alpha = 0.01;
+  SacAgent even(c, 3, {}, iql(0)), held(c, 3, {}, max_q(100));
+  sim::Rng rng(4);
+  for (int i = 0; i < 3000; ++i) {
+    even.update(marked, rng);
+    held.update(marked, rng);
+  }
+  EXPECT_NEAR(greedy_first_actuator(even), 0.5, 0.03);
+  EXPECT_NEAR(greedy_first_actuator(held), 0.5, 0.05);
+}
+
 double first_actuator_q(SacAgent& agent, float action) {
   torch::Tensor x = torch::zeros({1, kObservationWidth + kActionWidth});
   x[0][0] = 1;
@@ -226,6 +245,19 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
   EXPECT_NE(why.find("cql.weight: not used with an iql section"), std::string::npos) << why;
   fs::remove(ok);
   fs::remove(bad);
+  const fs::path named = config_file("clone_sources: [sac, \"sac:explore=true\"]\n");
+  EXPECT_EQ(load_train_cql_config(named.string()).clone_sources,
+            (std::vector<std::string>{"sac", "sac:explore=true"}));
+  fs::remove(named);
+  for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
+           {"clone_sources: sac\n", ":1: clone_sources: expected a list"},
+           {"clone_sources: []\n", ":1: clone_sources: expected a list"},
+           {"clone_sources: [[sac]]\n", ":1: clone_sources: expected source names"}}) {
+    const fs::path f = config_file(text);
+    const std::string said = message_of([&] { load_train_cql_config(f.string()); });
+    EXPECT_NE(said.find(f.string() + want), std::string::npos) << said;
+    fs::remove(f);
+  }
 }
 
 // The value and its optimizer are in the checkpoint: a resumed run ends where a straight one does.
@@ -258,6 +290,16 @@ TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   cql.cql.sampled_actions = 2;
   cql.total_updates = cql.eval_every = cql.checkpoint_every = 10;
   train_cql(cql, small_dataset(), (root / "cql").string(), false, "test");
+  // A source the dataset does not hold is refused before training, listing the ones it does.
+  TrainCqlConfig unknown = c;
+  unknown.clone_sources = {"sac"};
+  const std::string no_sac = message_of(
+      [&] { train_cql(unknown, small_dataset(), (root / "unknown").string(), false, "test"); });
+  EXPECT_NE(no_sac.find("clone_sources: 'sac' is not a source of " + small_dataset() +
+                        " (its sources: pid_apf)"),
+            std::string::npos)
+      << no_sac;
+  EXPECT_FALSE(fs::exists(root / "unknown" / "train.csv"));
   const std::string why =
       message_of([&] { train_cql(c, small_dataset(), (root / "cql").string(), true, "test"); });
   EXPECT_NE(why.find("no value.pt"), std::string::npos) << why;

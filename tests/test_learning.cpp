@@ -207,6 +207,27 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
 }
 
+// Rows added unclonable are marked 0 in every batch that draws them; a buffer without such rows
+// gives batches without marks. The marks change nothing about which rows are drawn.
+TEST(ReplayBuffer, MarksTheRowsThatMayNotBeCloned) {
+  ReplayBuffer plain(64), marked(64);
+  const Observation o{};
+  for (int i = 0; i < 64; ++i) {
+    const Action a{static_cast<float>(i), 0.f, 0.f};
+    plain.add(o.data(), a.data(), 0.f, o.data(), false);
+    marked.add(o.data(), a.data(), 0.f, o.data(), false, i % 3 != 0);
+  }
+  sim::Rng r1(8), r2(8);
+  const Batch p = plain.sample(200, r1), m = marked.sample(200, r2);
+  EXPECT_FALSE(p.clone.defined());
+  ASSERT_TRUE(m.clone.defined());
+  EXPECT_TRUE(torch::equal(p.act, m.act));
+  const torch::Tensor row = m.act.select(1, 0).to(torch::kLong);
+  EXPECT_TRUE(torch::equal(m.clone.view({-1}), (row.remainder(3) != 0).to(torch::kFloat)));
+  EXPECT_GT(m.clone.sum().item<double>(), 0.0);
+  EXPECT_LT(m.clone.sum().item<double>(), 200.0);
+}
+
 // The shipped policy as a moving average of the actor: after each update it moves the given
 // fraction of the way to the actor (checked against the average kept here), and it is saved and
 // loaded with the agent.

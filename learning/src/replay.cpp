@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -30,13 +31,16 @@ ReplayBuffer::ReplayBuffer(std::size_t capacity)
       act_(capacity * kAct),
       reward_(capacity),
       next_obs_(capacity * kObs),
-      done_(capacity) {
+      done_(capacity),
+      clonable_(capacity, 1) {
   if (capacity == 0) throw std::invalid_argument("ReplayBuffer: capacity must be > 0");
 }
 
 void ReplayBuffer::add(const float* obs, const float* act, float reward, const float* next_obs,
-                       bool terminal) {
+                       bool terminal, bool clonable) {
   const std::size_t i = next_;
+  clonable_[i] = clonable ? 1 : 0;
+  marks_rows_ = marks_rows_ || !clonable;
   std::memcpy(&obs_[i * kObs], obs, kObs * sizeof(float));
   std::memcpy(&act_[i * kAct], act, kAct * sizeof(float));
   std::memcpy(&next_obs_[i * kObs], next_obs, kObs * sizeof(float));
@@ -49,10 +53,12 @@ void ReplayBuffer::add(const float* obs, const float* act, float reward, const f
 Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
   const auto b = static_cast<long>(batch);
   Batch out{torch::empty({b, kObs}), torch::empty({b, kAct}), torch::empty({b, 1}),
-            torch::empty({b, kObs}), torch::empty({b, 1})};
+            torch::empty({b, kObs}), torch::empty({b, 1}),    torch::Tensor()};
   float *o = out.obs.data_ptr<float>(), *a = out.act.data_ptr<float>(),
         *r = out.reward.data_ptr<float>(), *n = out.next_obs.data_ptr<float>(),
         *d = out.done.data_ptr<float>();
+  if (marks_rows_) out.clone = torch::empty({b, 1});
+  float* c = marks_rows_ ? out.clone.data_ptr<float>() : nullptr;
   for (std::size_t k = 0; k < batch; ++k) {
     const auto i = static_cast<std::size_t>(rng.uniform() * static_cast<double>(size_)) % size_;
     std::memcpy(o + k * kObs, &obs_[i * kObs], kObs * sizeof(float));
@@ -60,6 +66,7 @@ Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
     std::memcpy(n + k * kObs, &next_obs_[i * kObs], kObs * sizeof(float));
     r[k] = reward_[i];
     d[k] = done_[i];
+    if (c) c[k] = clonable_[i];
   }
   return out;
 }
@@ -104,6 +111,8 @@ void ReplayBuffer::load(const std::string& path) {
     }
   };
   read(obs_, kObs), read(act_, kAct), read(reward_, 1), read(next_obs_, kObs), read(done_, 1);
+  std::fill(clonable_.begin(), clonable_.end(), 1);
+  marks_rows_ = false;
 }
 
 }  // namespace auvnav::learning

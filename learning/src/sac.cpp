@@ -399,12 +399,15 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
   const auto [q_min, which] = q_pi.min(0);  // [B, 1]
   const double per_row = 1.0 / static_cast<double>(n),
                mean_logp = pi.log_prob.mean().item<double>();
+  // The cloning terms' log pi(a_data), rows that may not be cloned counting 0.
+  const torch::Tensor data_log_prob =
+      b.clone.defined() && clone_term ? pi.data_log_prob * b.clone : pi.data_log_prob;
   double loss = alpha * mean_logp;
   torch::Tensor da;  // dL/daction
   double grad_data = 0;
   if (cloning) {
     // alpha log pi - log pi(a_data), before trusting the critics (CQL authors' code).
-    loss -= pi.data_log_prob.mean().item<double>();
+    loss -= data_log_prob.mean().item<double>();
     grad_data = -per_row;
   } else {
     // d(-mean_B min_E Q)/dQ: -1/B on the smallest critic of each state.
@@ -416,12 +419,15 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
     if (clone_term) {
       // TD3+BC's term: - bc_weight mean|Q| log pi(a_data), |Q| held constant.
       const double weight = bc_weight * q_min.abs().mean().item<double>();
-      loss -= weight * pi.data_log_prob.mean().item<double>();
+      loss -= weight * data_log_prob.mean().item<double>();
       grad_data = -weight * per_row;
     }
   }
   actor_opt_->params.zero_grad();
-  actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data);
+  if (b.clone.defined() && grad_data != 0.0)
+    actor_backward(*actor_, actor_tape, da, alpha * per_row, b.clone * grad_data);
+  else
+    actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data);
   actor_opt_->adam.step();
   stats.actor_loss = loss;
   stats.q_mean = q_min.mean().item<double>();
@@ -470,9 +476,10 @@ UpdateStats SacAgent::iql_update(const Batch& b, sim::Rng& rng) {
     temperature_step(mean_logp);
     stats.entropy = -mean_logp;
   } else {
-    // -mean(w log pi(a_data | s)), w = min(exp(temperature (Q - V)), max_weight).
-    const torch::Tensor w =
-        ((q_data - v_now) * iql_.temperature).exp().clamp_max(iql_.max_weight);  // [B, 1]
+    // -mean(w log pi(a_data | s)), w = min(exp(temperature (Q - V)), max_weight), 0 on rows
+    // that may not be cloned.
+    torch::Tensor w = ((q_data - v_now) * iql_.temperature).exp().clamp_max(iql_.max_weight);
+    if (b.clone.defined()) w = w * b.clone;  // [B, 1]
     ActorTape tape;
     const ActorSample pi =
         actor_forward(*actor_, b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);

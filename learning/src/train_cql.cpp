@@ -24,7 +24,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   c.source = path;
   check_keys(root,
              {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
-              "sac", "cql", "iql"},
+              "sac", "cql", "iql", "clone_sources"},
              path, "");
   read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
@@ -34,6 +34,17 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   read(root, "threads", c.threads, path);
   if (c.total_updates < 1 || c.eval_every < 1 || c.checkpoint_every < 1 || c.threads < 1)
     throw std::runtime_error(path + ": counts must be >= 1");
+  if (const YAML::Node names = root["clone_sources"]; names.IsDefined()) {
+    const std::string where =
+        path + ":" + std::to_string(names.Mark().line + 1) + ": clone_sources: ";
+    if (!names.IsSequence() || names.size() == 0)
+      throw std::runtime_error(where + "expected a list of the dataset's source names");
+    for (const auto& n : names) {
+      if (!n.IsScalar() || n.Scalar().empty())
+        throw std::runtime_error(where + "expected source names (e.g. [sac, pid_apf])");
+      c.clone_sources.push_back(n.Scalar());
+    }
+  }
   // Numbers and booleans, and words for the keys that name a choice.
   auto section = [&](const char* name, std::initializer_list<std::string> word_keys = {}) {
     nlohmann::json j = nlohmann::json::object();
@@ -86,6 +97,28 @@ nlohmann::json iql_provenance(const TrainCqlConfig& c) {
   return j;
 }
 
+namespace {
+
+// Per source of `data`, whether the actor may clone its actions: all when `names` is empty.
+std::vector<bool> clonable_sources(const Dataset& data, const std::vector<std::string>& names,
+                                   const std::string& dataset_path) {
+  std::vector<bool> out(data.sources.size(), names.empty());
+  for (const std::string& name : names) {
+    const auto it = std::find(data.sources.begin(), data.sources.end(), name);
+    if (it == data.sources.end()) {
+      std::string known;
+      for (const std::string& s : data.sources)
+        known += (known.empty() ? "" : ", ") + s;
+      throw std::runtime_error("clone_sources: '" + name + "' is not a source of " + dataset_path +
+                               " (its sources: " + known + ")");
+    }
+    out[static_cast<std::size_t>(it - data.sources.begin())] = true;
+  }
+  return out;
+}
+
+}  // namespace
+
 TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                       const std::string& out_dir, bool resume, const std::string& command_line) {
   set_compute_threads(c.threads);
@@ -107,11 +140,13 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   if (data.size() < static_cast<std::size_t>(c.sac.batch))
     throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                              " transitions, fewer than one batch");
+  const std::vector<bool> clonable = clonable_sources(data, c.clone_sources, dataset_path);
   ReplayBuffer replay(data.size());
   for (std::size_t i = 0; i < data.size(); ++i)
     replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
                static_cast<float>(c.cql.reward_scale * data.rewards[i]),
-               &data.next_observations[i * kObservationWidth], data.terminals[i] != 0);
+               &data.next_observations[i * kObservationWidth], data.terminals[i] != 0,
+               clonable[static_cast<std::size_t>(data.step_sources[i])]);
 
   SacAgent agent(c.sac, c.seed, c.cql, c.iql);
   const char* method = c.iql.enabled ? "iql" : "cql";
@@ -163,7 +198,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     commit_checkpoint(out, name);
   };
   auto export_policy = [&](const EvalResult& eval) {
-    const nlohmann::json prov = {
+    const nlohmann::json base = {
         {"algorithm", method},
         {"config", c.source},
         {method, c.iql.enabled ? iql_provenance(c) : c.cql.to_json()},
@@ -180,6 +215,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
          {{"episodes", eval.episodes},
           {"success", eval.successes},
           {"collisions", eval.collisions}}}};
+    nlohmann::json prov = base;
+    if (!c.clone_sources.empty()) prov["clone_sources"] = c.clone_sources;
     save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
     save_critics(agent.critics(), (out / "policy").string());
   };

@@ -39,6 +39,10 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
 // `grad_data_log_prob` for every row.
 void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
                     double grad_log_prob, double grad_data_log_prob);
+// The same with dL/ddata_log_prob given row by row, `grad_data_log_prob` [B, 1] (cloning only
+// some rows: Batch::clone).
+void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
+                    double grad_log_prob, const torch::Tensor& grad_data_log_prob);
 // The same for a loss of the logged actions' log probabilities alone, with its own
 // dL/ddata_log_prob for each row, `grad_data_log_prob` [B, 1] (weighted regression: IQL's actor).
 void actor_backward_weighted(ActorImpl& actor, const ActorTape& tape,

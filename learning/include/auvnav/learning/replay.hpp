@@ -15,19 +15,26 @@ namespace auvnav::learning {
 
 struct Batch {
   torch::Tensor obs, act, reward, next_obs, done;  // [B, 30], [B, 3], [B, 1], [B, 30], [B, 1]
+  // [B, 1]: 1 where the actor may clone the logged action, 0 where not (offline, rows of the
+  // sources that `clone_sources` leaves out); undefined: every row may be cloned.
+  torch::Tensor clone;
 };
 
 class ReplayBuffer {
  public:
   explicit ReplayBuffer(std::size_t capacity);
 
-  void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal);
+  // `clonable` false: batches mark the row as one the actor must not clone (Batch::clone).
+  void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
+           bool clonable = true);
   Batch sample(std::size_t batch, sim::Rng& rng) const;
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return capacity_; }
 
   // Binary file with a header (layout name, version, width, capacity, size, position); written
-  // atomically. load() refuses another layout or a truncated file.
+  // atomically. load() refuses another layout or a truncated file. The clonable marks are not
+  // saved (only offline training sets them, from its dataset, which it never saves): a loaded
+  // buffer's rows are all clonable.
   void save(const std::string& path) const;
   void load(const std::string& path);
 
@@ -35,6 +42,8 @@ class ReplayBuffer {
   static constexpr int kObs = kObservationWidth, kAct = kActionWidth;
   std::size_t capacity_, size_ = 0, next_ = 0;
   std::vector<float> obs_, act_, reward_, next_obs_, done_;
+  std::vector<std::uint8_t> clonable_;
+  bool marks_rows_ = false;  // some row was added unclonable: batches carry Batch::clone
 };
 
 }  // namespace auvnav::learning

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <auvnav/learning/sac.hpp>
 #include <auvnav/learning/train_sac.hpp>
@@ -25,6 +26,10 @@ struct TrainCqlConfig {
   // An `iql:` section trains IQL instead; `cql:` may then hold only the dataset's handling
   // (reward_scale, collision_penalty).
   IqlConfig iql;
+  // The sources (the dataset's controller names) whose logged actions the actor may clone, in
+  // every cloning term (CQL's warm start and bc_weight, IQL's weighted regression and max-Q
+  // cloning term); the critics and value still learn from every row. Empty: all sources.
+  std::vector<std::string> clone_sources;
 };
 
 // Reads a CQL config (docs/learning.md); an empty path gives the defaults (Table 2, beta 5).
