@@ -45,7 +45,6 @@ inline const std::string& small_dataset() {
   return path;
 }
 
-// What `f` threw, or "(nothing thrown)".
 // Two networks with the same parameters, bit for bit.
 inline bool same_parameters(torch::nn::Module& x, torch::nn::Module& y) {
   const auto px = x.parameters(), py = y.parameters();
@@ -55,6 +54,7 @@ inline bool same_parameters(torch::nn::Module& x, torch::nn::Module& y) {
   return true;
 }
 
+// What `f` threw, or "(nothing thrown)".
 inline std::string message_of(const std::function<void()>& f) {
   try {
     f();

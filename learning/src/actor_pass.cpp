@@ -86,41 +86,30 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
   return s;
 }
 
-namespace {
-
-// dL/dmean and dL/dlog_std [B, A] from the sample's terms: dL/daction and dL/dlog_prob.
-std::pair<torch::Tensor, torch::Tensor> sample_grads(const ActorTape& tape,
-                                                     const torch::Tensor& grad_action,
-                                                     double grad_log_prob) {
+void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
+                    double grad_log_prob, double grad_data_log_prob,
+                    const torch::Tensor& data_rows) {
+  torch::NoGradGuard guard;
   const torch::Tensor& a = tape.action;
   // d log_prob / d pre = 2 tanh(pre) (the change of variables' derivative; the Gaussian term
   // depends on the noise only), d action / d pre = 1 - action^2.
   torch::Tensor g_pre = a * (2.0 * grad_log_prob);
   if (grad_action.defined()) g_pre.addcmul_(grad_action, 1.0 - a * a);
   // pre = mean + exp(log_std) noise; log_prob also holds -log_std directly.
-  return {g_pre, g_pre * tape.std * tape.noise - grad_log_prob};
-}
-
-}  // namespace
-
-// data_log_prob = sum(-z^2 / 2 - log_std) + const, z = (atanh(a_data) - mean) / std.
-void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
-                    double grad_log_prob, double grad_data_log_prob) {
-  torch::NoGradGuard guard;
-  auto [g_mean, g_log_std] = sample_grads(tape, grad_action, grad_log_prob);
+  torch::Tensor g_mean = g_pre;
+  torch::Tensor g_log_std = g_pre * tape.std * tape.noise - grad_log_prob;
   if (grad_data_log_prob != 0.0) {
-    g_mean = g_mean + (grad_data_log_prob * tape.data_z) / tape.std;
-    g_log_std.add_(tape.data_z * tape.data_z - 1.0, grad_data_log_prob);
+    // data_log_prob = sum(-z^2 / 2 - log_std) + const, z = (atanh(a_data) - mean) / std.
+    const torch::Tensor& z = tape.data_z;
+    if (data_rows.defined()) {
+      const torch::Tensor g = data_rows * grad_data_log_prob;  // [B, 1]
+      g_mean = g_mean + (g * z) / tape.std;
+      g_log_std.add_((z * z - 1.0) * g);
+    } else {
+      g_mean = g_mean + (grad_data_log_prob * z) / tape.std;
+      g_log_std.add_(z * z - 1.0, grad_data_log_prob);
+    }
   }
-  head_and_body_backward(actor, tape, g_mean, g_log_std);
-}
-
-void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
-                    double grad_log_prob, const torch::Tensor& grad_data_log_prob) {
-  torch::NoGradGuard guard;
-  auto [g_mean, g_log_std] = sample_grads(tape, grad_action, grad_log_prob);
-  g_mean = g_mean + (grad_data_log_prob * tape.data_z) / tape.std;
-  g_log_std.add_((tape.data_z * tape.data_z - 1.0) * grad_data_log_prob);
   head_and_body_backward(actor, tape, g_mean, g_log_std);
 }
 

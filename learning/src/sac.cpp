@@ -424,10 +424,7 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
     }
   }
   actor_opt_->params.zero_grad();
-  if (b.clone.defined() && grad_data != 0.0)
-    actor_backward(*actor_, actor_tape, da, alpha * per_row, b.clone * grad_data);
-  else
-    actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data);
+  actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data, b.clone);
   actor_opt_->adam.step();
   stats.actor_loss = loss;
   stats.q_mean = q_min.mean().item<double>();

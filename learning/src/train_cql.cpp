@@ -198,24 +198,22 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     commit_checkpoint(out, name);
   };
   auto export_policy = [&](const EvalResult& eval) {
-    const nlohmann::json base = {
-        {"algorithm", method},
-        {"config", c.source},
-        {method, c.iql.enabled ? iql_provenance(c) : c.cql.to_json()},
-        {"seed", c.seed},
-        {"command", command_line},
-        {"dataset", dataset_path},
-        {"dataset_command", data.metadata.value("command", "")},
-        {"dataset_merge_command", data.metadata.value("merge_command", "")},
-        {"dataset_transitions", data.size()},
-        {"updates", result.updates},
-        {"wall_seconds", wall()},
-        {"written", hostname_free_time()},
-        {"validation",
-         {{"episodes", eval.episodes},
-          {"success", eval.successes},
-          {"collisions", eval.collisions}}}};
-    nlohmann::json prov = base;
+    nlohmann::json prov = {{"algorithm", method},
+                           {"config", c.source},
+                           {method, c.iql.enabled ? iql_provenance(c) : c.cql.to_json()},
+                           {"seed", c.seed},
+                           {"command", command_line},
+                           {"dataset", dataset_path},
+                           {"dataset_command", data.metadata.value("command", "")},
+                           {"dataset_merge_command", data.metadata.value("merge_command", "")},
+                           {"dataset_transitions", data.size()},
+                           {"updates", result.updates},
+                           {"wall_seconds", wall()},
+                           {"written", hostname_free_time()},
+                           {"validation",
+                            {{"episodes", eval.episodes},
+                             {"success", eval.successes},
+                             {"collisions", eval.collisions}}}};
     if (!c.clone_sources.empty()) prov["clone_sources"] = c.clone_sources;
     save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
     save_critics(agent.critics(), (out / "policy").string());

@@ -36,13 +36,11 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
 
 // Adds dL/dparameters to the actor's grads for a loss L with dL/daction = `grad_action` [B, A]
 // (undefined: none), and the same dL/dlog_prob = `grad_log_prob` and dL/ddata_log_prob =
-// `grad_data_log_prob` for every row.
+// `grad_data_log_prob` for every row, or only for the rows where `data_rows` [B, 1] is 1 (0
+// elsewhere: cloning only some rows, Batch::clone; undefined: every row).
 void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
-                    double grad_log_prob, double grad_data_log_prob);
-// The same with dL/ddata_log_prob given row by row, `grad_data_log_prob` [B, 1] (cloning only
-// some rows: Batch::clone).
-void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
-                    double grad_log_prob, const torch::Tensor& grad_data_log_prob);
+                    double grad_log_prob, double grad_data_log_prob,
+                    const torch::Tensor& data_rows = {});
 // The same for a loss of the logged actions' log probabilities alone, with its own
 // dL/ddata_log_prob for each row, `grad_data_log_prob` [B, 1] (weighted regression: IQL's actor).
 void actor_backward_weighted(ActorImpl& actor, const ActorTape& tape,
