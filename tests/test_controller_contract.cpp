@@ -143,6 +143,7 @@ std::vector<std::string> registered() {
   std::vector<std::string> specs = r.names();
   specs.push_back("policy:explore=true");
   specs.push_back("cql:proposals=4");  // the critics choose among the actor's proposals
+  specs.push_back("pid_apf:action_noise=0.3:noise_hold=5");  // exploration noise, any controller
   return specs;
 }
 

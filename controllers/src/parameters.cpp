@@ -49,6 +49,12 @@ double Parameters::number_in(const std::string& key, double fallback, double lo,
   return d;
 }
 
+long Parameters::whole_in(const std::string& key, long fallback, double lo, double hi) const {
+  const double d = number_in(key, static_cast<double>(fallback), lo, hi);
+  if (d != std::floor(d)) fail(key, "expected a whole number");
+  return static_cast<long>(d);
+}
+
 bool Parameters::flag(const std::string& key, bool fallback) const {
   const ParameterValue* v = find(key);
   if (!v) return fallback;

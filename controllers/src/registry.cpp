@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <stdexcept>
 
+#include <auvnav/controllers/action_noise.hpp>
 #include <auvnav/controllers/registry.hpp>
 
 namespace auvnav::controllers {
@@ -51,9 +52,10 @@ std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters
     explicit Creating(const Registry* r) { g_creating.push_back(r); }
     ~Creating() { g_creating.pop_back(); }
   } creating(this);
+  const ActionNoise noise = ActionNoise::from(params);
   std::unique_ptr<Controller> controller = it->second.factory(params);
   params.require_all_used();
-  return controller;
+  return with_action_noise(std::move(controller), noise);
 }
 
 ControllerSpec parse_controller_spec(const std::string& spec) {

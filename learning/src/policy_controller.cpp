@@ -138,24 +138,13 @@ class TorchScriptController final : public LearnedController {
   torch::Tensor input_ = torch::zeros({1, kObservationWidth});
 };
 
-// A count or a seed: a number of the range with nothing after the point (2.5 proposals is a
-// mistake to report, not to truncate).
-long whole_number(const controllers::Parameters& p, const std::string& key, double fallback,
-                  double lo, double hi) {
-  const double v = p.number_in(key, fallback, lo, hi);
-  if (v != std::floor(v))
-    throw controllers::ConfigError("parameter '" + key + "' = " + std::to_string(v) +
-                                   ": expected a whole number");
-  return static_cast<long>(v);
-}
-
 controllers::Factory policy_factory(const std::string& fallback) {
   return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
     const std::string dir = resolve_policy_folder(p, fallback);
     PolicyOptions options;
     options.explore = p.flag("explore", false);
-    options.seed = static_cast<std::uint64_t>(whole_number(p, "seed", 0, 0, 1e15));
-    options.proposals = static_cast<int>(whole_number(p, "proposals", 1, 1, 1024));
+    options.seed = static_cast<std::uint64_t>(p.whole_in("seed", 0, 0, 1e15));
+    options.proposals = static_cast<int>(p.whole_in("proposals", 1, 1, 1024));
     p.require_all_used();
     if (options.explore && options.proposals > 1)
       throw controllers::ConfigError(

@@ -33,6 +33,9 @@ class Parameters {
   // and the expected type or range when the value does not fit.
   double number(const std::string& key, double fallback) const;
   double number_in(const std::string& key, double fallback, double lo, double hi) const;
+  // A count or a seed: number_in that also refuses a fraction (2.5 proposals is a mistake to
+  // report, not to truncate).
+  long whole_in(const std::string& key, long fallback, double lo, double hi) const;
   bool flag(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) const;

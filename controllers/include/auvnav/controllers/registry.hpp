@@ -35,7 +35,8 @@ class Registry {
   void add(const std::string& name, const std::string& description, Factory factory);
 
   // A configured controller. Throws ConfigError for an unknown name (listing the known ones) or
-  // for bad or unknown parameters.
+  // for bad or unknown parameters. Every controller also takes `action_noise`, `noise_hold` and
+  // `noise_seed` (action_noise.hpp): exploration noise on its commands, for collecting data.
   std::unique_ptr<Controller> create(const std::string& name, Parameters params) const;
 
   // The same from a command line's controller spec (parse_controller_spec).
