@@ -355,6 +355,30 @@ TEST(Select, AMemberGivenAsAFolderFliesThatFoldersActor) {
   EXPECT_TRUE(cql != f.track("iql"));  // not the folder of `model`
 }
 
+// A folder may name its own members (select.json), sub-folders of its own among them.
+TEST(Select, AFolderCanNameItsOwnMembers) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_select_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "cql_copy");
+  for (const char* f : {"actor.json", "actor.pt", "critics.pt"}) {
+    fs::copy_file(fs::path(AUVNAV_MODELS_DIR) / "iql" / f, dir / f);
+    fs::copy_file(fs::path(AUVNAV_MODELS_DIR) / "cql" / f, dir / "cql_copy" / f);
+  }
+  std::ofstream(dir / "select.json") << R"({"among": "cql_copy+los_pid"})";
+  Flights f;
+  const std::string model = "select:model=" + dir.string();
+  EXPECT_TRUE(f.track(model + ":margin=1e9") ==
+              f.track(model + ":among=" + (dir / "cql_copy").string() + "+los_pid:margin=1e9"));
+  EXPECT_TRUE(f.track(model) == f.track(model + ":among=cql_copy+los_pid"));
+  EXPECT_TRUE(f.track(model) != f.track(model + ":among=actor+pid_apf+sac"));
+  std::ofstream(dir / "select.json") << R"({"members": "cql_copy+los_pid"})";
+  const std::string why = message_of([&] { f.registry.create_from_spec(model); });
+  EXPECT_NE(why.find((dir / "select.json").string()), std::string::npos) << why;
+  EXPECT_NE(why.find("expected {\"among\""), std::string::npos) << why;
+  fs::remove_all(dir);
+}
+
 TEST(Select, BadMembersAreRefusedNamingTheParameter) {
   Flights f;
   const std::string m = "select:model=" AUVNAV_MODELS_DIR "/iql:among=";

@@ -11,6 +11,7 @@ import csv
 import json
 import os
 import sys
+import urllib.parse
 
 import matplotlib
 import numpy as np
@@ -72,7 +73,8 @@ def trajectory_figure(folder, out):
     for f in sorted(os.listdir(folder)):
         if f.endswith(".csv"):
             with open(os.path.join(folder, f), newline="") as h:
-                tracks[f[:-4]] = list(csv.DictReader(h))
+                # The file name is the controller's spec with '/' and '%' percent-encoded.
+                tracks[urllib.parse.unquote(f[:-4])] = list(csv.DictReader(h))
     fig = plt.figure(figsize=(13, 5.5))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     for s in scene["spheres"]:

@@ -71,6 +71,15 @@ nlohmann::json scene_json(const missions::Mission& m) {
   return j;
 }
 
+// A controller spec as a file name: '%' and '/' percent-encoded (a spec may name a folder, e.g.
+// select:model=models/x), which Python's urllib.parse.unquote reads back.
+std::string file_name_of(const std::string& spec) {
+  std::string out;
+  for (const char ch : spec)
+    out += ch == '%' ? std::string("%25") : ch == '/' ? std::string("%2F") : std::string(1, ch);
+  return out;
+}
+
 void record_task(const missions::ScenarioFamily& suite, int task,
                  const std::vector<std::string>& names, const controllers::Registry& registry,
                  const std::string& dir) {
@@ -83,7 +92,7 @@ void record_task(const missions::ScenarioFamily& suite, int task,
   for (const std::string& name : names) {
     auto c = registry.create_from_spec(name);
     const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
-    sim::write_file_atomically(std::filesystem::path(dir) / (name + ".csv"),
+    sim::write_file_atomically(std::filesystem::path(dir) / (file_name_of(name) + ".csv"),
                                missions::trajectory_csv(r));
   }
 }

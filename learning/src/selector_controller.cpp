@@ -1,4 +1,8 @@
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <auvnav/learning/critic_choice.hpp>
 #include <auvnav/learning/environment.hpp>
@@ -84,17 +88,42 @@ std::vector<std::string> split_members(const std::string& among) {
   }
 }
 
+// The members a folder names for itself in select.json ({"among": "a+b"}), else the default.
+std::string folder_members(const std::string& dir) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "select.json";
+  if (!std::filesystem::exists(file)) return "actor+pid_apf+sac";
+  try {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in).at("among").get<std::string>();
+  } catch (const std::exception& e) {
+    throw controllers::ConfigError(file.string() + ": expected {\"among\": \"member+member\"} (" +
+                                   e.what() + ")");
+  }
+}
+
+// A member is the folder's own actor ("actor"), another policy folder (a path with a '/', or a
+// sub-folder of `dir` that is no registered controller's name), or a registered controller;
+// returns the folder, empty for a controller.
+std::string member_folder(const std::string& name, const std::string& dir,
+                          const controllers::Registry& registry) {
+  if (name == "actor") return dir;
+  if (name.find('/') != std::string::npos) return name;
+  const std::filesystem::path own = std::filesystem::path(dir) / name;
+  if (!registry.contains(name) && std::filesystem::exists(own / "actor.json")) return own.string();
+  return "";
+}
+
 }  // namespace
 
 void register_selector_controller(controllers::Registry& registry) {
   registry.add(
       "select",
       "the critics of a policy folder choose, every decision, which of several controllers flies "
-      "(parameters model, among: names joined by '+')",
+      "(parameters model, among: names joined by '+'; a folder's select.json may name its own)",
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();
         const std::string dir = resolve_policy_folder(p, "models/iql");
-        const std::string among = p.text("among", "actor+pid_apf+sac");
+        const std::string among = p.text("among", folder_members(dir));
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
         p.require_all_used();
         const std::vector<std::string> names = split_members(among);
@@ -107,11 +136,10 @@ void register_selector_controller(controllers::Registry& registry) {
           if (name == "select")
             throw controllers::ConfigError(
                 "parameter 'among': 'select' cannot choose among itself");
-          // "actor" is the folder's own actor, a path (it has a '/') another policy folder.
-          const bool folder = name == "actor" || name.find('/') != std::string::npos;
+          const std::string folder = member_folder(name, dir, registry);
           controllers::Parameters own;
-          if (folder) own.set("model", name == "actor" ? dir : name);
-          members.push_back(registry.create(folder ? "policy" : name, own));
+          if (!folder.empty()) own.set("model", folder);
+          members.push_back(registry.create(folder.empty() ? name : "policy", own));
         }
         try {
           return std::make_unique<SelectorController>(dir, std::move(members), margin);

@@ -23,6 +23,17 @@ assert db.execute("select count(*) from runs").fetchone()[0] == 8
 statuses = [r[0] for r in db.execute("select description from enums where name = 'mission_status' order by value")]
 assert statuses[0] == "success" and len(statuses) == 5, statuses
 PY
+# A spec naming a folder (a '/') records its track under a percent-encoded file name that the
+# figure script reads back as the spec.
+models=$(cd "$(dirname "$suite")/../../models" && pwd)
+"$auvnav" compare --suite "$suite" --episodes 1 --controllers "pid_apf,policy:model=$models/sac" \
+  --plots --out "$work/folder" >/dev/null
+test -s "$work/folder/trajectories.png"
+/usr/bin/python3 - "$work/folder/trajectories" "policy:model=$models/sac" <<'PY'
+import os, sys, urllib.parse
+names = sorted(urllib.parse.unquote(f[:-4]) for f in os.listdir(sys.argv[1]) if f.endswith(".csv"))
+assert names == sorted(["pid_apf", sys.argv[2]]), names
+PY
 # Two shards merged give the unsharded tables.
 "$auvnav" compare --suite "$suite" --controllers pid_apf,los_pid --episodes 4 --shard 0/2 --out "$work/s0" > /dev/null
 "$auvnav" compare --suite "$suite" --controllers pid_apf,los_pid --episodes 4 --shard 1/2 --out "$work/s1" > /dev/null

@@ -17,7 +17,9 @@ namespace auvnav::learning {
 
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
 // among, members joined by '+': controller names, "actor" for the folder's own actor, or a
-// path with a '/' to another policy folder (e.g. models/x), default "actor+pid_apf+sac"; margin,
+// path with a '/' to another policy folder (e.g. models/x), or a sub-folder of the model folder
+// that is no controller's name; default the folder's select.json ({"among": "..."}) if it has
+// one, else "actor+pid_apf+sac"; margin,
 // how much more in the critics' units another member must be worth to take over, default 1, chosen
 // for models/iql on validation_dynamic.yaml). Members are built by the registry that builds
 // `select` (Registry::creating), with their default parameters.
