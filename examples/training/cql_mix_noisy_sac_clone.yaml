@@ -1,0 +1,21 @@
+# Session 11: as cql_mix_noisy.yaml, but the actor clones sac's rows only (the critics learn
+# from every row); models/cql's recipe (cql_sac_dynamic.yaml with the weight average) on pid_apf's
+# flights clean and with exploration noise beside sac's greedy and exploring ones:
+#   auvnav collect --suite examples/suites/train_dynamic.yaml --controllers pid_apf,\
+#       pid_apf:action_noise=0.3:noise_hold=5,pid_apf:action_noise=0.6:noise_hold=5:noise_seed=1,\
+#       sac,sac:explore=true,sac:explore=true:seed=1 --episodes 3000 --threads 2 \
+#       --out out/data/pid_noisy2_sac_explore2_dyn3000.h5
+#   auvnav train-cql --dataset out/data/pid_noisy2_sac_explore2_dyn3000.h5 \
+#       --config examples/training/cql_mix_noisy_sac_clone.yaml --out DIR
+validation: {suite: ../suites/validation_dynamic.yaml, episodes: 100}
+seed: 1
+total_updates: 80000
+eval_every: 5000
+checkpoint_every: 2500
+threads: 1
+sac: {hidden: 128, layers: 4, actor_lr: 1.0e-4, critic_lr: 1.0e-4, alpha_lr: 1.0e-4, gamma: 0.99,
+      tau: 0.01, target_entropy: -3, batch: 256, action_repeat: 5, bfloat16: true,
+      policy_average: 2.0e-4}
+cql: {weight: 5, sampled_actions: 5, lagrange: false, backup_entropy: false, bc_steps: 5000,
+      reward_scale: 4, bc_weight: 0.1}
+clone_sources: [sac, "sac:explore=true", "sac:explore=true:seed=1"]
