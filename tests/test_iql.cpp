@@ -376,6 +376,9 @@ TEST(Select, AFolderCanNameItsOwnMembers) {
   const std::string why = message_of([&] { f.registry.create_from_spec(model); });
   EXPECT_NE(why.find((dir / "select.json").string()), std::string::npos) << why;
   EXPECT_NE(why.find("expected {\"among\""), std::string::npos) << why;
+  // An explicit `among` replaces the folder's list without reading it.
+  EXPECT_TRUE(f.track(model + ":among=cql_copy+los_pid") ==
+              f.track(model + ":among=" + (dir / "cql_copy").string() + "+los_pid"));
   fs::remove_all(dir);
 }
 

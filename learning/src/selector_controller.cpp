@@ -123,7 +123,8 @@ void register_selector_controller(controllers::Registry& registry) {
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();
         const std::string dir = resolve_policy_folder(p, "models/iql");
-        const std::string among = p.text("among", folder_members(dir));
+        // The folder's own list is read only when `among` does not replace it.
+        const std::string among = p.has("among") ? p.text("among", "") : folder_members(dir);
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
         p.require_all_used();
         const std::vector<std::string> names = split_members(among);
