@@ -118,6 +118,7 @@ nlohmann::json CqlConfig::to_json() const {
       {"target_gap", target_gap}, {"backup_entropy", backup_entropy},   {"bc_steps", bc_steps},
       {"bc_weight", bc_weight},   {"reward_scale", reward_scale}};
   if (collision_penalty) j["collision_penalty"] = *collision_penalty;
+  if (heads > 1) j["heads"] = heads;  // single-actor runs keep the provenance they had
   return j;
 }
 
@@ -235,14 +236,20 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql,
     : config_(c),
       cql_(cql),
       iql_(iql),
-      actor_([&] {
+      actors_([&] {
         torch::manual_seed(seed);  // initial weights only; every later draw is our Rng's
-        return Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
+        return std::vector<Actor>{Actor(kObservationWidth, kActionWidth, c.hidden, c.layers)};
       }()),
       critics_(kObservationWidth, kActionWidth, c.hidden, c.layers, c.critics) {
+  if (cql.heads < 1 || (cql.heads > 1 && !cql.enabled))
+    throw std::invalid_argument("SacAgent: several actor heads are a CQL option (heads >= 1)");
+  // Heads after the first are drawn after the critics, so a one-head run starts as before.
+  for (int k = 1; k < cql.heads; ++k)
+    actors_.emplace_back(kObservationWidth, kActionWidth, c.hidden, c.layers);
   log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
   log_cql_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
-  actor_opt_ = std::make_unique<Optimized>(actor_->parameters(), c.actor_lr);
+  for (Actor& a : actors_)
+    actor_opts_.push_back(std::make_unique<Optimized>(a->parameters(), c.actor_lr));
   critic_opt_ = std::make_unique<Optimized>(critics_.online->parameters(), c.critic_lr);
   alpha_opt_ = std::make_unique<Optimized>(std::vector<torch::Tensor>{log_alpha_}, c.alpha_lr);
   cql_weight_opt_ =
@@ -255,11 +262,13 @@ SacAgent::SacAgent(const SacConfig& c, std::uint64_t seed, const CqlConfig& cql,
     value_opt_ = std::make_unique<Optimized>(value_->parameters(), c.critic_lr);
   }
   if (c.policy_average > 0) {
-    averaged_ = Actor(kObservationWidth, kActionWidth, c.hidden, c.layers);
-    freeze(*averaged_);
-    averaged_params_ = FlatParameters(averaged_->parameters());
-    torch::NoGradGuard guard;
-    averaged_params_.values().copy_(actor_opt_->params.values());
+    for (std::size_t k = 0; k < actors_.size(); ++k) {
+      averaged_.emplace_back(kObservationWidth, kActionWidth, c.hidden, c.layers);
+      freeze(*averaged_.back());
+      averaged_params_.emplace_back(averaged_.back()->parameters());
+      torch::NoGradGuard guard;
+      averaged_params_.back().values().copy_(actor_opts_[k]->params.values());
+    }
   }
 }
 
@@ -295,8 +304,11 @@ double SacAgent::conservative_penalty(const torch::Tensor& q, const torch::Tenso
   return weight * (gap - offset).sum().item<double>();
 }
 
-UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
+UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng,
+                             const std::vector<Batch>& head_batches) {
   if (iql_.enabled) return iql_update(b, rng);
+  if (heads() > 1 && head_batches.size() != actors_.size())
+    throw std::invalid_argument("SacAgent::update: one batch per head expected");
   const long n = b.obs.size(0);
   const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
   const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
@@ -304,7 +316,24 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng) {
   UpdateStats stats;
   stats.alpha = alpha;
   critic_step(b, noise_next, alpha, rng, stats);
-  const double mean_logp = actor_step(b, noise_now, alpha, stats);
+  double mean_logp = 0;
+  if (heads() == 1) {
+    mean_logp = actor_step(b, noise_now, alpha, stats);
+  } else {
+    // Each head from its own rows; the logged figures are the heads' means.
+    UpdateStats sum;
+    for (std::size_t k = 0; k < actors_.size(); ++k) {
+      const Batch& own = head_batches[k];
+      UpdateStats one;
+      mean_logp +=
+          actor_step(own, normal_noise(own.obs.size(0), kActionWidth, rng), alpha, one, k) /
+          heads();
+      sum.actor_loss += one.actor_loss / heads();
+      sum.q_mean += one.q_mean / heads();
+    }
+    stats.actor_loss = sum.actor_loss;
+    stats.q_mean = sum.q_mean;
+  }
   ++updates_;
   temperature_step(mean_logp);
   follow_online_networks();
@@ -320,31 +349,84 @@ void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, doub
   torch::Tensor target, actions = b.act.unsqueeze(1), log_density;
   {
     torch::NoGradGuard guard;
-    const ActorSample next = actor_forward(*actor_, b.next_obs, noise_next, {}, nullptr);
-    const torch::Tensor next_q =
-        std::get<0>(critic_forward(*critics_.target, b.next_obs, next.action.unsqueeze(1), nullptr,
-                                   config_.bfloat16)
-                        .min(0));
     const bool entropy = !cql_.enabled || cql_.backup_entropy;
-    target = b.reward + config_.gamma * (1.0 - b.done) *
-                            (entropy ? next_q - alpha * next.log_prob : next_q);  // [B, 1]
-    if (cql_.enabled) std::tie(actions, log_density) = with_sampled_actions(b, k, rng);
+    if (heads() == 1) {
+      const ActorSample next = actor_forward(*actors_[0], b.next_obs, noise_next, {}, nullptr);
+      const torch::Tensor next_q =
+          std::get<0>(critic_forward(*critics_.target, b.next_obs, next.action.unsqueeze(1),
+                                     nullptr, config_.bfloat16)
+                          .min(0));
+      target = b.reward + config_.gamma * (1.0 - b.done) *
+                              (entropy ? next_q - alpha * next.log_prob : next_q);  // [B, 1]
+      if (cql_.enabled) std::tie(actions, log_density) = with_sampled_actions(b, k, rng);
+    } else {
+      // The switching policy at s': each head's draw, the one the target critics value most.
+      const HeadChoice next = choose_head(*critics_.target, b.next_obs, noise_next);
+      target = b.reward + config_.gamma * (1.0 - b.done) *
+                              (entropy ? next.value - alpha * next.log_prob : next.value);
+      const HeadChoice now = choose_head(*critics_.target, b.obs, torch::Tensor());
+      std::tie(actions, log_density) = with_sampled_actions(b, k, rng, now.head, next.head);
+    }
   }
   fit_critics(b, actions, target, log_density, stats);
 }
 
-std::pair<torch::Tensor, torch::Tensor> SacAgent::with_sampled_actions(const Batch& b, long k,
-                                                                       sim::Rng& rng) {
+SacAgent::HeadChoice SacAgent::choose_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                                           const torch::Tensor& noise) {
+  torch::NoGradGuard guard;
+  const long n = obs.size(0);
+  std::vector<torch::Tensor> actions, log_probs;
+  for (Actor& head : actors_) {
+    if (noise.defined()) {
+      const ActorSample s = actor_forward(*head, obs, noise, {}, nullptr);
+      actions.push_back(s.action);
+      log_probs.push_back(s.log_prob);
+    } else {
+      actions.push_back(head->greedy(obs));
+      log_probs.push_back(torch::zeros({n, 1}));
+    }
+  }
+  const torch::Tensor all = torch::stack(actions, 1);  // [B, K, A]
+  const torch::Tensor q =
+      std::get<0>(critic_forward(critics, obs, all, nullptr, config_.bfloat16).min(0));  // [B, K]
+  const auto [best_q, best] = q.max(1);
+  HeadChoice c;
+  c.value = best_q.view({n, 1});
+  c.head = best;
+  c.log_prob = torch::stack(log_probs, 1).view({n, -1}).gather(1, best.view({n, 1}));
+  return c;
+}
+
+ActorSample SacAgent::policy_draws(const torch::Tensor& obs, const torch::Tensor& noise,
+                                   const torch::Tensor& head) {
+  if (heads() == 1) return actor_forward(*actors_[0], obs, noise, {}, nullptr);
+  const long rows = noise.size(0), per_state = rows / obs.size(0);
+  std::vector<torch::Tensor> actions, log_probs;
+  for (Actor& a : actors_) {
+    const ActorSample s = actor_forward(*a, obs, noise, {}, nullptr);
+    actions.push_back(s.action);
+    log_probs.push_back(s.log_prob);
+  }
+  const torch::Tensor pick = head.repeat_interleave(per_state);  // [B k]
+  const torch::Tensor row = torch::arange(rows, torch::kLong);
+  ActorSample out;
+  out.action = torch::stack(actions).index({pick, row});      // [B k, A]
+  out.log_prob = torch::stack(log_probs).index({pick, row});  // [B k, 1]
+  return out;
+}
+
+std::pair<torch::Tensor, torch::Tensor> SacAgent::with_sampled_actions(
+    const Batch& b, long k, sim::Rng& rng, const torch::Tensor& head_now,
+    const torch::Tensor& head_next) {
   torch::NoGradGuard guard;
   const long n = b.obs.size(0);
   torch::Tensor uniform = torch::empty({n, k, kActionWidth});
   float* p = uniform.data_ptr<float>();
   for (long i = 0; i < n * k * kActionWidth; ++i)
     p[i] = static_cast<float>(rng.uniform(-1, 1));
-  const ActorSample now =
-      actor_forward(*actor_, b.obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+  const ActorSample now = policy_draws(b.obs, normal_noise(n * k, kActionWidth, rng), head_now);
   const ActorSample later =
-      actor_forward(*actor_, b.next_obs, normal_noise(n * k, kActionWidth, rng), {}, nullptr);
+      policy_draws(b.next_obs, normal_noise(n * k, kActionWidth, rng), head_next);
   torch::Tensor actions =
       torch::cat({b.act.unsqueeze(1), uniform, now.action.view({n, k, kActionWidth}),
                   later.action.view({n, k, kActionWidth})},
@@ -385,14 +467,16 @@ void SacAgent::temperature_step(double mean_logp) {
 }
 
 double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
-                            UpdateStats& stats) {
+                            UpdateStats& stats, std::size_t head) {
+  Actor& actor = actors_[head];
+  Optimized& opt = *actor_opts_[head];
   const long n = b.obs.size(0);
   const bool cloning = cql_.enabled && updates_ < cql_.bc_steps;  // CQL's warm start
   const double bc_weight = cql_.enabled ? cql_.bc_weight : iql_.enabled ? iql_.bc_weight : 0.0;
   const bool clone_term = cloning || bc_weight > 0;
   ActorTape actor_tape;
   const ActorSample pi =
-      actor_forward(*actor_, b.obs, noise, clone_term ? b.act : torch::Tensor(), &actor_tape);
+      actor_forward(*actor, b.obs, noise, clone_term ? b.act : torch::Tensor(), &actor_tape);
   CriticTape pi_tape;
   const torch::Tensor q_pi =
       critic_forward(*critics_.online, b.obs, pi.action.unsqueeze(1), &pi_tape, config_.bfloat16);
@@ -423,9 +507,9 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
       grad_data = -weight * per_row;
     }
   }
-  actor_opt_->params.zero_grad();
-  actor_backward(*actor_, actor_tape, da, alpha * per_row, grad_data, b.clone);
-  actor_opt_->adam.step();
+  opt.params.zero_grad();
+  actor_backward(*actor, actor_tape, da, alpha * per_row, grad_data, b.clone);
+  opt.adam.step();
   stats.actor_loss = loss;
   stats.q_mean = q_min.mean().item<double>();
   return mean_logp;
@@ -434,8 +518,21 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
 // The target critics, and the averaged policy if there is one, a step towards the online ones.
 void SacAgent::follow_online_networks() {
   polyak_update(target_params_, critic_opt_->params, config_.tau);
-  if (config_.policy_average > 0)
-    polyak_update(averaged_params_, actor_opt_->params, config_.policy_average);
+  for (std::size_t k = 0; k < averaged_params_.size(); ++k)
+    polyak_update(averaged_params_[k], actor_opts_[k]->params, config_.policy_average);
+}
+
+torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs) {
+  torch::NoGradGuard guard;
+  if (heads() == 1) return policy()->greedy(obs);
+  std::vector<torch::Tensor> actions;
+  for (int k = 0; k < heads(); ++k)
+    actions.push_back(policy(k)->greedy(obs));
+  const torch::Tensor all = torch::stack(actions, 1);  // [N, K, A]
+  const torch::Tensor q = std::get<0>(
+      critic_forward(*critics_.online, obs, all, nullptr, config_.bfloat16).min(0));  // [N, K]
+  const torch::Tensor best = q.argmax(1);
+  return all.index({torch::arange(obs.size(0), torch::kLong), best});
 }
 
 // IQL in the authors' order: the value towards the expectile of the target critics' Q on the
@@ -479,10 +576,10 @@ UpdateStats SacAgent::iql_update(const Batch& b, sim::Rng& rng) {
     if (b.clone.defined()) w = w * b.clone;  // [B, 1]
     ActorTape tape;
     const ActorSample pi =
-        actor_forward(*actor_, b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);
-    actor_opt_->params.zero_grad();
-    actor_backward_weighted(*actor_, tape, -w / static_cast<double>(n));
-    actor_opt_->adam.step();
+        actor_forward(*actors_[0], b.obs, torch::zeros({n, kActionWidth}), b.act, &tape);
+    actor_opts_[0]->params.zero_grad();
+    actor_backward_weighted(*actors_[0], tape, -w / static_cast<double>(n));
+    actor_opts_[0]->adam.step();
     stats.actor_loss = -(w * pi.data_log_prob).mean().item<double>();
     stats.entropy = -pi.data_log_prob.mean().item<double>();  // of the logged actions
   }
@@ -502,24 +599,34 @@ UpdateStats SacAgent::iql_update(const Batch& b, sim::Rng& rng) {
 
 torch::Tensor SacAgent::explore(const torch::Tensor& obs, sim::Rng& rng) {
   torch::NoGradGuard guard;
-  return actor_->sample(obs, normal_noise(obs.size(0), kActionWidth, rng)).first;
+  return actors_[0]->sample(obs, normal_noise(obs.size(0), kActionWidth, rng)).first;
 }
 
 torch::Tensor SacAgent::greedy(const torch::Tensor& obs) {
   torch::NoGradGuard guard;
-  return actor_->greedy(obs);
+  return actors_[0]->greedy(obs);
 }
+
+namespace {
+// Head k's file: the single actor's name for head 0, so one-head checkpoints are as before.
+fs::path head_file(const std::string& dir, const std::string& stem, std::size_t k) {
+  return fs::path(dir) / (stem + (k == 0 ? "" : "-" + std::to_string(k)) + ".pt");
+}
+}  // namespace
 
 void SacAgent::save(const std::string& dir) const {
   fs::create_directories(dir);
-  save_atomically(actor_, fs::path(dir) / "actor.pt");
+  for (std::size_t k = 0; k < actors_.size(); ++k) {
+    save_atomically(actors_[k], head_file(dir, "actor", k));
+    actor_opts_[k]->adam.save(head_file(dir, "actor_adam", k).string());
+    if (config_.policy_average > 0)
+      save_atomically(averaged_[k], head_file(dir, "actor_average", k));
+  }
   save_atomically(critics_.online, fs::path(dir) / "critics.pt");
   save_atomically(critics_.target, fs::path(dir) / "critics_target.pt");
   save_atomically(log_alpha_, fs::path(dir) / "log_alpha.pt");
-  actor_opt_->adam.save((fs::path(dir) / "actor_adam.pt").string());
   critic_opt_->adam.save((fs::path(dir) / "critic_adam.pt").string());
   alpha_opt_->adam.save((fs::path(dir) / "alpha_adam.pt").string());
-  if (config_.policy_average > 0) save_atomically(averaged_, fs::path(dir) / "actor_average.pt");
   if (cql_.enabled) {
     save_atomically(torch::full({1}, static_cast<double>(updates_), torch::kFloat64),
                     fs::path(dir) / "updates.pt");
@@ -534,7 +641,15 @@ void SacAgent::save(const std::string& dir) const {
 
 void SacAgent::load(const std::string& dir) {
   const std::string sizes = "sac.hidden, sac.layers and sac.critics";
-  load_same_sizes(actor_, fs::path(dir) / "actor.pt", sizes);
+  for (std::size_t k = 0; k < actors_.size(); ++k) {
+    const fs::path file = head_file(dir, "actor", k);
+    if (!fs::exists(file))
+      throw std::runtime_error(dir + ": no " + file.filename().string() +
+                               " (a checkpoint of a run with " + std::to_string(k) +
+                               " actor heads cannot continue with " +
+                               std::to_string(actors_.size()) + ")");
+    load_same_sizes(actors_[k], file, sizes);
+  }
   load_same_sizes(critics_.online, fs::path(dir) / "critics.pt", sizes);
   load_same_sizes(critics_.target, fs::path(dir) / "critics_target.pt", sizes);
   torch::Tensor la;
@@ -545,20 +660,24 @@ void SacAgent::load(const std::string& dir) {
   }
   freeze(*critics_.target);
   // torch::load gave the parameters new storage: back into the flat buffers.
-  actor_opt_->params.rebind();
+  for (auto& opt : actor_opts_)
+    opt->params.rebind();
   critic_opt_->params.rebind();
   target_params_.rebind();
   if (config_.policy_average > 0) {
-    const fs::path file = fs::path(dir) / "actor_average.pt";
-    if (!fs::exists(file))
-      throw std::runtime_error(dir +
-                               ": no actor_average.pt (a checkpoint of a run without "
-                               "sac.policy_average cannot continue with it)");
-    load_same_sizes(averaged_, file, sizes);
-    freeze(*averaged_);
-    averaged_params_.rebind();
+    for (std::size_t k = 0; k < actors_.size(); ++k) {
+      const fs::path file = head_file(dir, "actor_average", k);
+      if (!fs::exists(file))
+        throw std::runtime_error(dir + ": no " + file.filename().string() +
+                                 " (a checkpoint of a run without sac.policy_average cannot "
+                                 "continue with it)");
+      load_same_sizes(averaged_[k], file, sizes);
+      freeze(*averaged_[k]);
+      averaged_params_[k].rebind();
+    }
   }
-  actor_opt_->adam.load((fs::path(dir) / "actor_adam.pt").string());
+  for (std::size_t k = 0; k < actors_.size(); ++k)
+    actor_opts_[k]->adam.load(head_file(dir, "actor_adam", k).string());
   critic_opt_->adam.load((fs::path(dir) / "critic_adam.pt").string());
   alpha_opt_->adam.load((fs::path(dir) / "alpha_adam.pt").string());
   if (cql_.enabled) {
@@ -581,19 +700,45 @@ void SacAgent::load(const std::string& dir) {
   }
 }
 
+namespace {
+nlohmann::json policy_meta(const SacConfig& config, const nlohmann::json& provenance) {
+  return {{"observation_layout", kPaperLayout.name},
+          {"observation_version", kPaperLayout.version},
+          {"observation_width", kPaperLayout.width},
+          {"action_width", kActionWidth},
+          {"hidden", config.hidden},
+          {"layers", config.layers},
+          {"critics", config.critics},
+          {"action_repeat", config.action_repeat},
+          {"provenance", provenance}};
+}
+}  // namespace
+
 void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
                 const std::string& dir) {
   fs::create_directories(dir);
   save_atomically(actor, fs::path(dir) / "actor.pt");
-  nlohmann::json meta = {{"observation_layout", kPaperLayout.name},
-                         {"observation_version", kPaperLayout.version},
-                         {"observation_width", kPaperLayout.width},
-                         {"action_width", kActionWidth},
-                         {"hidden", config.hidden},
-                         {"layers", config.layers},
-                         {"critics", config.critics},
-                         {"action_repeat", config.action_repeat},
-                         {"provenance", provenance}};
+  sim::write_file_atomically(fs::path(dir) / "actor.json",
+                             policy_meta(config, provenance).dump(2) + "\n");
+}
+
+void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
+                           const SacConfig& config, const nlohmann::json& provenance,
+                           const std::string& dir) {
+  std::string among;
+  for (std::size_t k = 0; k < heads.size(); ++k) {
+    const std::string name = "head-" + std::to_string(k);
+    nlohmann::json own = provenance;
+    own["head"] = k;
+    save_actor(*heads[k], config, own, (fs::path(dir) / name).string());
+    among += (k == 0 ? "" : "+") + name;
+  }
+  save_critics(critics, dir);
+  nlohmann::json meta = policy_meta(config, provenance);
+  meta["heads"] = heads.size();
+  // The meta last: a folder is a switching policy once its actor.json says so.
+  sim::write_file_atomically(fs::path(dir) / "select.json",
+                             nlohmann::json{{"among", among}}.dump() + "\n");
   sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
 }
 
@@ -655,6 +800,9 @@ int load_action_repeat(const std::string& dir) {
 
 Actor load_actor(const std::string& dir) {
   const nlohmann::json meta = load_policy_meta(dir);
+  if (meta.contains("heads"))
+    throw std::runtime_error(dir + "/actor.json: a switching policy of " + meta["heads"].dump() +
+                             " heads, which has no single actor; fly it with select:model=" + dir);
   Actor actor(kObservationWidth, kActionWidth, meta.at("hidden").get<int>(),
               meta.at("layers").get<int>());
   torch::load(actor, (fs::path(dir) / "actor.pt").string());

@@ -24,7 +24,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   c.source = path;
   check_keys(root,
              {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
-              "sac", "cql", "iql", "clone_sources"},
+              "sac", "cql", "iql", "clone_sources", "heads"},
              path, "");
   read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
@@ -43,6 +43,21 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
       if (!n.IsScalar() || n.Scalar().empty())
         throw std::runtime_error(where + "expected source names (e.g. [sac, pid_apf])");
       c.clone_sources.push_back(n.Scalar());
+    }
+  }
+  if (const YAML::Node list = root["heads"]; list.IsDefined()) {
+    const std::string where = path + ":" + std::to_string(list.Mark().line + 1) + ": heads: ";
+    const std::string expected =
+        "expected a list of two or more heads, each a list of the dataset's source names (e.g. "
+        "[[pid_apf], [sac, \"sac:explore=true\"]])";
+    if (!list.IsSequence() || list.size() < 2) throw std::runtime_error(where + expected);
+    for (const auto& head : list) {
+      if (!head.IsSequence() || head.size() == 0) throw std::runtime_error(where + expected);
+      c.heads.emplace_back();
+      for (const auto& n : head) {
+        if (!n.IsScalar() || n.Scalar().empty()) throw std::runtime_error(where + expected);
+        c.heads.back().push_back(n.Scalar());
+      }
     }
   }
   // Numbers and booleans, and words for the keys that name a choice.
@@ -84,6 +99,15 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+  if (!c.heads.empty()) {
+    if (c.iql.enabled)
+      throw std::runtime_error(path + ": heads: a CQL option, not used with an iql section");
+    if (!c.clone_sources.empty())
+      throw std::runtime_error(path +
+                               ": heads and clone_sources: each head clones its own sources; "
+                               "give one of the two");
+    c.cql.heads = static_cast<int>(c.heads.size());
+  }
   missions::load_suite(c.validation_suite);  // fail now, not an hour in
   return c;
 }
@@ -99,21 +123,40 @@ nlohmann::json iql_provenance(const TrainCqlConfig& c) {
 
 namespace {
 
+// The index of source `name` in `data`; refused naming the config key, the file and its sources.
+std::size_t source_index(const Dataset& data, const std::string& name, const std::string& key,
+                         const std::string& dataset_path) {
+  const auto it = std::find(data.sources.begin(), data.sources.end(), name);
+  if (it != data.sources.end()) return static_cast<std::size_t>(it - data.sources.begin());
+  std::string known;
+  for (const std::string& s : data.sources)
+    known += (known.empty() ? "" : ", ") + s;
+  throw std::runtime_error(key + ": '" + name + "' is not a source of " + dataset_path +
+                           " (its sources: " + known + ")");
+}
+
 // Per source of `data`, whether the actor may clone its actions: all when `names` is empty.
 std::vector<bool> clonable_sources(const Dataset& data, const std::vector<std::string>& names,
                                    const std::string& dataset_path) {
   std::vector<bool> out(data.sources.size(), names.empty());
-  for (const std::string& name : names) {
-    const auto it = std::find(data.sources.begin(), data.sources.end(), name);
-    if (it == data.sources.end()) {
-      std::string known;
-      for (const std::string& s : data.sources)
-        known += (known.empty() ? "" : ", ") + s;
-      throw std::runtime_error("clone_sources: '" + name + "' is not a source of " + dataset_path +
-                               " (its sources: " + known + ")");
+  for (const std::string& name : names)
+    out[source_index(data, name, "clone_sources", dataset_path)] = true;
+  return out;
+}
+
+// Per source of `data`, the actor head that learns from its rows (-1: none).
+std::vector<int> head_of_sources(const Dataset& data,
+                                 const std::vector<std::vector<std::string>>& heads,
+                                 const std::string& dataset_path) {
+  std::vector<int> out(data.sources.size(), -1);
+  for (std::size_t k = 0; k < heads.size(); ++k)
+    for (const std::string& name : heads[k]) {
+      int& head = out[source_index(data, name, "heads", dataset_path)];
+      if (head >= 0)
+        throw std::runtime_error("heads: '" + name + "' is in heads " + std::to_string(head) +
+                                 " and " + std::to_string(k) + "; a source belongs to one head");
+      head = static_cast<int>(k);
     }
-    out[static_cast<std::size_t>(it - data.sources.begin())] = true;
-  }
   return out;
 }
 
@@ -141,12 +184,31 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     throw std::runtime_error(dataset_path + ": " + std::to_string(data.size()) +
                              " transitions, fewer than one batch");
   const std::vector<bool> clonable = clonable_sources(data, c.clone_sources, dataset_path);
+  const std::vector<int> head_of = head_of_sources(data, c.heads, dataset_path);
   ReplayBuffer replay(data.size());
+  // Several heads: besides every row for the critics, each head's own rows for it.
+  std::vector<std::size_t> head_rows(c.heads.size(), 0);
   for (std::size_t i = 0; i < data.size(); ++i)
-    replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
-               static_cast<float>(c.cql.reward_scale * data.rewards[i]),
-               &data.next_observations[i * kObservationWidth], data.terminals[i] != 0,
-               clonable[static_cast<std::size_t>(data.step_sources[i])]);
+    if (const int k = head_of[static_cast<std::size_t>(data.step_sources[i])]; k >= 0)
+      ++head_rows[static_cast<std::size_t>(k)];
+  std::vector<ReplayBuffer> head_replays;
+  for (std::size_t k = 0; k < c.heads.size(); ++k) {
+    if (head_rows[k] < static_cast<std::size_t>(c.sac.batch))
+      throw std::runtime_error(dataset_path + ": head " + std::to_string(k) + "'s sources have " +
+                               std::to_string(head_rows[k]) + " transitions, fewer than a batch");
+    head_replays.emplace_back(head_rows[k]);
+  }
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const float* obs = &data.observations[i * kObservationWidth];
+    const float* act = &data.actions[i * kActionWidth];
+    const float* next = &data.next_observations[i * kObservationWidth];
+    const auto reward = static_cast<float>(c.cql.reward_scale * data.rewards[i]);
+    const auto source = static_cast<std::size_t>(data.step_sources[i]);
+    replay.add(obs, act, reward, next, data.terminals[i] != 0, clonable[source]);
+    if (head_of[source] >= 0)
+      head_replays[static_cast<std::size_t>(head_of[source])].add(obs, act, reward, next,
+                                                                  data.terminals[i] != 0);
+  }
 
   SacAgent agent(c.sac, c.seed, c.cql, c.iql);
   const char* method = c.iql.enabled ? "iql" : "cql";
@@ -215,13 +277,25 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
                              {"success", eval.successes},
                              {"collisions", eval.collisions}}}};
     if (!c.clone_sources.empty()) prov["clone_sources"] = c.clone_sources;
-    save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
-    save_critics(agent.critics(), (out / "policy").string());
+    if (c.heads.empty()) {
+      save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
+      save_critics(agent.critics(), (out / "policy").string());
+      return;
+    }
+    prov["heads"] = c.heads;
+    std::vector<Actor*> heads;
+    for (int k = 0; k < agent.heads(); ++k)
+      heads.push_back(&agent.policy(k));
+    save_switching_policy(heads, agent.critics(), c.sac, prov, (out / "policy").string());
   };
 
   UpdateStats last;
   while (result.updates < c.total_updates && !g_interrupted) {
-    last = agent.update(replay.sample(static_cast<std::size_t>(c.sac.batch), rng), rng);
+    const Batch batch = replay.sample(static_cast<std::size_t>(c.sac.batch), rng);
+    std::vector<Batch> head_batches;
+    for (const ReplayBuffer& own : head_replays)
+      head_batches.push_back(own.sample(static_cast<std::size_t>(c.sac.batch), rng));
+    last = agent.update(batch, rng, head_batches);
     ++result.updates;
     result.wall_seconds = wall();
     if (result.updates % 1000 == 0) {
@@ -253,8 +327,9 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       }
     }
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
-      const EvalResult e = evaluate_policy(agent.policy(), c.validation_suite,
-                                           c.validation_episodes, {}, c.sac.action_repeat);
+      const EvalResult e =
+          evaluate_policy([&](const torch::Tensor& obs) { return agent.switch_greedy(obs); },
+                          c.validation_suite, c.validation_episodes, {}, c.sac.action_repeat);
       char row[256];
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,

@@ -159,6 +159,12 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
 
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
                            const RewardSettings& reward, int action_repeat) {
+  return evaluate_policy([&](const torch::Tensor& in) { return actor->greedy(in); }, suite,
+                         episodes, reward, action_repeat);
+}
+
+EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suite, int episodes,
+                           const RewardSettings& reward, int action_repeat) {
   const missions::ScenarioFamily family = missions::load_suite(suite);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::vector<std::unique_ptr<Environment>> envs;
@@ -176,7 +182,7 @@ EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
       torch::Tensor in = torch::empty({episodes, kObservationWidth});
       for (int i = 0; i < episodes; ++i)
         std::copy(obs[i].begin(), obs[i].end(), in[i].data_ptr<float>());
-      a = actor->greedy(in).contiguous();
+      a = decide(in).contiguous();
     }
     const float* av = a.data_ptr<float>();
     for (int i = 0; i < episodes; ++i) {

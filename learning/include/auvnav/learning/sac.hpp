@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/actor_pass.hpp>
 #include <auvnav/learning/flat_adam.hpp>
 #include <auvnav/learning/networks.hpp>
 #include <auvnav/learning/replay.hpp>
@@ -65,6 +66,13 @@ struct CqlConfig {
   // with (with_collision_penalty); unset = the dataset's. Success is what is measured, and the
   // logged penalty prices a collision at about as much as flying slowly enough to avoid it.
   std::optional<double> collision_penalty;
+  // Not in the paper: the actor is this many Gaussian heads, each cloning and improving on the
+  // rows of its own sources (TrainCqlConfig::heads), and the policy flies, at each decision, the
+  // head whose action the critics value most (a mixture whose weights are the critics' argmax).
+  // The backup takes the same choice at s', so the critics value that switching policy, and the
+  // CQL term samples "the current policy" from the chosen head. 1 = the paper's single actor.
+  // Set from the trainer's `heads` list, not from the cql section.
+  int heads = 1;
 
   nlohmann::json to_json() const;
   static CqlConfig from_json(const nlohmann::json& j);  // throws naming a bad key
@@ -114,20 +122,30 @@ class SacAgent {
   SacAgent& operator=(const SacAgent&) = delete;
 
   // One gradient step on each of critics, actor and temperature, then the target update.
-  // All sampling noise comes from `rng`, so a run is reproducible and resumable.
-  UpdateStats update(const Batch& batch, sim::Rng& rng);
+  // All sampling noise comes from `rng`, so a run is reproducible and resumable. With several
+  // heads (CqlConfig::heads), `head_batches` holds one batch of each head's own rows, from which
+  // that head learns; the critics learn from `batch`.
+  UpdateStats update(const Batch& batch, sim::Rng& rng,
+                     const std::vector<Batch>& head_batches = {});
   long updates() const { return updates_; }
 
   // Actions for a batch of observations [N, 30]: sampled (exploration) or greedy.
   torch::Tensor explore(const torch::Tensor& obs, sim::Rng& rng);
   torch::Tensor greedy(const torch::Tensor& obs);
 
-  Actor& actor() { return actor_; }
+  Actor& actor() { return actors_[0]; }
   EnsembleMlp& critics() { return critics_.online; }
   EnsembleMlp& value() { return value_; }  // IQL's V(s); null for SAC and CQL
   // What evaluation flies and training ships: the averaged actor (SacConfig::policy_average)
   // or the actor itself.
-  Actor& policy() { return config_.policy_average > 0 ? averaged_ : actor_; }
+  Actor& policy(int head = 0) {
+    const auto k = static_cast<std::size_t>(head);
+    return config_.policy_average > 0 ? averaged_.at(k) : actors_.at(k);
+  }
+  int heads() const { return static_cast<int>(actors_.size()); }
+  // The switching policy's greedy actions [N, A]: each head's (policy(k)) mean, the one of
+  // highest min over the online critics taken for each row.
+  torch::Tensor switch_greedy(const torch::Tensor& obs);
   const SacConfig& config() const { return config_; }
   double alpha() const { return log_alpha_.exp().item<double>(); }
 
@@ -138,15 +156,30 @@ class SacAgent {
  private:
   void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
                    UpdateStats& stats);
+  // Several heads: each head's action at `obs` from `noise` [B, A] (undefined: the means), and
+  // of these the one the critics value most: its value (min over critics) [B, 1], head [B] and
+  // log pi [B, 1] (0 for means).
+  struct HeadChoice {
+    torch::Tensor value, head, log_prob;
+  };
+  HeadChoice choose_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                         const torch::Tensor& noise);
   // The logged actions [B, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
   // state [B, 1 + 3k, A], and the sampled ones' log densities [B, 3k].
+  // With several heads, `head_now` and `head_next` [B] say which head is the policy at s, s'.
   std::pair<torch::Tensor, torch::Tensor> with_sampled_actions(const Batch& b, long k,
-                                                               sim::Rng& rng);
+                                                               sim::Rng& rng,
+                                                               const torch::Tensor& head_now = {},
+                                                               const torch::Tensor& head_next = {});
+  // k draws [B k, A] from the policy at each row: the one actor, or each row's head.
+  ActorSample policy_draws(const torch::Tensor& obs, const torch::Tensor& noise,
+                           const torch::Tensor& head);
   // One step of the online critics towards `target` [B, 1] on the logged actions, with the CQL
   // term when `actions` [B, M, A] holds sampled ones after them (log_density: theirs).
   void fit_critics(const Batch& b, const torch::Tensor& actions, const torch::Tensor& target,
                    const torch::Tensor& log_density, UpdateStats& stats);
-  double actor_step(const Batch& b, const torch::Tensor& noise, double alpha, UpdateStats& stats);
+  double actor_step(const Batch& b, const torch::Tensor& noise, double alpha, UpdateStats& stats,
+                    std::size_t head = 0);
   double conservative_penalty(const torch::Tensor& q, const torch::Tensor& log_density,
                               torch::Tensor& grad_q, UpdateStats& stats);
   UpdateStats iql_update(const Batch& b, sim::Rng& rng);
@@ -157,7 +190,7 @@ class SacAgent {
   SacConfig config_;
   CqlConfig cql_;
   IqlConfig iql_;
-  Actor actor_;
+  std::vector<Actor> actors_;  // one, or CqlConfig::heads
   Critics critics_;
   torch::Tensor log_alpha_;
   torch::Tensor log_cql_weight_;  // Lagrange variant
@@ -168,12 +201,13 @@ class SacAgent {
     FlatAdam adam;
     Optimized(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
   };
-  std::unique_ptr<Optimized> actor_opt_, critic_opt_, alpha_opt_, cql_weight_opt_;
+  std::vector<std::unique_ptr<Optimized>> actor_opts_;  // one per actor
+  std::unique_ptr<Optimized> critic_opt_, alpha_opt_, cql_weight_opt_;
   EnsembleMlp value_{nullptr};  // IQL only: V(s), one member
   std::unique_ptr<Optimized> value_opt_;
   FlatParameters target_params_;  // the target critics, for the Polyak update
-  Actor averaged_{nullptr};       // policy_average > 0 only
-  FlatParameters averaged_params_;
+  std::vector<Actor> averaged_;   // policy_average > 0 only, one per actor
+  std::vector<FlatParameters> averaged_params_;
 };
 
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
@@ -189,6 +223,12 @@ Actor load_actor(const std::string& dir);
 // the file.
 void save_critics(EnsembleMlp& critics, const std::string& dir);
 EnsembleMlp load_critics(const std::string& dir);
+// A switching policy of several heads (CqlConfig::heads) as `select` flies it: head-K/ policy
+// folders, the critics that choose (critics.pt), actor.json without an actor of its own (its
+// "heads" says how many; load_actor refuses it) and select.json naming the heads as members.
+void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
+                           const SacConfig& config, const nlohmann::json& provenance,
+                           const std::string& dir);
 // The action repeat a shipped policy was trained with (1 when actor.json does not say).
 int load_action_repeat(const std::string& dir);
 

@@ -30,6 +30,9 @@ struct TrainCqlConfig {
   // every cloning term (CQL's warm start and bc_weight, IQL's weighted regression and max-Q
   // cloning term); the critics and value still learn from every row. Empty: all sources.
   std::vector<std::string> clone_sources;
+  // The sources of each actor head (CqlConfig::heads), two or more heads, each source in at most
+  // one; rows of sources in none train only the critics. Empty: the one actor of the paper.
+  std::vector<std::vector<std::string>> heads;
 };
 
 // Reads a CQL config (docs/learning.md); an empty path gives the defaults (Table 2, beta 5).

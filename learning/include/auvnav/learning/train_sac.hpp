@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,10 @@ struct EvalResult {
 // together (one batched forward a step).
 // `action_repeat` as the policy was trained with (actor.json).
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
+                           const RewardSettings& reward, int action_repeat = 1);
+// The same for any batched greedy decision, observations [N, 30] to actions [N, 3].
+using GreedyDecision = std::function<torch::Tensor(const torch::Tensor&)>;
+EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suite, int episodes,
                            const RewardSettings& reward, int action_repeat = 1);
 
 }  // namespace auvnav::learning

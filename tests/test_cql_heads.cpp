@@ -1,0 +1,206 @@
+// CQL with a switching actor of several heads (CqlConfig::heads): each head learns from its own
+// sources' rows, the policy flies the head the critics value most, and the trained folder flies
+// as `select`.
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/critic_pass.hpp>
+#include <auvnav/learning/policy_controller.hpp>
+#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/missions/episode.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+#include "offline_fixtures.hpp"
+
+namespace auvnav::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+using fixtures::message_of;
+using fixtures::tiny;
+
+const float kActionOfA[3] = {0.6f, -0.4f, 0.2f};
+const float kActionOfB[3] = {-0.5f, 0.3f, -0.7f};
+
+// Two sources over the same four tasks, each logging one constant action (A's and B's), so that
+// what a head learned says whose rows it learned from.
+const std::string& two_source_dataset() {
+  static const std::string path = [] {
+    controllers::Registry registry;
+    controllers::register_builtin_controllers(registry);
+    CollectSettings s;
+    s.controllers = {"pid_apf", "los_pid"};
+    s.episodes = 4;
+    s.progress = false;
+    Dataset d =
+        collect_dataset(missions::load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml"), s,
+                        [&](const std::string& n) { return registry.create(n, {}); }, {});
+    d.sources = {"a", "b"};
+    for (std::size_t i = 0; i < d.size(); ++i)
+      for (int j = 0; j < 3; ++j)
+        d.actions[3 * i + j] = d.step_sources[i] == 0 ? kActionOfA[j] : kActionOfB[j];
+    const std::string p =
+        (fs::temp_directory_path() / ("auvnav_heads_" + std::to_string(::getpid()) + ".h5"))
+            .string();
+    write_dataset(p, d);
+    return p;
+  }();
+  return path;
+}
+
+TrainCqlConfig two_heads(long updates) {
+  TrainCqlConfig c = load_train_cql_config("");
+  c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  c.validation_episodes = 1;
+  c.sac = tiny();
+  c.cql.sampled_actions = 2;
+  c.heads = {{"a"}, {"b"}};
+  c.cql.heads = 2;
+  c.total_updates = c.eval_every = c.checkpoint_every = updates;
+  return c;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(CqlHeads, EachHeadLearnsTheActionsOfItsOwnSources) {
+  TrainCqlConfig c = two_heads(300);
+  c.cql.bc_steps = 300;  // cloning only: each head's mean goes to its sources' one action
+  const fs::path out = scratch("auvnav_heads_own");
+  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  // On observations of the data (the first rows, A's), the mean of each head's greedy action
+  // (A and B differ by 0.7 or more in every channel).
+  const Dataset d = read_dataset(two_source_dataset());
+  const torch::Tensor obs =
+      torch::from_blob(const_cast<float*>(d.observations.data()), {50, kObservationWidth}).clone();
+  const torch::Tensor a = load_actor((out / "policy" / "head-0").string())->greedy(obs).mean(0);
+  const torch::Tensor b = load_actor((out / "policy" / "head-1").string())->greedy(obs).mean(0);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(a[j].item<float>(), kActionOfA[j], 0.15) << "head 0, channel " << j;
+    EXPECT_NEAR(b[j].item<float>(), kActionOfB[j], 0.15) << "head 1, channel " << j;
+  }
+  fs::remove_all(out);
+}
+
+TEST(CqlHeads, TheSwitchFliesEachRowsHeadOfHighestValue) {
+  CqlConfig cql;
+  cql.enabled = true;
+  cql.heads = 3;
+  SacAgent agent(tiny(), 5, cql);
+  ASSERT_EQ(agent.heads(), 3);
+  torch::manual_seed(9);
+  const torch::Tensor obs = torch::randn({64, kObservationWidth});
+  const torch::Tensor chosen = agent.switch_greedy(obs);
+  std::vector<torch::Tensor> proposals;
+  for (int k = 0; k < 3; ++k)
+    proposals.push_back(agent.policy(k)->greedy(obs));
+  // Each row's values by hand: the input is the observation beside the action.
+  std::vector<int> picked(3, 0);
+  for (long i = 0; i < obs.size(0); ++i) {
+    int best = -1;
+    float best_q = 0;
+    for (int k = 0; k < 3; ++k) {
+      const torch::Tensor in = torch::cat({obs[i], proposals[k][i]}).view({1, -1});
+      const float q = agent.critics()->forward(in).min().item<float>();
+      if (best < 0 || q > best_q) best = k, best_q = q;
+    }
+    ++picked[best];
+    EXPECT_TRUE(torch::allclose(chosen[i], proposals[best][i])) << "row " << i;
+  }
+  // Untrained heads differ, so the switch is no single head.
+  EXPECT_LT(*std::max_element(picked.begin(), picked.end()), 64);
+}
+
+TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
+  TrainCqlConfig c = two_heads(20);
+  c.sac.policy_average = 0.1;
+  c.cql.bc_steps = 5;
+  c.checkpoint_every = 10;
+  const fs::path root = scratch("auvnav_heads_resume");
+  train_cql(c, two_source_dataset(), (root / "straight").string(), false, "test");
+  TrainCqlConfig half = c;
+  half.total_updates = 10;
+  train_cql(half, two_source_dataset(), (root / "resumed").string(), false, "test");
+  train_cql(c, two_source_dataset(), (root / "resumed").string(), true, "test");
+  for (const char* head : {"head-0", "head-1"}) {
+    Actor x = load_actor((root / "straight" / "policy" / head).string());
+    Actor y = load_actor((root / "resumed" / "policy" / head).string());
+    EXPECT_TRUE(fixtures::same_parameters(*x, *y)) << head;
+  }
+  const fs::path policy = root / "straight" / "policy";
+  EnsembleMlp qx = load_critics(policy.string());
+  EnsembleMlp qy = load_critics((root / "resumed" / "policy").string());
+  EXPECT_TRUE(fixtures::same_parameters(*qx, *qy));
+  std::ifstream select(policy / "select.json");
+  EXPECT_EQ(nlohmann::json::parse(select).at("among"), "head-0+head-1");
+  std::ifstream meta(policy / "actor.json");
+  EXPECT_EQ(nlohmann::json::parse(meta).at("heads"), 2);
+
+  // No single actor: refused naming the way to fly it.
+  const std::string why = message_of([&] { load_actor(policy.string()); });
+  EXPECT_NE(why.find("select:model=" + policy.string()), std::string::npos) << why;
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  register_learning_controllers(registry);
+  auto flown = registry.create_from_spec("select:model=" + policy.string() + ":margin=0");
+  const missions::Mission mission =
+      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig13_multi_target_a.yaml");
+  const missions::EpisodeResult r = missions::run_episode(
+      mission, *flown, std::make_shared<const sim::Remus100>(), maps::WorldMap(mission.world));
+  EXPECT_FALSE(r.trajectory.empty());
+  fs::remove_all(root);
+}
+
+TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
+  auto config_file = [](const std::string& text) {
+    const fs::path p = scratch("auvnav_heads_config") += ".yaml";
+    std::ofstream(p) << text;
+    return p;
+  };
+  const fs::path ok = config_file("heads: [[sac], [pid_apf, \"pid_apf:action_noise=0.3\"]]\n");
+  const TrainCqlConfig c = load_train_cql_config(ok.string());
+  EXPECT_EQ(c.heads.size(), 2u);
+  EXPECT_EQ(c.cql.heads, 2);
+  EXPECT_EQ(c.heads[1][1], "pid_apf:action_noise=0.3");
+  fs::remove(ok);
+  for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
+           {"heads: [[sac]]\n", ":1: heads: expected a list of two or more heads"},
+           {"heads: [sac, pid_apf]\n", ":1: heads: expected a list of two or more heads"},
+           {"heads: [[sac], []]\n", ":1: heads: expected a list of two or more heads"},
+           {"heads: [[sac], [pid_apf]]\niql: {temperature: 3}\n", "heads: a CQL option"},
+           {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"}}) {
+    const fs::path f = config_file(text);
+    const std::string said = message_of([&] { load_train_cql_config(f.string()); });
+    EXPECT_NE(said.find(f.string()), std::string::npos) << said;
+    EXPECT_NE(said.find(want), std::string::npos) << said;
+    fs::remove(f);
+  }
+  // Against the dataset, before anything is written.
+  const fs::path out = scratch("auvnav_heads_bad_out");
+  for (const auto& [heads, want] :
+       std::vector<std::pair<std::vector<std::vector<std::string>>, std::string>>{
+           {{{"a"}, {"c"}},
+            "heads: 'c' is not a source of " + two_source_dataset() + " (its sources: a, b)"},
+           {{{"a"}, {"a", "b"}}, "heads: 'a' is in heads 0 and 1"}}) {
+    TrainCqlConfig bad = two_heads(10);
+    bad.heads = heads;
+    const std::string said =
+        message_of([&] { train_cql(bad, two_source_dataset(), out.string(), false, "test"); });
+    EXPECT_NE(said.find(want), std::string::npos) << said;
+    EXPECT_FALSE(fs::exists(out / "train.csv"));
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace auvnav::learning
