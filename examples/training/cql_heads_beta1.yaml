@@ -12,7 +12,7 @@
 # Flown as select:model=DIR/policy (its select.json names the heads).
 validation: {suite: ../suites/validation_dynamic.yaml, episodes: 100}
 seed: 1
-total_updates: 40000
+total_updates: 80000
 eval_every: 5000
 checkpoint_every: 2500
 threads: 1
