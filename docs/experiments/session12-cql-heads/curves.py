@@ -31,6 +31,7 @@ for name, label, style in [
     ("heads-beta5", "two heads, beta 5", "--o"),
     ("heads-beta1", "two heads, beta 1 (to 120k)", "-s"),
     ("heads-beta1-seed2", "two heads, beta 1, seed 2", "--s"),
+    ("heads-beta2", "two heads, beta 2", "-d"),
     ("heads-beta025", "two heads, beta 0.25", "-^"),
 ]:
     path = HERE / f"{name}.eval.csv"
