@@ -26,17 +26,17 @@ ax.plot(*curve(MODELS / "cql" / "eval.csv"), "-", color="grey",
         label="models/cql (one actor, sac's flights)")
 ax.plot(*curve(ELEVEN / "cql-mix-noisy-stopped45k.eval.csv"), "-o", markersize=3,
         color="tab:brown", label="one actor, mixed flights (session 11)")
-for name, label, style in [
-    ("heads-beta5-bc20k", "two heads, beta 5, warm start 20k", "-o"),
-    ("heads-beta5", "two heads, beta 5", "--o"),
-    ("heads-beta1", "two heads, beta 1 (to 120k)", "-s"),
-    ("heads-beta1-seed2", "two heads, beta 1, seed 2", "--s"),
-    ("heads-beta2", "two heads, beta 2", "-d"),
-    ("heads-beta025", "two heads, beta 0.25", "-^"),
+for name, label, style, colour in [
+    ("heads-beta5-bc20k", "two heads, beta 5, warm start 20k", "-o", "tab:blue"),
+    ("heads-beta5", "two heads, beta 5", "--o", "tab:orange"),
+    ("heads-beta1", "two heads, beta 1 (to 120k)", "-s", "tab:green"),
+    ("heads-beta1-seed2", "two heads, beta 1, seed 2", "--s", "tab:red"),
+    ("heads-beta2", "two heads, beta 2", "-d", "tab:purple"),
+    ("heads-beta025", "two heads, beta 0.25", "-^", "tab:olive"),
 ]:
     path = HERE / f"{name}.eval.csv"
     if path.exists():
-        ax.plot(*curve(path), style, markersize=3, label=label)
+        ax.plot(*curve(path), style, markersize=3, color=colour, label=label)
 for level, name, style in [(94, "pid_apf", ":"), (96, "sac", "--")]:
     ax.axhline(level, color="black", linewidth=0.8, linestyle=style,
                label=f"{name} on the same tasks ({level})")
