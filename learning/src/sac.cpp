@@ -321,18 +321,15 @@ UpdateStats SacAgent::update(const Batch& b, sim::Rng& rng,
     mean_logp = actor_step(b, noise_now, alpha, stats);
   } else {
     // Each head from its own rows; the logged figures are the heads' means.
-    UpdateStats sum;
     for (std::size_t k = 0; k < actors_.size(); ++k) {
       const Batch& own = head_batches[k];
       UpdateStats one;
       mean_logp +=
           actor_step(own, normal_noise(own.obs.size(0), kActionWidth, rng), alpha, one, k) /
           heads();
-      sum.actor_loss += one.actor_loss / heads();
-      sum.q_mean += one.q_mean / heads();
+      stats.actor_loss += one.actor_loss / heads();
+      stats.q_mean += one.q_mean / heads();
     }
-    stats.actor_loss = sum.actor_loss;
-    stats.q_mean = sum.q_mean;
   }
   ++updates_;
   temperature_step(mean_logp);
@@ -361,39 +358,44 @@ void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, doub
       if (cql_.enabled) std::tie(actions, log_density) = with_sampled_actions(b, k, rng);
     } else {
       // The switching policy at s': each head's draw, the one the target critics value most.
-      const HeadChoice next = choose_head(*critics_.target, b.next_obs, noise_next);
+      const HeadChoice next = draw_best_head(*critics_.target, b.next_obs, noise_next);
       target = b.reward + config_.gamma * (1.0 - b.done) *
                               (entropy ? next.value - alpha * next.log_prob : next.value);
-      const HeadChoice now = choose_head(*critics_.target, b.obs, torch::Tensor());
-      std::tie(actions, log_density) = with_sampled_actions(b, k, rng, now.head, next.head);
+      const torch::Tensor now =
+          best_proposal(*critics_.target, b.obs, heads_greedy(b.obs, false)).second;
+      std::tie(actions, log_density) = with_sampled_actions(b, k, rng, now, next.head);
     }
   }
   fit_critics(b, actions, target, log_density, stats);
 }
 
-SacAgent::HeadChoice SacAgent::choose_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
-                                           const torch::Tensor& noise) {
-  torch::NoGradGuard guard;
-  const long n = obs.size(0);
+std::pair<torch::Tensor, torch::Tensor> SacAgent::best_proposal(EnsembleMlpImpl& critics,
+                                                                const torch::Tensor& obs,
+                                                                const torch::Tensor& proposals) {
+  const torch::Tensor q = std::get<0>(
+      critic_forward(critics, obs, proposals, nullptr, config_.bfloat16).min(0));  // [B, K]
+  auto [value, index] = q.max(1);
+  return {value.view({obs.size(0), 1}), index};
+}
+
+torch::Tensor SacAgent::heads_greedy(const torch::Tensor& obs, bool averaged) {
+  std::vector<torch::Tensor> actions;
+  for (int k = 0; k < heads(); ++k)
+    actions.push_back((averaged ? policy(k) : actors_[static_cast<std::size_t>(k)])->greedy(obs));
+  return torch::stack(actions, 1);  // [B, K, A]
+}
+
+SacAgent::HeadChoice SacAgent::draw_best_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                                              const torch::Tensor& noise) {
   std::vector<torch::Tensor> actions, log_probs;
   for (Actor& head : actors_) {
-    if (noise.defined()) {
-      const ActorSample s = actor_forward(*head, obs, noise, {}, nullptr);
-      actions.push_back(s.action);
-      log_probs.push_back(s.log_prob);
-    } else {
-      actions.push_back(head->greedy(obs));
-      log_probs.push_back(torch::zeros({n, 1}));
-    }
+    const ActorSample s = actor_forward(*head, obs, noise, {}, nullptr);
+    actions.push_back(s.action);
+    log_probs.push_back(s.log_prob);
   }
-  const torch::Tensor all = torch::stack(actions, 1);  // [B, K, A]
-  const torch::Tensor q =
-      std::get<0>(critic_forward(critics, obs, all, nullptr, config_.bfloat16).min(0));  // [B, K]
-  const auto [best_q, best] = q.max(1);
   HeadChoice c;
-  c.value = best_q.view({n, 1});
-  c.head = best;
-  c.log_prob = torch::stack(log_probs, 1).view({n, -1}).gather(1, best.view({n, 1}));
+  std::tie(c.value, c.head) = best_proposal(critics, obs, torch::stack(actions, 1));
+  c.log_prob = torch::cat(log_probs, 1).gather(1, c.head.view({-1, 1}));
   return c;
 }
 
@@ -525,13 +527,8 @@ void SacAgent::follow_online_networks() {
 torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs) {
   torch::NoGradGuard guard;
   if (heads() == 1) return policy()->greedy(obs);
-  std::vector<torch::Tensor> actions;
-  for (int k = 0; k < heads(); ++k)
-    actions.push_back(policy(k)->greedy(obs));
-  const torch::Tensor all = torch::stack(actions, 1);  // [N, K, A]
-  const torch::Tensor q = std::get<0>(
-      critic_forward(*critics_.online, obs, all, nullptr, config_.bfloat16).min(0));  // [N, K]
-  const torch::Tensor best = q.argmax(1);
+  const torch::Tensor all = heads_greedy(obs, true);
+  const torch::Tensor best = best_proposal(*critics_.online, obs, all).second;
   return all.index({torch::arange(obs.size(0), torch::kLong), best});
 }
 

@@ -156,14 +156,20 @@ class SacAgent {
  private:
   void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
                    UpdateStats& stats);
-  // Several heads: each head's action at `obs` from `noise` [B, A] (undefined: the means), and
-  // of these the one the critics value most: its value (min over critics) [B, 1], head [B] and
-  // log pi [B, 1] (0 for means).
+  // Of K proposals [B, K, A] at `obs`, the one of highest min over `critics`: its value [B, 1]
+  // and index [B].
+  std::pair<torch::Tensor, torch::Tensor> best_proposal(EnsembleMlpImpl& critics,
+                                                        const torch::Tensor& obs,
+                                                        const torch::Tensor& proposals);
+  // Each head's greedy action [B, K, A]: of the averaged heads (policy(k)) or the trained ones.
+  torch::Tensor heads_greedy(const torch::Tensor& obs, bool averaged);
+  // Each head's draw at `obs` from `noise` [B, A], and of these the one `critics` value most:
+  // its value [B, 1], head [B] and log pi [B, 1].
   struct HeadChoice {
     torch::Tensor value, head, log_prob;
   };
-  HeadChoice choose_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
-                         const torch::Tensor& noise);
+  HeadChoice draw_best_head(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                            const torch::Tensor& noise);
   // The logged actions [B, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
   // state [B, 1 + 3k, A], and the sampled ones' log densities [B, 3k].
   // With several heads, `head_now` and `head_next` [B] say which head is the policy at s, s'.
