@@ -120,6 +120,8 @@ TEST_P(ControllerContract, ResetRestoresTheInitialBehaviour) {
   const EpisodeResult again =
       run_episode(missions[1], *c, vehicle, maps::WorldMap(missions[1].world));
   EXPECT_TRUE(same(first.trajectory, again.trajectory));
+  // What it says about an episode is about that episode alone.
+  EXPECT_EQ(first.summary.controller_note, again.summary.controller_note);
 }
 
 TEST_P(ControllerContract, SameSeedSameTrajectoryDifferentSeedDifferentOne) {

@@ -1,8 +1,10 @@
 // CQL with a switching actor of several heads (CqlConfig::heads): each head learns from its own
 // sources' rows, the policy flies the head the critics value most, and the trained folder flies
 // as `select`.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -158,7 +160,44 @@ TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
   const missions::EpisodeResult r = missions::run_episode(
       mission, *flown, std::make_shared<const sim::Remus100>(), maps::WorldMap(mission.world));
   EXPECT_FALSE(r.trajectory.empty());
+  // The note counts the decisions each head flew: one per action_repeat steps, begun or not.
+  long head0 = -1, head1 = -1, switches = -1;
+  ASSERT_EQ(std::sscanf(r.summary.controller_note.c_str(), "head-0=%ld head-1=%ld switches=%ld",
+                        &head0, &head1, &switches),
+            3)
+      << r.summary.controller_note;
+  const int repeat = c.sac.action_repeat;
+  EXPECT_EQ(head0 + head1, (r.summary.steps + repeat - 1) / repeat);
+  EXPECT_GE(switches, 0);
+  EXPECT_LE(switches, head0 + head1 - 1);
   fs::remove_all(root);
+}
+
+// A checkpoint continues only with the heads it was trained with: fewer would drop a head
+// without a word, others would give a head rows it never learned from.
+TEST(CqlHeads, AResumeWithOtherHeadsIsRefusedKeepingTheRun) {
+  const TrainCqlConfig c = two_heads(10);
+  const fs::path out = scratch("auvnav_heads_other");
+  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  auto text_of = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string curve = text_of(out / "train.csv");
+  TrainCqlConfig swapped = two_heads(20);
+  swapped.heads = {{"b"}, {"a"}};
+  TrainCqlConfig one = two_heads(20);
+  one.heads.clear();
+  one.cql.heads = 1;
+  for (const auto& [config, want] : std::vector<std::pair<TrainCqlConfig, std::string>>{
+           {swapped, R"(heads [["b"],["a"]], but the checkpoint was trained with [["a"],["b"]])"},
+           {one, "a checkpoint of a run with 2 actor heads cannot continue with 1"}}) {
+    const std::string said =
+        message_of([&] { train_cql(config, two_source_dataset(), out.string(), true, "test"); });
+    EXPECT_NE(said.find(want), std::string::npos) << said;
+    EXPECT_EQ(text_of(out / "train.csv"), curve);
+  }
+  fs::remove_all(out);
 }
 
 TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {

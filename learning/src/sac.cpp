@@ -647,6 +647,13 @@ void SacAgent::load(const std::string& dir) {
                                std::to_string(actors_.size()) + ")");
     load_same_sizes(actors_[k], file, sizes);
   }
+  // More heads in the checkpoint than configured would drop the rest without a word.
+  std::size_t saved = actors_.size();
+  while (fs::exists(head_file(dir, "actor", saved)))
+    ++saved;
+  if (saved > actors_.size())
+    throw std::runtime_error(dir + ": a checkpoint of a run with " + std::to_string(saved) +
+                             " actor heads cannot continue with " + std::to_string(actors_.size()));
   load_same_sizes(critics_.online, fs::path(dir) / "critics.pt", sizes);
   load_same_sizes(critics_.target, fs::path(dir) / "critics_target.pt", sizes);
   torch::Tensor la;

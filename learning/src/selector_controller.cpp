@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,10 +17,12 @@ namespace {
 
 class SelectorController final : public controllers::Controller {
  public:
-  SelectorController(const std::string& dir,
+  SelectorController(const std::string& dir, std::vector<std::string> names,
                      std::vector<std::unique_ptr<controllers::Controller>> members, double margin)
-      : members_(std::move(members)),
+      : names_(std::move(names)),
+        members_(std::move(members)),
         commands_(members_.size()),
+        flown_(members_.size(), 0),
         choice_(dir),
         repeat_(load_action_repeat(dir)),
         margin_(margin) {}
@@ -42,6 +46,8 @@ class SelectorController final : public controllers::Controller {
     vehicle_ = context.vehicle;
     steps_ = 0;
     chosen_ = 0;
+    std::fill(flown_.begin(), flown_.end(), 0);
+    switches_ = 0;
   }
 
   void on_target(int index) override {
@@ -61,14 +67,29 @@ class SelectorController final : public controllers::Controller {
       const auto best = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
       // The flying member keeps the vehicle unless another is worth `margin` more: two
       // controllers taking turns each undo the other's manoeuvre.
-      if (steps_ == 1 || q[best] > q[chosen_] + margin_) chosen_ = best;
+      if (steps_ == 1 || q[best] > q[chosen_] + margin_) {
+        switches_ += steps_ > 1 && best != chosen_;
+        chosen_ = best;
+      }
+      ++flown_[chosen_];
     }
     return commands_[chosen_];
   }
 
+  // Decisions flown by each member, and how often the flying member changed.
+  std::string episode_note() const override {
+    std::string note;
+    for (std::size_t k = 0; k < members_.size(); ++k)
+      note += names_[k] + "=" + std::to_string(flown_[k]) + " ";
+    return note + "switches=" + std::to_string(switches_);
+  }
+
  private:
+  std::vector<std::string> names_;
   std::vector<std::unique_ptr<controllers::Controller>> members_;
   std::vector<sim::ActuatorCommand> commands_;  // this step's, one per member
+  std::vector<long> flown_;                     // decisions, one count per member
+  long switches_ = 0;
   CriticChoice choice_;
   int repeat_;
   double margin_;
@@ -143,7 +164,7 @@ void register_selector_controller(controllers::Registry& registry) {
           members.push_back(registry.create(folder.empty() ? name : "policy", own));
         }
         try {
-          return std::make_unique<SelectorController>(dir, std::move(members), margin);
+          return std::make_unique<SelectorController>(dir, names, std::move(members), margin);
         } catch (const std::exception& e) {
           throw controllers::ConfigError("model " + dir + ": " + e.what());
         }

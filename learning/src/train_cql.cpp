@@ -229,6 +229,12 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       throw std::runtime_error(dataset_path + ": rewards " + rewards.dump() +
                                ", but the checkpoint was trained on " + st.at("reward").dump() +
                                " (cql.collision_penalty must be the one it was trained with)");
+    // Checkpoints written before the heads were recorded resume as before.
+    if (st.contains("heads") && st.at("heads") != nlohmann::json(c.heads))
+      throw std::runtime_error((c.source.empty() ? std::string("the config") : c.source) +
+                               ": heads " + nlohmann::json(c.heads).dump() +
+                               ", but the checkpoint was trained with " + st.at("heads").dump() +
+                               " (heads must be the ones it was trained with)");
     result.updates = st.at("updates");
     previous_wall = st.at("wall_seconds");
     rng.set_state(st.at("rng"));
@@ -251,11 +257,9 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     const std::string name = "update-" + std::to_string(result.updates);
     const fs::path dir = out / "checkpoints" / name;
     agent.save(dir.string());
-    const nlohmann::json st = {{"updates", result.updates},
-                               {"wall_seconds", wall()},
-                               {"rng", rng.state()},
-                               {"dataset_transitions", data.size()},
-                               {"reward", rewards}};
+    const nlohmann::json st = {{"updates", result.updates}, {"wall_seconds", wall()},
+                               {"rng", rng.state()},        {"dataset_transitions", data.size()},
+                               {"reward", rewards},         {"heads", c.heads}};
     sim::write_file_atomically(dir / "state.json", st.dump() + "\n");
     commit_checkpoint(out, name);
   };

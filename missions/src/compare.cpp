@@ -84,6 +84,17 @@ std::vector<EpisodeRecord> run_comparison(const ScenarioFamily& suite, const Com
   return out;
 }
 
+namespace {
+
+// A controller's words as one unquoted cell: no field or row separators.
+std::string csv_cell(std::string text) {
+  for (char& ch : text)
+    if (ch == ',' || ch == '\n' || ch == '\r' || ch == '"') ch = ch == ',' ? ';' : ' ';
+  return text;
+}
+
+}  // namespace
+
 std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in)
@@ -99,7 +110,8 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
     for (std::string cell; std::getline(row, cell, ',');)
       f.push_back(cell);
     try {
-      if (f.size() != 13) throw std::invalid_argument("expected 13 fields");
+      // The last, the controller's note, may be empty (older files have no such column).
+      if (f.size() != 13 && f.size() != 14) throw std::invalid_argument("expected 14 fields");
       EpisodeRecord r;
       r.task = std::stoi(f[0]);
       r.controller = f[1];
@@ -118,6 +130,7 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
       s.steps = std::stoi(f[9]);
       s.sim_time = std::stod(f[10]);
       s.controller_seconds = std::stod(f[12]);
+      if (f.size() == 14) s.controller_note = f[13];
       out.push_back(r);
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(n) + ": " + e.what());
@@ -296,7 +309,7 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
   ep.precision(17);  // every double round-trips: merged shards give exactly one run's tables
   ep << "task,controller,status,targets_reached,targets,min_clearance_m,path_length_m,straight_"
         "line_m,"
-        "path_ratio,steps,sim_time_s,controller_us_per_step,controller_s\n";
+        "path_ratio,steps,sim_time_s,controller_us_per_step,controller_s,controller_note\n";
   for (const EpisodeRecord& r : records) {
     const EpisodeSummary& s = r.summary;
     ep << r.task << ',' << r.controller << ',' << to_string(s.status) << ',' << s.targets_reached
@@ -304,7 +317,7 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
        << s.straight_line << ',' << (s.straight_line > 0 ? s.path_length / s.straight_line : 0.0)
        << ',' << s.steps << ',' << s.sim_time << ','
        << (s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0) << ',' << s.controller_seconds
-       << '\n';
+       << ',' << csv_cell(s.controller_note) << '\n';
   }
   sim::write_file_atomically(std::filesystem::path(dir) / "episodes.csv", ep.str());
   const std::vector<ControllerStats> stats = summarize(records, controllers);

@@ -174,6 +174,11 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
   const double controller_seconds = result.summary.controller_seconds;
   result.summary = episode.summary();
   result.summary.controller_seconds = controller_seconds;
+  try {
+    result.summary.controller_note = controller.episode_note();
+  } catch (const std::exception& e) {
+    result.summary.controller_note = std::string("episode_note() threw: ") + e.what();
+  }
   return result;
 }
 

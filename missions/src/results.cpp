@@ -46,6 +46,7 @@ nlohmann::json summary_json(const EpisodeResult& result, const Mission& mission,
   j["steps"] = s.steps;
   j["sim_time_s"] = s.sim_time;
   j["controller_us_per_step"] = s.steps > 0 ? 1e6 * s.controller_seconds / s.steps : 0.0;
+  if (!s.controller_note.empty()) j["controller_note"] = s.controller_note;
   return j;
 }
 

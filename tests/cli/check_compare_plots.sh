@@ -45,3 +45,15 @@ if "$auvnav" compare-merge "$work/s0" "$work/s0" --out "$work/twice" 2> "$work/t
   echo "the same shard merged twice was accepted"; exit 1
 fi
 grep -q "is also in" "$work/twice.err"
+# A controller's episode note (select's decisions per member) has a column of its own, kept by a
+# merge.
+select="select:model=$models/offline_select"
+for part in 0/2 1/2; do
+  "$auvnav" compare --suite "$suite" --controllers "$select" --episodes 2 --shard "$part" \
+    --out "$work/select${part%/2}" > /dev/null
+done
+"$auvnav" compare --suite "$suite" --controllers "$select" --episodes 2 --out "$work/select" > /dev/null
+"$auvnav" compare-merge "$work/select0" "$work/select1" --out "$work/select_merged" > /dev/null
+[ "$(head -1 "$work/select/episodes.csv" | cut -d, -f14)" = controller_note ]
+cmp <(cut -d, -f14 "$work/select_merged/episodes.csv") <(cut -d, -f14 "$work/select/episodes.csv")
+[ "$(grep -c "switches=" "$work/select/episodes.csv")" = 2 ]

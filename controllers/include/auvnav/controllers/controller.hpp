@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <auvnav/maps/world_map.hpp>
@@ -64,6 +65,10 @@ class Controller {
   // One control step: the actuator command requested (thrust N, stern plane rad, rudder rad).
   // The vehicle applies rate and range limits to it. Must not throw.
   virtual sim::ActuatorCommand act(const Perception& perception) = 0;
+
+  // A few words on how the episode just ended was flown, kept in its record (a selector says
+  // how often each member flew). Asked once, after the last act(); empty by default.
+  virtual std::string episode_note() const { return {}; }
 };
 
 }  // namespace auvnav::controllers

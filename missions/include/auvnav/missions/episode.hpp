@@ -34,6 +34,7 @@ struct EpisodeSummary {
   int steps = 0;
   double sim_time = 0.0;            // s
   double controller_seconds = 0.0;  // wall time spent in act(), s
+  std::string controller_note;      // the controller's episode_note()
 };
 
 // One mission flown once. Owns the simulator, the world (its own copy: moving obstacles have
