@@ -23,6 +23,11 @@ void get(std::istream& in, T& v, const std::string& path) {
   }
 }
 
+// One of n rows, uniformly (the modulo guards uniform() == 1 after rounding).
+std::size_t draw_index(std::size_t n, sim::Rng& rng) {
+  return static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)) % n;
+}
+
 }  // namespace
 
 ReplayBuffer::ReplayBuffer(std::size_t capacity)
@@ -50,7 +55,8 @@ void ReplayBuffer::add(const float* obs, const float* act, float reward, const f
   if (size_ < capacity_) ++size_;
 }
 
-Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
+template <typename RowOf>
+Batch ReplayBuffer::gather(std::size_t batch, RowOf row_of) const {
   const auto b = static_cast<long>(batch);
   Batch out{torch::empty({b, kObs}), torch::empty({b, kAct}), torch::empty({b, 1}),
             torch::empty({b, kObs}), torch::empty({b, 1}),    torch::Tensor()};
@@ -60,7 +66,7 @@ Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
   if (marks_rows_) out.clone = torch::empty({b, 1});
   float* c = marks_rows_ ? out.clone.data_ptr<float>() : nullptr;
   for (std::size_t k = 0; k < batch; ++k) {
-    const auto i = static_cast<std::size_t>(rng.uniform() * static_cast<double>(size_)) % size_;
+    const std::size_t i = row_of();
     std::memcpy(o + k * kObs, &obs_[i * kObs], kObs * sizeof(float));
     std::memcpy(a + k * kAct, &act_[i * kAct], kAct * sizeof(float));
     std::memcpy(n + k * kObs, &next_obs_[i * kObs], kObs * sizeof(float));
@@ -69,6 +75,15 @@ Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
     if (c) c[k] = clonable_[i];
   }
   return out;
+}
+
+Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
+  return gather(batch, [&] { return draw_index(size_, rng); });
+}
+
+Batch ReplayBuffer::sample_among(const std::vector<std::size_t>& rows, std::size_t batch,
+                                 sim::Rng& rng) const {
+  return gather(batch, [&] { return rows[draw_index(rows.size(), rng)]; });
 }
 
 void ReplayBuffer::save(const std::string& path) const {

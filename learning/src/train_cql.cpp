@@ -186,18 +186,16 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   const std::vector<bool> clonable = clonable_sources(data, c.clone_sources, dataset_path);
   const std::vector<int> head_of = head_of_sources(data, c.heads, dataset_path);
   ReplayBuffer replay(data.size());
-  // Several heads: besides every row for the critics, each head's own rows for it.
-  std::vector<std::size_t> head_rows(c.heads.size(), 0);
+  // Several heads: besides every row for the critics, each head's batches of its own rows.
+  std::vector<std::vector<std::size_t>> head_rows(c.heads.size());
   for (std::size_t i = 0; i < data.size(); ++i)
     if (const int k = head_of[static_cast<std::size_t>(data.step_sources[i])]; k >= 0)
-      ++head_rows[static_cast<std::size_t>(k)];
-  std::vector<ReplayBuffer> head_replays;
-  for (std::size_t k = 0; k < c.heads.size(); ++k) {
-    if (head_rows[k] < static_cast<std::size_t>(c.sac.batch))
+      head_rows[static_cast<std::size_t>(k)].push_back(i);
+  for (std::size_t k = 0; k < c.heads.size(); ++k)
+    if (head_rows[k].size() < static_cast<std::size_t>(c.sac.batch))
       throw std::runtime_error(dataset_path + ": head " + std::to_string(k) + "'s sources have " +
-                               std::to_string(head_rows[k]) + " transitions, fewer than a batch");
-    head_replays.emplace_back(head_rows[k]);
-  }
+                               std::to_string(head_rows[k].size()) +
+                               " transitions, fewer than a batch");
   for (std::size_t i = 0; i < data.size(); ++i) {
     const float* obs = &data.observations[i * kObservationWidth];
     const float* act = &data.actions[i * kActionWidth];
@@ -205,9 +203,6 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     const auto reward = static_cast<float>(c.cql.reward_scale * data.rewards[i]);
     const auto source = static_cast<std::size_t>(data.step_sources[i]);
     replay.add(obs, act, reward, next, data.terminals[i] != 0, clonable[source]);
-    if (head_of[source] >= 0)
-      head_replays[static_cast<std::size_t>(head_of[source])].add(obs, act, reward, next,
-                                                                  data.terminals[i] != 0);
   }
 
   SacAgent agent(c.sac, c.seed, c.cql, c.iql);
@@ -297,8 +292,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
   while (result.updates < c.total_updates && !g_interrupted) {
     const Batch batch = replay.sample(static_cast<std::size_t>(c.sac.batch), rng);
     std::vector<Batch> head_batches;
-    for (const ReplayBuffer& own : head_replays)
-      head_batches.push_back(own.sample(static_cast<std::size_t>(c.sac.batch), rng));
+    for (const std::vector<std::size_t>& own : head_rows)
+      head_batches.push_back(replay.sample_among(own, static_cast<std::size_t>(c.sac.batch), rng));
     last = agent.update(batch, rng, head_batches);
     ++result.updates;
     result.wall_seconds = wall();

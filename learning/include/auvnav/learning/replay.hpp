@@ -28,6 +28,9 @@ class ReplayBuffer {
   void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
            bool clonable = true);
   Batch sample(std::size_t batch, sim::Rng& rng) const;
+  // A batch of the given rows only (indices into this buffer), drawn as sample() draws from a
+  // buffer holding just those rows, in that order: a part of the data without a copy of it.
+  Batch sample_among(const std::vector<std::size_t>& rows, std::size_t batch, sim::Rng& rng) const;
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return capacity_; }
 
@@ -40,6 +43,9 @@ class ReplayBuffer {
 
  private:
   static constexpr int kObs = kObservationWidth, kAct = kActionWidth;
+  // `batch` rows, the k-th the row row_of(k) chose.
+  template <typename RowOf>
+  Batch gather(std::size_t batch, RowOf row_of) const;
   std::size_t capacity_, size_ = 0, next_ = 0;
   std::vector<float> obs_, act_, reward_, next_obs_, done_;
   std::vector<std::uint8_t> clonable_;
