@@ -183,7 +183,11 @@ TEST(CqlHeads, AResumeWithOtherHeadsIsRefusedKeepingTheRun) {
     std::ifstream in(p);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
-  const std::string curve = text_of(out / "train.csv");
+  // What the run wrote (10 updates: an evaluation and a checkpoint, no train.csv row yet).
+  const fs::path checkpoint = out / "checkpoints" / "update-10" / "state.json";
+  const std::string curve = text_of(out / "eval.csv"), state = text_of(checkpoint);
+  ASSERT_FALSE(curve.empty());
+  ASSERT_FALSE(state.empty());
   TrainCqlConfig swapped = two_heads(20);
   swapped.heads = {{"b"}, {"a"}};
   TrainCqlConfig one = two_heads(20);
@@ -191,11 +195,14 @@ TEST(CqlHeads, AResumeWithOtherHeadsIsRefusedKeepingTheRun) {
   one.cql.heads = 1;
   for (const auto& [config, want] : std::vector<std::pair<TrainCqlConfig, std::string>>{
            {swapped, R"(heads [["b"],["a"]], but the checkpoint was trained with [["a"],["b"]])"},
-           {one, "a checkpoint of a run with 2 actor heads cannot continue with 1"}}) {
+           {one,
+            "a checkpoint of a run with 2 actor heads (actor.pt, actor-1.pt, ...) cannot "
+            "continue with 1"}}) {
     const std::string said =
         message_of([&] { train_cql(config, two_source_dataset(), out.string(), true, "test"); });
     EXPECT_NE(said.find(want), std::string::npos) << said;
-    EXPECT_EQ(text_of(out / "train.csv"), curve);
+    EXPECT_EQ(text_of(out / "eval.csv"), curve);
+    EXPECT_EQ(text_of(checkpoint), state);
   }
   fs::remove_all(out);
 }

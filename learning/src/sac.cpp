@@ -638,22 +638,16 @@ void SacAgent::save(const std::string& dir) const {
 
 void SacAgent::load(const std::string& dir) {
   const std::string sizes = "sac.hidden, sac.layers and sac.critics";
-  for (std::size_t k = 0; k < actors_.size(); ++k) {
-    const fs::path file = head_file(dir, "actor", k);
-    if (!fs::exists(file))
-      throw std::runtime_error(dir + ": no " + file.filename().string() +
-                               " (a checkpoint of a run with " + std::to_string(k) +
-                               " actor heads cannot continue with " +
-                               std::to_string(actors_.size()) + ")");
-    load_same_sizes(actors_[k], file, sizes);
-  }
-  // More heads in the checkpoint than configured would drop the rest without a word.
-  std::size_t saved = actors_.size();
+  // Fewer heads saved than configured cannot resume; more would drop the rest without a word.
+  std::size_t saved = 0;
   while (fs::exists(head_file(dir, "actor", saved)))
     ++saved;
-  if (saved > actors_.size())
+  if (saved != actors_.size())
     throw std::runtime_error(dir + ": a checkpoint of a run with " + std::to_string(saved) +
-                             " actor heads cannot continue with " + std::to_string(actors_.size()));
+                             " actor heads (actor.pt, actor-1.pt, ...) cannot continue with " +
+                             std::to_string(actors_.size()));
+  for (std::size_t k = 0; k < actors_.size(); ++k)
+    load_same_sizes(actors_[k], head_file(dir, "actor", k), sizes);
   load_same_sizes(critics_.online, fs::path(dir) / "critics.pt", sizes);
   load_same_sizes(critics_.target, fs::path(dir) / "critics_target.pt", sizes);
   torch::Tensor la;
