@@ -57,8 +57,9 @@ TEST(OmplPlanner, EveryNamedPlannerSolvesAnOpenScene) {
     s.planner = name;
     s.stop_at_first_solution = true;
     // Each needs milliseconds alone; the seeded search finds the same path however loaded the
-    // machine is, so only the budget could make this depend on load: far more than needed,
-    // except for PRMstar, which grows its roadmap until the budget is spent.
+    // machine is (SameSeedSamePathForEveryPlanner), so only the budget could make this depend on
+    // load: far more than needed, except for PRMstar, which grows its roadmap until the budget is
+    // spent.
     const double budget = name == "PRMstar" ? 3.0 : 60.0;
     const PlanResult r =
         make_ompl_planner(world, s)->plan({Vec3(-15, 1, 2), Vec3(15, -1, 5), budget});
@@ -136,6 +137,31 @@ TEST(OmplPlanner, SameSeedSamePath) {
   const PlanResult a = make_ompl_planner(world, {})->plan(req),
                    b = make_ompl_planner(world, {})->plan(req);
   EXPECT_EQ(a.waypoints, b.waypoints);
+}
+
+// OMPL's own generators take their seeds from one process-wide sequence, so a planner drawing
+// from them would plan differently after other planners ran: each plan here follows another's.
+TEST(OmplPlanner, SameSeedSamePathForEveryPlanner) {
+  maps::WorldSpec w = wall_world();
+  w.shapes = {maps::Sphere{Vec3(0, 0, 0), 3.0}};
+  const maps::WorldMap world(w);
+  const PlanRequest req{Vec3(-15, 1, 2), Vec3(15, -1, 5), 60.0};
+  auto plan = [&](const std::string& name, std::uint64_t seed) {
+    OmplPlannerSettings s;
+    s.planner = name;
+    s.seed = seed;
+    s.stop_at_first_solution = true;
+    return make_ompl_planner(world, s)->plan(req);
+  };
+  for (const std::string& name : ompl_planner_names()) {
+    if (name == "PRMstar") continue;  // its roadmap grows for the whole budget: time decides
+    const PlanResult first = plan(name, 7);
+    for (const std::string& other : ompl_planner_names())
+      if (other != "PRMstar") plan(other, 8);
+    const PlanResult again = plan(name, 7);
+    ASSERT_EQ(first.status, PlanStatus::exact) << name;
+    EXPECT_EQ(first.waypoints, again.waypoints) << name;
+  }
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperimen
   std::vector<std::string> logs;
   for (std::size_t e = 0; e < experiments.size(); ++e) {
     const BenchmarkExperiment& x = experiments[e];
-    og::SimpleSetup setup(make_space(*x.world, e + 1));
+    const auto space = make_space(*x.world, e + 1);
+    og::SimpleSetup setup(space);
     configure(setup.getSpaceInformation(), *x.world, planning_radius(s.safety_margin),
               s.max_flight_path_angle);
     ob::ScopedState<> start(setup.getStateSpace()), goal(setup.getStateSpace());
@@ -41,7 +42,8 @@ std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperimen
         std::make_shared<ob::PathLengthOptimizationObjective>(setup.getSpaceInformation()));
     ompl::tools::Benchmark bench(setup, x.name);
     for (const std::string& name : s.planners)
-      bench.addPlanner(planner_table().at(name)(setup.getSpaceInformation()));
+      bench.addPlanner(planner_table().at(name)(setup.getSpaceInformation(), e + 1));
+    bench.setPreRunEvent([space](const ob::PlannerPtr&) { space->next_stream(); });
     ompl::tools::Benchmark::Request req(s.time_budget, 4096.0, static_cast<unsigned>(s.runs));
     req.displayProgress = false;
     bench.benchmark(req);

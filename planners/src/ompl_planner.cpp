@@ -59,10 +59,9 @@ class OmplPlanner final : public Planner {
           "waypoint_spacing > 0 m, safety_margin >= 0 m");
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    space_ = make_space(world, s.seed);
     // Validate the planner's parameters once, now.
     auto si = make_space_information();
-    ob::PlannerPtr probe = table.at(s.planner)(si);
+    ob::PlannerPtr probe = table.at(s.planner)(si, s.seed);
     for (const auto& [key, value] : s.parameters) {
       if (!probe->params().hasParam(key)) {
         std::string known;
@@ -90,7 +89,7 @@ class OmplPlanner final : public Planner {
 
     auto si = make_space_information();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> start(space_), goal(space_);
+    ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
     set(start.get(), r.start);
     set(goal.get(), r.goal);
     pdef->setStartAndGoalStates(start, goal);
@@ -104,7 +103,7 @@ class OmplPlanner final : public Planner {
         [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
           if (first < 0) first = std::chrono::duration<double>(Clock::now() - t0).count();
         });
-    ob::PlannerPtr planner = planner_table().at(s_.planner)(si);
+    ob::PlannerPtr planner = planner_table().at(s_.planner)(si, s_.seed);
     for (const auto& [key, value] : s_.parameters)
       planner->params().setParam(key, value);
     planner->setProblemDefinition(pdef);
@@ -146,14 +145,16 @@ class OmplPlanner final : public Planner {
     return out;
   }
 
+  // A new space for each plan: its samplers are numbered from the first, so that a plan does not
+  // depend on the plans before it.
   ob::SpaceInformationPtr make_space_information() const {
-    auto si = std::make_shared<ob::SpaceInformation>(space_);
+    auto si = std::make_shared<ob::SpaceInformation>(make_space(world_, s_.seed));
     configure(si, world_, planning_radius(s_.safety_margin), s_.max_flight_path_angle);
     return si;
   }
 
   bool motion_ok(const ob::SpaceInformation& si, const Vec3& a, const Vec3& b) const {
-    ob::ScopedState<> sa(space_), sb(space_);
+    ob::ScopedState<> sa(si.getStateSpace()), sb(si.getStateSpace());
     set(sa.get(), a);
     set(sb.get(), b);
     return si.checkMotion(sa.get(), sb.get());
@@ -193,7 +194,7 @@ class OmplPlanner final : public Planner {
     if (pts.size() < 3) return pts;
     og::PathGeometric path(si);
     for (const Vec3& p : pts) {
-      ob::ScopedState<> st(space_);
+      ob::ScopedState<> st(si->getStateSpace());
       set(st.get(), p);
       path.append(st.get());
     }
@@ -229,7 +230,6 @@ class OmplPlanner final : public Planner {
 
   const maps::WorldMap& world_;
   OmplPlannerSettings s_;
-  ob::StateSpacePtr space_;
 };
 
 }  // namespace

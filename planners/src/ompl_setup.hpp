@@ -111,31 +111,58 @@ class SeededSampler final : public ob::StateSampler {
   sim::Rng rng_;
 };
 
-using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+// R^3 whose samplers all draw from auvnav's generator, including those OMPL allocates as
+// "default" (the informed samplers' base sampler). Every sampler of a space draws the same
+// stream, so a plan is a function of its seed; a benchmark moves to the next stream before each
+// run, so that its runs differ.
+class SeededSpace final : public ob::RealVectorStateSpace {
+ public:
+  explicit SeededSpace(std::uint64_t seed) : ob::RealVectorStateSpace(3), seed_(seed) {}
+  ob::StateSamplerPtr allocDefaultStateSampler() const override {
+    return std::make_shared<SeededSampler>(this,
+                                           stream_ == 0 ? seed_ : sim::mix_seed(seed_, stream_));
+  }
+  void next_stream() { ++stream_; }
+
+ private:
+  std::uint64_t seed_;
+  std::uint64_t stream_ = 0;
+};
+
+// A planner whose own draws (goal bias, roadmap growth) come from a given seed instead of OMPL's
+// process-wide generator, whose seeds depend on how many generators the process made before.
+template <class P, class... Args>
+ob::PlannerPtr seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed, Args... args) {
+  struct Seeded final : P {
+    Seeded(const ob::SpaceInformationPtr& s, std::uint64_t k, Args... a) : P(s, a...) {
+      this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(sim::mix_seed(k, 0xB1A5)));
+    }
+  };
+  return std::make_shared<Seeded>(si, seed, args...);
+}
+
+using PlannerFactory =
+    std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint64_t seed)>;
 
 inline const std::map<std::string, PlannerFactory>& planner_table() {
+  // BITstar keeps its generator private; its samples come from the space's seeded samplers.
   static const std::map<std::string, PlannerFactory> table{
-      {"RRTConnect",
-       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); }},
-      {"RRT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRT>(si); }},
-      {"RRTstar",
-       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTstar>(si); }},
+      {"RRTConnect", [](const auto& si, auto seed) { return seeded<og::RRTConnect>(si, seed); }},
+      {"RRT", [](const auto& si, auto seed) { return seeded<og::RRT>(si, seed); }},
+      {"RRTstar", [](const auto& si, auto seed) { return seeded<og::RRTstar>(si, seed); }},
       {"InformedRRTstar",
-       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::InformedRRTstar>(si); }},
+       [](const auto& si, auto seed) { return seeded<og::InformedRRTstar>(si, seed); }},
       {"BITstar",
-       [](const ob::SpaceInformationPtr& si) {
-         return std::make_shared<og::BITstar>(si, "kBITstar");
-       }},
-      {"PRMstar",
-       [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRMstar>(si); }},
+       [](const auto& si, auto) { return std::make_shared<og::BITstar>(si, "kBITstar"); }},
+      {"PRMstar", [](const auto& si, auto seed) { return seeded<og::PRMstar>(si, seed); }},
   };
   return table;
 }
 
 // The state space over the world's bounds, checked at the map's resolution (OMPL's default of
 // 1 % of the extent steps over thin obstacles), sampling from `seed`.
-inline ob::StateSpacePtr make_space(const maps::WorldMap& world, std::uint64_t seed) {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+inline std::shared_ptr<SeededSpace> make_space(const maps::WorldMap& world, std::uint64_t seed) {
+  auto space = std::make_shared<SeededSpace>(seed);
   ob::RealVectorBounds bounds(3);
   for (int i = 0; i < 3; ++i) {
     bounds.setLow(static_cast<unsigned>(i), world.bounds().min[i]);
@@ -143,8 +170,6 @@ inline ob::StateSpacePtr make_space(const maps::WorldMap& world, std::uint64_t s
   }
   space->setBounds(bounds);
   space->setLongestValidSegmentFraction(world.resolution() / space->getMaximumExtent());
-  space->setStateSamplerAllocator(
-      [seed](const ob::StateSpace* sp) { return std::make_shared<SeededSampler>(sp, seed); });
   return space;
 }
 
