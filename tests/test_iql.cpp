@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/actor_pass.hpp>
@@ -382,6 +383,35 @@ TEST(Select, AFolderCanNameItsOwnMembers) {
   fs::remove_all(dir);
 }
 
+// `critics` averages the values of several folders' critics: a folder named twice values as it
+// does alone (the mean of equal floats is exact), two different folders as neither does.
+TEST(Select, CriticsOfSeveralFoldersAreAveraged) {
+  Flights f;
+  const std::string iql = AUVNAV_MODELS_DIR "/iql", cql = AUVNAV_MODELS_DIR "/cql";
+  const std::string m = "select:model=" + iql + ":among=pid_apf+sac:margin=0";
+  const auto alone = f.track(m);
+  EXPECT_TRUE(f.track(m + ":critics=" + iql + "+" + iql) == alone);
+  const auto both = f.track(m + ":critics=" + iql + "+" + cql);
+  EXPECT_TRUE(both != alone);
+  EXPECT_TRUE(both != f.track(m + ":critics=" + cql));
+  // Critics that decide at another rate than the first folder's are refused, naming both.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_critics_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(iql) / "critics.pt", dir / "critics.pt");
+  std::ifstream in(fs::path(iql) / "actor.json");
+  nlohmann::json meta = nlohmann::json::parse(in);
+  meta["action_repeat"] = 2;
+  std::ofstream(dir / "actor.json") << meta.dump();
+  const std::string why =
+      message_of([&] { f.registry.create_from_spec(m + ":critics=" + iql + "+" + dir.string()); });
+  EXPECT_NE(why.find(dir.string() + " decide every 2 steps, those of " + iql + " every 5"),
+            std::string::npos)
+      << why;
+  fs::remove_all(dir);
+}
+
 TEST(Select, BadMembersAreRefusedNamingTheParameter) {
   Flights f;
   const std::string m = "select:model=" AUVNAV_MODELS_DIR "/iql:among=";
@@ -391,7 +421,11 @@ TEST(Select, BadMembersAreRefusedNamingTheParameter) {
            {m + "sac+pid_apf+", "two or more controller names"},
            {m + "sac+select", "'select' cannot choose among itself"},
            {m + "sac+warp_drive", "warp_drive"},
-           {m + "sac+no/such/folder", "no/such/folder\": no actor.json"}}) {
+           {m + "sac+no/such/folder", "no/such/folder\": no actor.json"},
+           {m + "sac+pid_apf:critics=no/such/folder",
+            "parameter 'critics': \"no/such/folder\" is no policy folder with critics.pt"},
+           {m + "sac+pid_apf:critics=" AUVNAV_MODELS_DIR "/iql+",
+            "parameter 'critics': \"\" is no policy folder"}}) {
     const std::string why = message_of([&] { f.registry.create_from_spec(spec); });
     EXPECT_NE(why.find(want), std::string::npos) << spec << ": " << why;
   }

@@ -17,15 +17,23 @@ namespace {
 
 class SelectorController final : public controllers::Controller {
  public:
-  SelectorController(const std::string& dir, std::vector<std::string> names,
+  // `critic_dirs`: the folders whose critics value the proposals, their values averaged.
+  SelectorController(const std::vector<std::string>& critic_dirs, std::vector<std::string> names,
                      std::vector<std::unique_ptr<controllers::Controller>> members, double margin)
       : names_(std::move(names)),
         members_(std::move(members)),
         commands_(members_.size()),
         flown_(members_.size(), 0),
-        choice_(dir),
-        repeat_(load_action_repeat(dir)),
-        margin_(margin) {}
+        repeat_(load_action_repeat(critic_dirs.front())),
+        margin_(margin) {
+    for (const std::string& dir : critic_dirs) {
+      if (load_action_repeat(dir) != repeat_)
+        throw std::invalid_argument("critics of " + dir + " decide every " +
+                                    std::to_string(load_action_repeat(dir)) + " steps, those of " +
+                                    critic_dirs.front() + " every " + std::to_string(repeat_));
+      choices_.emplace_back(dir);
+    }
+  }
 
   // What the most demanding member needs; the critics read the observation.
   controllers::Capabilities capabilities() const override {
@@ -63,7 +71,7 @@ class SelectorController final : public controllers::Controller {
       for (const sim::ActuatorCommand& c : commands_)
         proposals.push_back(
             action_between(p.vehicle->actuators, vehicle_->apply_limits(p.vehicle->actuators, c)));
-      const std::vector<float> q = choice_.values(encode_observation(p), proposals);
+      const std::vector<float> q = values(encode_observation(p), proposals);
       const auto best = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
       // The flying member keeps the vehicle unless another is worth `margin` more: two
       // controllers taking turns each undo the other's manoeuvre.
@@ -85,12 +93,26 @@ class SelectorController final : public controllers::Controller {
   }
 
  private:
+  // Each folder's min over its critics, averaged over the folders (e.g. checkpoints of one run,
+  // whose single values differ by more than the margins between members).
+  std::vector<float> values(const Observation& o, const std::vector<Action>& proposals) {
+    std::vector<float> q = choices_.front().values(o, proposals);
+    for (std::size_t c = 1; c < choices_.size(); ++c) {
+      const std::vector<float> more = choices_[c].values(o, proposals);
+      for (std::size_t k = 0; k < q.size(); ++k)
+        q[k] += more[k];
+    }
+    for (float& v : q)
+      v /= static_cast<float>(choices_.size());
+    return q;
+  }
+
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<controllers::Controller>> members_;
   std::vector<sim::ActuatorCommand> commands_;  // this step's, one per member
   std::vector<long> flown_;                     // decisions, one count per member
   long switches_ = 0;
-  CriticChoice choice_;
+  std::vector<CriticChoice> choices_;
   int repeat_;
   double margin_;
   const sim::Remus100* vehicle_ = nullptr;
@@ -140,14 +162,21 @@ void register_selector_controller(controllers::Registry& registry) {
   registry.add(
       "select",
       "the critics of a policy folder choose, every decision, which of several controllers flies "
-      "(parameters model, among: names joined by '+'; a folder's select.json may name its own)",
+      "(parameters model, among: names joined by '+'; a folder's select.json may name its own; "
+      "critics: policy folders joined by '+' whose critics' values are averaged, default model)",
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();
         const std::string dir = resolve_policy_folder(p, "models/iql");
         // The folder's own list is read only when `among` does not replace it.
         const std::string among = p.has("among") ? p.text("among", "") : folder_members(dir);
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
+        const std::vector<std::string> critic_dirs =
+            p.has("critics") ? split_members(p.text("critics", "")) : std::vector{dir};
         p.require_all_used();
+        for (const std::string& c : critic_dirs)
+          if (c.empty() || !std::filesystem::exists(std::filesystem::path(c) / "critics.pt"))
+            throw controllers::ConfigError("parameter 'critics': \"" + c +
+                                           "\" is no policy folder with critics.pt");
         const std::vector<std::string> names = split_members(among);
         if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
           throw controllers::ConfigError(
@@ -164,7 +193,8 @@ void register_selector_controller(controllers::Registry& registry) {
           members.push_back(registry.create(folder.empty() ? name : "policy", own));
         }
         try {
-          return std::make_unique<SelectorController>(dir, names, std::move(members), margin);
+          return std::make_unique<SelectorController>(critic_dirs, names, std::move(members),
+                                                      margin);
         } catch (const std::exception& e) {
           throw controllers::ConfigError("model " + dir + ": " + e.what());
         }
