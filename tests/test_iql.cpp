@@ -377,6 +377,13 @@ TEST(Select, AFolderCanNameItsOwnMembers) {
   const std::string why = message_of([&] { f.registry.create_from_spec(model); });
   EXPECT_NE(why.find((dir / "select.json").string()), std::string::npos) << why;
   EXPECT_NE(why.find("expected {\"among\""), std::string::npos) << why;
+  // Paths in select.json are relative to the folder, not to the working directory.
+  fs::create_directories(dir / "inner");
+  for (const char* f : {"actor.json", "actor.pt", "critics.pt"})
+    fs::copy_file(fs::path(AUVNAV_MODELS_DIR) / "iql" / f, dir / "inner" / f);
+  std::ofstream(dir / "inner" / "select.json") << R"({"among": "../cql_copy+los_pid"})";
+  EXPECT_TRUE(f.track("select:model=" + (dir / "inner").string() + ":margin=1e9") ==
+              f.track(model + ":among=" + (dir / "cql_copy").string() + "+los_pid:margin=1e9"));
   // An explicit `among` replaces the folder's list without reading it.
   EXPECT_TRUE(f.track(model + ":among=cql_copy+los_pid") ==
               f.track(model + ":among=" + (dir / "cql_copy").string() + "+los_pid"));

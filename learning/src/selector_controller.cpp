@@ -144,6 +144,13 @@ std::string folder_members(const std::string& dir) {
   }
 }
 
+// A relative path (a name with a '/') as seen from `dir`; other names as they are.
+std::string beside(const std::string& dir, const std::string& name) {
+  const std::filesystem::path path(name);
+  if (name.find('/') == std::string::npos || path.is_absolute()) return name;
+  return (std::filesystem::path(dir) / path).lexically_normal().string();
+}
+
 // A member is the folder's own actor ("actor"), another policy folder (a path with a '/', or a
 // sub-folder of `dir` that is no registered controller's name), or a registered controller;
 // returns the folder, empty for a controller.
@@ -167,8 +174,10 @@ void register_selector_controller(controllers::Registry& registry) {
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();
         const std::string dir = resolve_policy_folder(p, "models/iql");
-        // The folder's own list is read only when `among` does not replace it.
-        const std::string among = p.has("among") ? p.text("among", "") : folder_members(dir);
+        // The folder's own list is read only when `among` does not replace it; paths in it are
+        // relative to the folder, as the folder travels with them.
+        const bool own_list = !p.has("among");
+        const std::string among = own_list ? folder_members(dir) : p.text("among", "");
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
         const std::vector<std::string> critic_dirs =
             p.has("critics") ? split_members(p.text("critics", "")) : std::vector{dir};
@@ -187,7 +196,8 @@ void register_selector_controller(controllers::Registry& registry) {
           if (name == "select")
             throw controllers::ConfigError(
                 "parameter 'among': 'select' cannot choose among itself");
-          const std::string folder = member_folder(name, dir, registry);
+          const std::string folder =
+              member_folder(own_list ? beside(dir, name) : name, dir, registry);
           controllers::Parameters own;
           if (!folder.empty()) own.set("model", folder);
           members.push_back(registry.create(folder.empty() ? name : "policy", own));
