@@ -46,6 +46,7 @@ std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperimen
     bench.setPreRunEvent([space](const ob::PlannerPtr&) { space->next_stream(); });
     ompl::tools::Benchmark::Request req(s.time_budget, 4096.0, static_cast<unsigned>(s.runs));
     req.displayProgress = false;
+    req.saveConsoleOutput = false;  // else OMPL writes ompl_HOST_TIME.console into the cwd
     bench.benchmark(req);
     const std::string path =
         (std::filesystem::path(out_dir) / ("experiment-" + std::to_string(e) + ".log")).string();
