@@ -27,9 +27,10 @@ class SelectorController final : public controllers::Controller {
         repeat_(load_action_repeat(critic_dirs.front())),
         margin_(margin) {
     for (const std::string& dir : critic_dirs) {
-      if (load_action_repeat(dir) != repeat_)
+      const int repeat = load_action_repeat(dir);
+      if (repeat != repeat_)
         throw std::invalid_argument("critics of " + dir + " decide every " +
-                                    std::to_string(load_action_repeat(dir)) + " steps, those of " +
+                                    std::to_string(repeat) + " steps, those of " +
                                     critic_dirs.front() + " every " + std::to_string(repeat_));
       choices_.emplace_back(dir);
     }
@@ -97,6 +98,7 @@ class SelectorController final : public controllers::Controller {
   // whose single values differ by more than the margins between members).
   std::vector<float> values(const Observation& o, const std::vector<Action>& proposals) {
     std::vector<float> q = choices_.front().values(o, proposals);
+    if (choices_.size() == 1) return q;
     for (std::size_t c = 1; c < choices_.size(); ++c) {
       const std::vector<float> more = choices_[c].values(o, proposals);
       for (std::size_t k = 0; k < q.size(); ++k)
@@ -179,13 +181,18 @@ void register_selector_controller(controllers::Registry& registry) {
         const bool own_list = !p.has("among");
         const std::string among = own_list ? folder_members(dir) : p.text("among", "");
         const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
+        // The model folder's own critics, unless `critics` names others (checked here, as the
+        // loader's message would name the model folder).
+        const bool other_critics = p.has("critics");
         const std::vector<std::string> critic_dirs =
-            p.has("critics") ? split_members(p.text("critics", "")) : std::vector{dir};
+            other_critics ? split_members(p.text("critics", "")) : std::vector{dir};
         p.require_all_used();
-        for (const std::string& c : critic_dirs)
-          if (c.empty() || !std::filesystem::exists(std::filesystem::path(c) / "critics.pt"))
-            throw controllers::ConfigError("parameter 'critics': \"" + c +
-                                           "\" is no policy folder with critics.pt");
+        if (other_critics) {
+          for (const std::string& c : critic_dirs)
+            if (c.empty() || !std::filesystem::exists(std::filesystem::path(c) / "critics.pt"))
+              throw controllers::ConfigError("parameter 'critics': \"" + c +
+                                             "\" is no policy folder with critics.pt");
+        }
         const std::vector<std::string> names = split_members(among);
         if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
           throw controllers::ConfigError(

@@ -131,14 +131,14 @@ class SeededSpace final : public ob::RealVectorStateSpace {
 
 // A planner whose own draws (goal bias, roadmap growth) come from a given seed instead of OMPL's
 // process-wide generator, whose seeds depend on how many generators the process made before.
-template <class P, class... Args>
-ob::PlannerPtr seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed, Args... args) {
+template <class P>
+ob::PlannerPtr seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
   struct Seeded final : P {
-    Seeded(const ob::SpaceInformationPtr& s, std::uint64_t k, Args... a) : P(s, a...) {
+    Seeded(const ob::SpaceInformationPtr& s, std::uint64_t k) : P(s) {
       this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(sim::mix_seed(k, 0xB1A5)));
     }
   };
-  return std::make_shared<Seeded>(si, seed, args...);
+  return std::make_shared<Seeded>(si, seed);
 }
 
 using PlannerFactory =
