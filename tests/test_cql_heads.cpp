@@ -1,6 +1,7 @@
 // CQL with a switching actor of several heads (CqlConfig::heads): each head learns from its own
 // sources' rows, the policy flies the head the critics value most, and the trained folder flies
 // as `select`.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,58 @@ TEST(CqlHeads, TheSwitchFliesEachRowsHeadOfHighestValue) {
   }
   // Untrained heads differ, so the switch is no single head.
   EXPECT_LT(*std::max_element(picked.begin(), picked.end()), 64);
+}
+
+// As `select` flies it: a row keeps its head until another is worth more than the margin.
+TEST(CqlHeads, TheSwitchKeepsEachRowsHeadUnlessAnotherIsWorthTheMargin) {
+  CqlConfig cql;
+  cql.enabled = true;
+  cql.heads = 3;
+  SacAgent agent(tiny(), 5, cql);
+  torch::manual_seed(11);
+  const torch::Tensor first = torch::randn({64, kObservationWidth});
+  const torch::Tensor then = torch::randn({64, kObservationWidth});
+  std::vector<long> flying;
+  // No head flies yet: each row takes its best, as without a margin.
+  EXPECT_TRUE(torch::equal(agent.switch_greedy(first, &flying, 1e9), agent.switch_greedy(first)));
+  ASSERT_EQ(flying.size(), 64u);
+  const std::vector<long> before = flying;
+
+  // Each row's values by hand; the margin is the median gain of a better head, so that about
+  // half of the rows whose best head changed take it.
+  std::vector<std::vector<float>> q(64, std::vector<float>(3));
+  std::vector<float> gaps;
+  for (long i = 0; i < 64; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const torch::Tensor a = agent.policy(k)->greedy(then[i].view({1, -1}));
+      const torch::Tensor in = torch::cat({then[i], a[0]}).view({1, -1});
+      q[i][k] = agent.critics()->forward(in).min().item<float>();
+    }
+    const float gap = *std::max_element(q[i].begin(), q[i].end()) - q[i][before[i]];
+    if (gap > 0) gaps.push_back(gap);
+  }
+  ASSERT_GE(gaps.size(), 8u) << "too few rows whose best head changed to test the margin";
+  // Midway between two gains, so that batched and by-hand values (which differ in the last
+  // bits) fall on the same side of it.
+  std::sort(gaps.begin(), gaps.end());
+  const std::size_t half = gaps.size() / 2;
+  ASSERT_GT(gaps[half] - gaps[half - 1], 1e-5f);
+  const double margin = 0.5 * (gaps[half - 1] + gaps[half]);
+  const torch::Tensor flown = agent.switch_greedy(then, &flying, margin);
+  int kept = 0, changed = 0;
+  for (long i = 0; i < 64; ++i) {
+    const long best = std::max_element(q[i].begin(), q[i].end()) - q[i].begin();
+    const long expected = q[i][best] > q[i][before[i]] + margin ? best : before[i];
+    EXPECT_EQ(flying[i], expected) << "row " << i;
+    const torch::Tensor own =
+        agent.policy(static_cast<int>(expected))->greedy(then[i].view({1, -1}));
+    EXPECT_TRUE(torch::allclose(flown[i], own[0])) << "row " << i;
+    if (best != before[i]) (expected == before[i] ? kept : changed) += 1;
+  }
+  // Both sides of the rule were exercised: better heads that took over, and some that did not.
+  EXPECT_EQ(kept + changed, static_cast<int>(gaps.size()));
+  EXPECT_GT(changed, 0);
+  EXPECT_GT(kept, 0);
 }
 
 TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {

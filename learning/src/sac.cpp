@@ -517,6 +517,26 @@ double SacAgent::actor_step(const Batch& b, const torch::Tensor& noise, double a
   return mean_logp;
 }
 
+namespace {
+
+// Each row's flying head (-1: none yet) stays unless `best` is worth more than `margin` over it;
+// `best` becomes the heads flown.
+void keep_flying(const torch::Tensor& values, torch::Tensor& best, std::vector<long>& flying,
+                 double margin) {
+  const torch::Tensor q = values.to(torch::kFloat).contiguous();
+  best = best.contiguous();
+  const auto v = q.accessor<float, 2>();
+  auto b = best.accessor<long, 1>();
+  flying.resize(static_cast<std::size_t>(q.size(0)), -1);
+  for (long i = 0; i < q.size(0); ++i) {
+    long& head = flying[static_cast<std::size_t>(i)];
+    if (head < 0 || v[i][b[i]] > v[i][head] + margin) head = b[i];
+    b[i] = head;
+  }
+}
+
+}  // namespace
+
 // The target critics, and the averaged policy if there is one, a step towards the online ones.
 void SacAgent::follow_online_networks() {
   polyak_update(target_params_, critic_opt_->params, config_.tau);
@@ -524,11 +544,15 @@ void SacAgent::follow_online_networks() {
     polyak_update(averaged_params_[k], actor_opts_[k]->params, config_.policy_average);
 }
 
-torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs) {
+torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs, std::vector<long>* flying,
+                                      double margin) {
   torch::NoGradGuard guard;
   if (heads() == 1) return policy()->greedy(obs);
   const torch::Tensor all = heads_greedy(obs, true);
-  const torch::Tensor best = best_proposal(*critics_.online, obs, all).second;
+  const torch::Tensor q = std::get<0>(
+      critic_forward(*critics_.online, obs, all, nullptr, config_.bfloat16).min(0));  // [B, K]
+  torch::Tensor best = std::get<1>(q.max(1));
+  if (flying) keep_flying(q, best, *flying, margin);
   return all.index({torch::arange(obs.size(0), torch::kLong), best});
 }
 

@@ -180,7 +180,7 @@ void register_selector_controller(controllers::Registry& registry) {
         // relative to the folder, as the folder travels with them.
         const bool own_list = !p.has("among");
         const std::string among = own_list ? folder_members(dir) : p.text("among", "");
-        const double margin = p.number_in("margin", 1.0, 0.0, 1e9);
+        const double margin = p.number_in("margin", kDefaultSwitchMargin, 0.0, 1e9);
         // The model folder's own critics, unless `critics` names others (checked here, as the
         // loader's message would name the model folder).
         const bool other_critics = p.has("critics");

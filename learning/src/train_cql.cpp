@@ -5,6 +5,7 @@
 
 #include <auvnav/learning/dataset.hpp>
 #include <auvnav/learning/replay.hpp>
+#include <auvnav/learning/selector_controller.hpp>
 #include <auvnav/learning/train_cql.hpp>
 #include <auvnav/missions/scenario.hpp>
 
@@ -326,9 +327,14 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       }
     }
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
-      const EvalResult e =
-          evaluate_policy([&](const torch::Tensor& obs) { return agent.switch_greedy(obs); },
-                          c.validation_suite, c.validation_episodes, {}, c.sac.action_repeat);
+      // Flown as `select` flies the saved policy: a head keeps the vehicle until another is
+      // worth the default margin more.
+      std::vector<long> flying;
+      const EvalResult e = evaluate_policy(
+          [&](const torch::Tensor& obs) {
+            return agent.switch_greedy(obs, &flying, kDefaultSwitchMargin);
+          },
+          c.validation_suite, c.validation_episodes, {}, c.sac.action_repeat);
       char row[256];
       std::snprintf(row, sizeof row, "%ld,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.1f", result.updates,
                     e.episodes, e.successes, e.collisions, e.timeouts, e.mean_path_length,

@@ -15,6 +15,10 @@
 
 namespace auvnav::learning {
 
+// How much more, in the critics' units, another member must be worth to take over from the one
+// flying, unless `margin` says otherwise; training evaluates a switching policy with it too.
+inline constexpr double kDefaultSwitchMargin = 1.0;
+
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
 // among, members joined by '+': controller names, "actor" for the folder's own actor, or a
 // path with a '/' to another policy folder (e.g. models/x), or a sub-folder of the model folder
