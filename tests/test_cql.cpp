@@ -1,8 +1,11 @@
 // CQL on logged data, and the TorchScript export of an actor.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <torch/script.h>
@@ -227,6 +230,37 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   Actor b = load_actor((root / "resumed" / "policy").string());
   EXPECT_TRUE(fixtures::same_parameters(*a, *b));
   fs::remove_all(root);
+}
+
+// A run killed between checkpoints had logged rows past its last one; the resumed run logs them
+// again, once.
+TEST(TrainCql, AResumeDropsTheRowsLoggedPastItsCheckpoint) {
+  TrainCqlConfig c = load_train_cql_config("");
+  c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  c.validation_episodes = 2;
+  c.sac = tiny();
+  c.cql.sampled_actions = 3;
+  c.total_updates = 20;
+  c.eval_every = 10;
+  c.checkpoint_every = 20;
+  const fs::path out =
+      fs::temp_directory_path() / ("auvnav_cql_killed_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  train_cql(c, small_dataset(), out.string(), false, "test");
+  {  // what a kill after update 30 leaves behind the checkpoint at 20
+    std::ofstream eval(out / "eval.csv", std::ios::app);
+    eval << "30,99,99,0,0,0,0,0,0\n";
+  }
+  c.total_updates = 40;
+  train_cql(c, small_dataset(), out.string(), true, "test");
+  std::ifstream eval(out / "eval.csv");
+  std::string line;
+  std::getline(eval, line);
+  std::vector<std::string> rows;
+  while (std::getline(eval, line))
+    rows.push_back(line.substr(0, line.find(',', line.find(',') + 1)));  // updates,episodes
+  EXPECT_EQ(rows, (std::vector<std::string>{"10,2", "20,2", "30,2", "40,2"}));
+  fs::remove_all(out);
 }
 
 TEST(CqlConfig, ACollisionPenaltyIsKeptOnlyWhenGivenAndMustBeANumber) {

@@ -234,6 +234,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     result.updates = st.at("updates");
     previous_wall = st.at("wall_seconds");
     rng.set_state(st.at("rng"));
+    for (const char* log : {"train.csv", "eval.csv"})
+      drop_rows_after(out / log, result.updates);
     std::fprintf(stderr, "resumed from %s at %ld updates\n", dir.c_str(), result.updates);
   } else if (!resume) {
     fs::remove(out / "train.csv");

@@ -281,6 +281,8 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
       slots[i].repeat_left = envs[i].at("repeat_left");
       slots[i].decision_reward = envs[i].at("decision_reward");
     }
+    for (const char* log : {"train.csv", "eval.csv"})
+      drop_rows_after(out / log, result.env_steps);
     std::fprintf(stderr, "resumed from %s at %ld env steps\n", dir.c_str(), result.env_steps);
   } else {
     for (EnvSlot& slot : slots)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,35 @@ inline void append_csv_row(const std::filesystem::path& file, const std::string&
   std::ofstream f(file, std::ios::app);
   if (fresh) f << header << "\n";
   f << row << "\n";
+}
+
+// On resume: drops the rows of a CSV log whose first column (updates or env steps) is past the
+// checkpoint's `count`. A run killed between checkpoints had logged them, and training them again
+// would log them twice. Rewritten beside the file, then renamed over it.
+inline void drop_rows_after(const std::filesystem::path& file, long count) {
+  std::ifstream in(file);
+  if (!in) return;
+  std::string header, line, kept;
+  std::getline(in, header);
+  bool dropped = false;
+  while (std::getline(in, line)) {
+    char* end = nullptr;
+    const long first = std::strtol(line.c_str(), &end, 10);
+    if (end != line.c_str() && *end == ',' && first > count) {
+      dropped = true;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  in.close();
+  if (!dropped) return;
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << header << "\n" << kept;
+    if (!out.flush()) throw std::runtime_error(tmp.string() + ": cannot write");
+  }
+  std::filesystem::rename(tmp, file);
 }
 
 // The checkpoint folder named by out/checkpoints/latest, or empty when there is none.
