@@ -84,9 +84,9 @@ torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
     const long h = g.size(2);
     const torch::Tensor per_state = g.view({e, n, m, h}).sum(2);  // the shared state half
     add_to_grad(params_w[0], torch::cat({torch::bmm(tape.states.transpose(1, 2), per_state),
-                                        torch::bmm(tape.actions.transpose(1, 2), g)},
-                                       1)
-                                .to(torch::kFloat));
+                                         torch::bmm(tape.actions.transpose(1, 2), g)},
+                                        1)
+                                 .to(torch::kFloat));
     add_to_grad(params_b[0], per_state.sum(1, true, torch::kFloat));
   }
   if (!action_grad) return {};
