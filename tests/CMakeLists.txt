@@ -105,7 +105,8 @@ auvnav_test(test_cql test_cql.cpp LIBS auvnav::learning)
 target_compile_definitions(test_cql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_cql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_cql_heads test_cql_heads.cpp LIBS auvnav::learning)
-target_compile_definitions(test_cql_heads PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(test_cql_heads PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                  AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(test_cql_heads PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 add_test(NAME cli_plot_training_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plot_training.sh $<TARGET_FILE:auvnav_cli>

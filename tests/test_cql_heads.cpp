@@ -301,5 +301,32 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
   fs::remove_all(out);
 }
 
+// The shipped switching CQL policy: a select folder of two heads that says how it was made,
+// refused as a single actor, and flown through the paper's multi-target mission (Fig. 13) to
+// every target, with no collision.
+TEST(CqlHeads, TheShippedSwitchFliesTheMultiTargetMission) {
+  const std::string dir = AUVNAV_MODELS_DIR "/cql_heads";
+  std::ifstream meta_file(dir + "/actor.json");
+  const nlohmann::json meta = nlohmann::json::parse(meta_file);
+  EXPECT_EQ(meta.at("heads"), 2);
+  EXPECT_EQ(meta.at("provenance").at("algorithm"), "cql");
+  EXPECT_EQ(meta.at("provenance").at("updates"), 110000);
+  std::ifstream select(dir + "/select.json");
+  EXPECT_EQ(nlohmann::json::parse(select).at("among"), "head-0+head-1");
+  EXPECT_THROW(load_actor(dir), std::runtime_error);
+
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  register_learning_controllers(registry);
+  auto flown = registry.create_from_spec("select:model=" + dir);
+  const missions::Mission mission =
+      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig13_multi_target_a.yaml");
+  const missions::EpisodeResult r = missions::run_episode(
+      mission, *flown, std::make_shared<const sim::Remus100>(), maps::WorldMap(mission.world));
+  EXPECT_EQ(r.summary.status, missions::EpisodeStatus::success) << r.summary.detail;
+  EXPECT_EQ(r.summary.targets_reached, r.summary.target_count);
+  EXPECT_GT(r.summary.min_clearance, 0.0);
+}
+
 }  // namespace
 }  // namespace auvnav::learning
