@@ -232,8 +232,8 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   fs::remove_all(root);
 }
 
-// A run killed between checkpoints had logged rows past its last one; the resumed run logs them
-// again, once.
+// A run killed between checkpoints had logged rows past its last one, the last perhaps cut short;
+// the resumed run logs them again, once.
 TEST(TrainCql, AResumeDropsTheRowsLoggedPastItsCheckpoint) {
   TrainCqlConfig c = load_train_cql_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
@@ -247,9 +247,9 @@ TEST(TrainCql, AResumeDropsTheRowsLoggedPastItsCheckpoint) {
       fs::temp_directory_path() / ("auvnav_cql_killed_" + std::to_string(::getpid()));
   fs::remove_all(out);
   train_cql(c, small_dataset(), out.string(), false, "test");
-  {  // what a kill after update 30 leaves behind the checkpoint at 20
+  {  // what a kill after update 30 leaves behind the checkpoint at 20, the last row cut short
     std::ofstream eval(out / "eval.csv", std::ios::app);
-    eval << "30,99,99,0,0,0,0,0,0\n";
+    eval << "30,99,99,0,0,0,0,0,0\n4";
   }
   c.total_updates = 40;
   train_cql(c, small_dataset(), out.string(), true, "test");

@@ -133,11 +133,11 @@ TEST(CqlHeads, TheSwitchKeepsEachRowsHeadUnlessAnotherIsWorthTheMargin) {
   torch::manual_seed(11);
   const torch::Tensor first = torch::randn({64, kObservationWidth});
   const torch::Tensor then = torch::randn({64, kObservationWidth});
-  std::vector<long> flying;
+  std::vector<std::int64_t> flying;
   // No head flies yet: each row takes its best, as without a margin.
   EXPECT_TRUE(torch::equal(agent.switch_greedy(first, &flying, 1e9), agent.switch_greedy(first)));
   ASSERT_EQ(flying.size(), 64u);
-  const std::vector<long> before = flying;
+  const std::vector<std::int64_t> before = flying;
 
   // Each row's values by hand; the margin is the median gain of a better head, so that about
   // half of the rows whose best head changed take it.

@@ -521,15 +521,15 @@ namespace {
 
 // Each row's flying head (-1: none yet) stays unless `best` is worth more than `margin` over it;
 // `best` becomes the heads flown.
-void keep_flying(const torch::Tensor& values, torch::Tensor& best, std::vector<long>& flying,
-                 double margin) {
+void keep_flying(const torch::Tensor& values, torch::Tensor& best,
+                 std::vector<std::int64_t>& flying, double margin) {
   const torch::Tensor q = values.to(torch::kFloat).contiguous();
   best = best.contiguous();
   const auto v = q.accessor<float, 2>();
-  auto b = best.accessor<long, 1>();
+  auto b = best.accessor<std::int64_t, 1>();
   flying.resize(static_cast<std::size_t>(q.size(0)), -1);
   for (long i = 0; i < q.size(0); ++i) {
-    long& head = flying[static_cast<std::size_t>(i)];
+    std::int64_t& head = flying[static_cast<std::size_t>(i)];
     if (head < 0 || v[i][b[i]] > v[i][head] + margin) head = b[i];
     b[i] = head;
   }
@@ -544,7 +544,7 @@ void SacAgent::follow_online_networks() {
     polyak_update(averaged_params_[k], actor_opts_[k]->params, config_.policy_average);
 }
 
-torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs, std::vector<long>* flying,
+torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs, std::vector<std::int64_t>* flying,
                                       double margin) {
   torch::NoGradGuard guard;
   if (heads() == 1) return policy()->greedy(obs);

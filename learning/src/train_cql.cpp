@@ -237,7 +237,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     for (const char* log : {"train.csv", "eval.csv"})
       drop_rows_after(out / log, result.updates);
     std::fprintf(stderr, "resumed from %s at %ld updates\n", dir.c_str(), result.updates);
-  } else if (!resume) {
+  } else {  // from the start, --resume or not: no rows of an earlier run stay
     fs::remove(out / "train.csv");
     fs::remove(out / "eval.csv");
   }
@@ -331,7 +331,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
       // Flown as `select` flies the saved policy: a head keeps the vehicle until another is
       // worth the default margin more.
-      std::vector<long> flying;
+      std::vector<std::int64_t> flying;
       const EvalResult e = evaluate_policy(
           [&](const torch::Tensor& obs) {
             return agent.switch_greedy(obs, &flying, kDefaultSwitchMargin);

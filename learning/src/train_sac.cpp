@@ -337,7 +337,7 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     save_critics(agent.critics(), (out / "policy").string());
   };
 
-  if (!resume) {
+  if (!resume || latest_checkpoint(out).empty()) {  // from the start: no earlier rows stay
     fs::remove(out / "train.csv");
     fs::remove(out / "eval.csv");
   }

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -104,32 +105,26 @@ inline void append_csv_row(const std::filesystem::path& file, const std::string&
 }
 
 // On resume: drops the rows of a CSV log whose first column (updates or env steps) is past the
-// checkpoint's `count`. A run killed between checkpoints had logged them, and training them again
-// would log them twice. Rewritten beside the file, then renamed over it.
+// checkpoint's `count`, and any line that is no row (one cut short, with no newline). A run killed
+// between checkpoints had logged them, and training them again would log them twice.
 inline void drop_rows_after(const std::filesystem::path& file, long count) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) return;
-  std::string header, line, kept;
-  std::getline(in, header);
-  bool dropped = false;
-  while (std::getline(in, line)) {
-    char* end = nullptr;
-    const long first = std::strtol(line.c_str(), &end, 10);
-    if (end != line.c_str() && *end == ',' && first > count) {
-      dropped = true;
-      continue;
-    }
-    kept += line + "\n";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error(file.string() + ": cannot read");
+  std::size_t start = text.find('\n');
+  if (start == std::string::npos) return;  // a header at most
+  std::string kept = text.substr(0, ++start);
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // cut short
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    char* after = nullptr;
+    const long first = std::strtol(line.c_str(), &after, 10);
+    if (after != line.c_str() && *after == ',' && first <= count) kept += line + "\n";
   }
-  in.close();
-  if (!dropped) return;
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << header << "\n" << kept;
-    if (!out.flush()) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, file);
+  if (kept.size() != text.size()) sim::write_file_atomically(file, kept);
 }
 
 // The checkpoint folder named by out/checkpoints/latest, or empty when there is none.

@@ -147,7 +147,7 @@ class SacAgent {
   // highest min over the online critics taken for each row. With `flying` (the head each row
   // flies, -1 or absent: none yet; updated), a row keeps its head unless another is worth more
   // than `margin`, as `select` flies the saved policy.
-  torch::Tensor switch_greedy(const torch::Tensor& obs, std::vector<long>* flying = nullptr,
+  torch::Tensor switch_greedy(const torch::Tensor& obs, std::vector<std::int64_t>* flying = nullptr,
                               double margin = 0);
   const SacConfig& config() const { return config_; }
   double alpha() const { return log_alpha_.exp().item<double>(); }
