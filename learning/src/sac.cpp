@@ -369,12 +369,15 @@ void SacAgent::critic_step(const Batch& b, const torch::Tensor& noise_next, doub
   fit_critics(b, actions, target, log_density, stats);
 }
 
+torch::Tensor SacAgent::proposal_values(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                                        const torch::Tensor& proposals) {
+  return std::get<0>(critic_forward(critics, obs, proposals, nullptr, config_.bfloat16).min(0));
+}
+
 std::pair<torch::Tensor, torch::Tensor> SacAgent::best_proposal(EnsembleMlpImpl& critics,
                                                                 const torch::Tensor& obs,
                                                                 const torch::Tensor& proposals) {
-  const torch::Tensor q = std::get<0>(
-      critic_forward(critics, obs, proposals, nullptr, config_.bfloat16).min(0));  // [B, K]
-  auto [value, index] = q.max(1);
+  auto [value, index] = proposal_values(critics, obs, proposals).max(1);
   return {value.view({obs.size(0), 1}), index};
 }
 
@@ -549,8 +552,7 @@ torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs, std::vector<std:
   torch::NoGradGuard guard;
   if (heads() == 1) return policy()->greedy(obs);
   const torch::Tensor all = heads_greedy(obs, true);
-  const torch::Tensor q = std::get<0>(
-      critic_forward(*critics_.online, obs, all, nullptr, config_.bfloat16).min(0));  // [B, K]
+  const torch::Tensor q = proposal_values(*critics_.online, obs, all);
   torch::Tensor best = std::get<1>(q.max(1));
   if (flying) keep_flying(q, best, *flying, margin);
   return all.index({torch::arange(obs.size(0), torch::kLong), best});

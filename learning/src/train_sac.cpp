@@ -284,7 +284,9 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     for (const char* log : {"train.csv", "eval.csv"})
       drop_rows_after(out / log, result.env_steps);
     std::fprintf(stderr, "resumed from %s at %ld env steps\n", dir.c_str(), result.env_steps);
-  } else {
+  } else {  // from the start, --resume or not: no rows of an earlier run stay
+    fs::remove(out / "train.csv");
+    fs::remove(out / "eval.csv");
     for (EnvSlot& slot : slots)
       start_slot(slot, next_mission++);
   }
@@ -336,11 +338,6 @@ TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, bool 
     save_actor(agent.policy(), c.sac, prov, (out / "policy").string());
     save_critics(agent.critics(), (out / "policy").string());
   };
-
-  if (!resume || latest_checkpoint(out).empty()) {  // from the start: no earlier rows stay
-    fs::remove(out / "train.csv");
-    fs::remove(out / "eval.csv");
-  }
 
   std::signal(SIGINT, on_sigint);
   g_interrupted = false;

@@ -159,6 +159,9 @@ class SacAgent {
  private:
   void critic_step(const Batch& b, const torch::Tensor& noise_next, double alpha, sim::Rng& rng,
                    UpdateStats& stats);
+  // Of K proposals [B, K, A] at `obs`, the min over `critics` of each one's value [B, K].
+  torch::Tensor proposal_values(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                                const torch::Tensor& proposals);
   // Of K proposals [B, K, A] at `obs`, the one of highest min over `critics`: its value [B, 1]
   // and index [B].
   std::pair<torch::Tensor, torch::Tensor> best_proposal(EnsembleMlpImpl& critics,
