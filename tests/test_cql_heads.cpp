@@ -196,8 +196,10 @@ TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
   EnsembleMlp qx = load_critics(policy.string());
   EnsembleMlp qy = load_critics((root / "resumed" / "policy").string());
   EXPECT_TRUE(fixtures::same_parameters(*qx, *qy));
-  std::ifstream select(policy / "select.json");
-  EXPECT_EQ(nlohmann::json::parse(select).at("among"), "head-0+head-1");
+  std::ifstream select_file(policy / "select.json");
+  const nlohmann::json select = nlohmann::json::parse(select_file);
+  EXPECT_EQ(select.at("among"), "head-0+head-1");
+  EXPECT_EQ(select.at("margin"), kDefaultSwitchMargin);
   std::ifstream meta(policy / "actor.json");
   EXPECT_EQ(nlohmann::json::parse(meta).at("heads"), 2);
 
@@ -224,6 +226,47 @@ TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
   EXPECT_GE(switches, 0);
   EXPECT_LE(switches, head0 + head1 - 1);
   fs::remove_all(root);
+}
+
+// Training's evaluation row is the saved folder flown as `select` over the same tasks: the
+// curves are the shipped policy's. Two heads of constant increments drive the actuators into
+// their limits, where the critics must value what the vehicle applies; margin 0 (recorded in
+// select.json) lets untrained critics switch heads.
+TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
+  TrainCqlConfig c = two_heads(20);
+  c.cql.bc_steps = 5;
+  c.switch_margin = 0;
+  c.validation_episodes = 3;
+  const fs::path out = scratch("auvnav_heads_eval");
+  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  std::ifstream eval(out / "eval.csv");
+  std::string header, row;
+  ASSERT_TRUE(std::getline(eval, header) && std::getline(eval, row));
+
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  register_learning_controllers(registry);
+  auto flown = registry.create_from_spec("select:model=" + (out / "policy").string());
+  const missions::ScenarioFamily family = missions::load_suite(c.validation_suite);
+  int successes = 0, collisions = 0, timeouts = 0;
+  double path = 0, clearance = 0;
+  for (int i = 0; i < c.validation_episodes; ++i) {
+    const missions::Mission m = missions::generate_mission(family, i);
+    const missions::EpisodeSummary s =
+        missions::run_episode(m, *flown, std::make_shared<const sim::Remus100>(),
+                              maps::WorldMap(m.world))
+            .summary;
+    successes += s.status == missions::EpisodeStatus::success;
+    collisions += s.status == missions::EpisodeStatus::collision;
+    timeouts += s.status == missions::EpisodeStatus::timeout;
+    path += s.path_length / c.validation_episodes;
+    clearance += s.min_clearance / c.validation_episodes;
+  }
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "20,%d,%d,%d,%d,%.3f,%.3f,", c.validation_episodes,
+                successes, collisions, timeouts, path, clearance);
+  EXPECT_EQ(row.rfind(expected, 0), 0u) << "eval.csv: " << row << "\nselect: " << expected;
+  fs::remove_all(out);
 }
 
 // A checkpoint continues only with the heads it was trained with: fewer would drop a head
@@ -271,13 +314,21 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
   EXPECT_EQ(c.heads.size(), 2u);
   EXPECT_EQ(c.cql.heads, 2);
   EXPECT_EQ(c.heads[1][1], "pid_apf:action_noise=0.3");
+  EXPECT_EQ(c.switch_margin, kDefaultSwitchMargin);
   fs::remove(ok);
+  const fs::path margin = config_file("heads: [[sac], [pid_apf]]\nswitch_margin: 0.25\n");
+  EXPECT_EQ(load_train_cql_config(margin.string()).switch_margin, 0.25);
+  fs::remove(margin);
   for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
            {"heads: [[sac]]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [sac, pid_apf]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [[sac], []]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [[sac], [pid_apf]]\niql: {temperature: 3}\n", "heads: a CQL option"},
-           {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"}}) {
+           {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"},
+           {"switch_margin: 1\n", ":1: switch_margin: the margin of a switch between heads"},
+           {"heads: [[sac], [pid_apf]]\nswitch_margin: -1\n",
+            ":2: switch_margin: expected a number >= 0"},
+           {"heads: [[sac], [pid_apf]]\nswitch_margin: wide\n", "switch_margin"}}) {
     const fs::path f = config_file(text);
     const std::string said = message_of([&] { load_train_cql_config(f.string()); });
     EXPECT_NE(said.find(f.string()), std::string::npos) << said;

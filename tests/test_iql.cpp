@@ -373,6 +373,15 @@ TEST(Select, AFolderCanNameItsOwnMembers) {
               f.track(model + ":among=" + (dir / "cql_copy").string() + "+los_pid:margin=1e9"));
   EXPECT_TRUE(f.track(model) == f.track(model + ":among=cql_copy+los_pid"));
   EXPECT_TRUE(f.track(model) != f.track(model + ":among=actor+pid_apf+sac"));
+  // Its margin flies unless the spec gives one; an explicit `among` replaces it too.
+  std::ofstream(dir / "select.json") << R"({"among": "cql_copy+los_pid", "margin": 1e9})";
+  EXPECT_TRUE(f.track(model) == f.track(model + ":margin=1e9"));
+  EXPECT_TRUE(f.track(model) != f.track(model + ":margin=1"));
+  EXPECT_TRUE(f.track(model + ":among=cql_copy+los_pid") == f.track(model + ":margin=1"));
+  std::ofstream(dir / "select.json") << R"({"among": "cql_copy+los_pid", "margin": -1})";
+  const std::string negative = message_of([&] { f.registry.create_from_spec(model); });
+  EXPECT_NE(negative.find((dir / "select.json").string() + ": margin -1"), std::string::npos)
+      << negative;
   std::ofstream(dir / "select.json") << R"({"members": "cql_copy+los_pid"})";
   const std::string why = message_of([&] { f.registry.create_from_spec(model); });
   EXPECT_NE(why.find((dir / "select.json").string()), std::string::npos) << why;

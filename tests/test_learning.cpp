@@ -151,6 +151,20 @@ TEST(Environment, StepsTheSameEpisodeLoopAsEveryController) {
   }
 }
 
+// At the rudder's stop (30 degrees, FACTS.md) a further increment applies nothing, one back
+// applies in full: what a dataset records, and what a switch values.
+TEST(Environment, AppliedActionsStopAtTheActuatorLimits) {
+  Environment env(std::make_shared<const sim::Remus100>());
+  env.reset(small_mission());
+  for (int k = 0; k < 35; ++k)
+    ASSERT_FALSE(env.step({0.f, 0.f, 1.f}).terminated) << k;
+  EXPECT_NEAR(env.episode().vehicle().actuators.rudder, sim::deg_to_rad(30), 1e-9);
+  const Action further = env.applied_action({0.f, 0.5f, 1.f});
+  EXPECT_FLOAT_EQ(further[2], 0.f);
+  EXPECT_NEAR(further[1], 0.5f, 1e-6);  // the stern plane, near zero, is free to move
+  EXPECT_NEAR(env.applied_action({0.f, 0.f, -0.75f})[2], -0.75f, 1e-6);
+}
+
 SacConfig tiny() {
   SacConfig c;
   c.hidden = 16;

@@ -72,4 +72,9 @@ EnvStep Environment::step(const Action& action) {
   return out;
 }
 
+Action Environment::applied_action(const Action& action) const {
+  const sim::ActuatorCommand& held = episode_->vehicle().actuators;
+  return action_between(held, vehicle_->apply_limits(held, apply_action(held, action)));
+}
+
 }  // namespace auvnav::learning

@@ -548,11 +548,11 @@ void SacAgent::follow_online_networks() {
 }
 
 torch::Tensor SacAgent::switch_greedy(const torch::Tensor& obs, std::vector<std::int64_t>* flying,
-                                      double margin) {
+                                      double margin, const AppliedActions& applied) {
   torch::NoGradGuard guard;
   if (heads() == 1) return policy()->greedy(obs);
   const torch::Tensor all = heads_greedy(obs, true);
-  const torch::Tensor q = proposal_values(*critics_.online, obs, all);
+  const torch::Tensor q = proposal_values(*critics_.online, obs, applied ? applied(all) : all);
   torch::Tensor best = std::get<1>(q.max(1));
   if (flying) keep_flying(q, best, *flying, margin);
   return all.index({torch::arange(obs.size(0), torch::kLong), best});
@@ -747,7 +747,7 @@ void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& pro
 }
 
 void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
-                           const SacConfig& config, const nlohmann::json& provenance,
+                           const SacConfig& config, const nlohmann::json& provenance, double margin,
                            const std::string& dir) {
   std::string among;
   for (std::size_t k = 0; k < heads.size(); ++k) {
@@ -762,7 +762,7 @@ void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critic
   meta["heads"] = heads.size();
   // The meta last: a folder is a switching policy once its actor.json says so.
   sim::write_file_atomically(fs::path(dir) / "select.json",
-                             nlohmann::json{{"among", among}}.dump() + "\n");
+                             nlohmann::json{{"among", among}, {"margin", margin}}.dump() + "\n");
   sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
 }
 

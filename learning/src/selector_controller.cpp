@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -133,17 +134,31 @@ std::vector<std::string> split_members(const std::string& among) {
   }
 }
 
-// The members a folder names for itself in select.json ({"among": "a+b"}), else the default.
-std::string folder_members(const std::string& dir) {
+// How a folder says it is flown (select.json: {"among": "a+b", "margin": m}, the margin
+// optional), else the defaults.
+struct FolderSwitch {
+  std::string among = "actor+pid_apf+sac";
+  double margin = kDefaultSwitchMargin;
+};
+
+FolderSwitch folder_switch(const std::string& dir) {
   const std::filesystem::path file = std::filesystem::path(dir) / "select.json";
-  if (!std::filesystem::exists(file)) return "actor+pid_apf+sac";
+  FolderSwitch s;
+  if (!std::filesystem::exists(file)) return s;
   try {
     std::ifstream in(file);
-    return nlohmann::json::parse(in).at("among").get<std::string>();
+    const nlohmann::json j = nlohmann::json::parse(in);
+    s.among = j.at("among").get<std::string>();
+    s.margin = j.value("margin", kDefaultSwitchMargin);
   } catch (const std::exception& e) {
-    throw controllers::ConfigError(file.string() + ": expected {\"among\": \"member+member\"} (" +
-                                   e.what() + ")");
+    throw controllers::ConfigError(
+        file.string() + ": expected {\"among\": \"member+member\", \"margin\": number} (" +
+        e.what() + ")");
   }
+  if (!(s.margin >= 0) || !std::isfinite(s.margin))
+    throw controllers::ConfigError(file.string() + ": margin " + std::to_string(s.margin) +
+                                   ": expected a number >= 0");
+  return s;
 }
 
 // A relative path (a name with a '/') as seen from `dir`; other names as they are.
@@ -171,7 +186,8 @@ void register_selector_controller(controllers::Registry& registry) {
   registry.add(
       "select",
       "the critics of a policy folder choose, every decision, which of several controllers flies "
-      "(parameters model, among: names joined by '+'; a folder's select.json may name its own; "
+      "(parameters model, among: names joined by '+'; a folder's select.json may name its own, "
+      "and its margin; margin: how much more another must be worth to take over, default 1; "
       "critics: policy folders joined by '+' whose critics' values are averaged, default model)",
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();
@@ -179,8 +195,10 @@ void register_selector_controller(controllers::Registry& registry) {
         // The folder's own list is read only when `among` does not replace it; paths in it are
         // relative to the folder, as the folder travels with them.
         const bool own_list = !p.has("among");
-        const std::string among = own_list ? folder_members(dir) : p.text("among", "");
-        const double margin = p.number_in("margin", kDefaultSwitchMargin, 0.0, 1e9);
+        // An explicit `among` replaces the folder's switch, its margin too.
+        const FolderSwitch own_switch = own_list ? folder_switch(dir) : FolderSwitch{};
+        const std::string among = own_list ? own_switch.among : p.text("among", "");
+        const double margin = p.number_in("margin", own_switch.margin, 0.0, 1e9);
         // The model folder's own critics, unless `critics` names others (checked here, as the
         // loader's message would name the model folder).
         const bool other_critics = p.has("critics");

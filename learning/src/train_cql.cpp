@@ -25,7 +25,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   c.source = path;
   check_keys(root,
              {"validation", "seed", "total_updates", "eval_every", "checkpoint_every", "threads",
-              "sac", "cql", "iql", "clone_sources", "heads"},
+              "sac", "cql", "iql", "clone_sources", "heads", "switch_margin"},
              path, "");
   read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
@@ -33,6 +33,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   read(root, "eval_every", c.eval_every, path);
   read(root, "checkpoint_every", c.checkpoint_every, path);
   read(root, "threads", c.threads, path);
+  read(root, "switch_margin", c.switch_margin, path);
   if (c.total_updates < 1 || c.eval_every < 1 || c.checkpoint_every < 1 || c.threads < 1)
     throw std::runtime_error(path + ": counts must be >= 1");
   if (const YAML::Node names = root["clone_sources"]; names.IsDefined()) {
@@ -108,6 +109,14 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
                                ": heads and clone_sources: each head clones its own sources; "
                                "give one of the two");
     c.cql.heads = static_cast<int>(c.heads.size());
+  }
+  if (const YAML::Node m = root["switch_margin"]; m.IsDefined()) {
+    const std::string where = path + ":" + std::to_string(m.Mark().line + 1) + ": switch_margin: ";
+    if (c.heads.empty())
+      throw std::runtime_error(where +
+                               "the margin of a switch between heads, used only with heads");
+    if (!(c.switch_margin >= 0) || !std::isfinite(c.switch_margin))
+      throw std::runtime_error(where + "expected a number >= 0 (critics' units)");
   }
   missions::load_suite(c.validation_suite);  // fail now, not an hour in
   return c;
@@ -288,7 +297,8 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     std::vector<Actor*> heads;
     for (int k = 0; k < agent.heads(); ++k)
       heads.push_back(&agent.policy(k));
-    save_switching_policy(heads, agent.critics(), c.sac, prov, (out / "policy").string());
+    save_switching_policy(heads, agent.critics(), c.sac, prov, c.switch_margin,
+                          (out / "policy").string());
   };
 
   UpdateStats last;
@@ -330,11 +340,11 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
     }
     if (result.updates % c.eval_every == 0 || result.updates == c.total_updates) {
       // Flown as `select` flies the saved policy: a head keeps the vehicle until another is
-      // worth the default margin more.
+      // worth the margin more, each head's action valued as the vehicle would apply it.
       std::vector<std::int64_t> flying;
-      const EvalResult e = evaluate_policy(
-          [&](const torch::Tensor& obs) {
-            return agent.switch_greedy(obs, &flying, kDefaultSwitchMargin);
+      const EvalResult e = evaluate_decision(
+          [&](const torch::Tensor& obs, const AppliedActions& applied) {
+            return agent.switch_greedy(obs, &flying, c.switch_margin, applied);
           },
           c.validation_suite, c.validation_episodes, {}, c.sac.action_repeat);
       char row[256];

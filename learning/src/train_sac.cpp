@@ -159,12 +159,13 @@ TrainSacConfig load_train_sac_config(const std::string& path) {
 
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
                            const RewardSettings& reward, int action_repeat) {
-  return evaluate_policy([&](const torch::Tensor& in) { return actor->greedy(in); }, suite,
-                         episodes, reward, action_repeat);
+  return evaluate_decision(
+      [&](const torch::Tensor& in, const AppliedActions&) { return actor->greedy(in); }, suite,
+      episodes, reward, action_repeat);
 }
 
-EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suite, int episodes,
-                           const RewardSettings& reward, int action_repeat) {
+EvalResult evaluate_decision(const GreedyDecision& decide, const std::string& suite, int episodes,
+                             const RewardSettings& reward, int action_repeat) {
   const missions::ScenarioFamily family = missions::load_suite(suite);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::vector<std::unique_ptr<Environment>> envs;
@@ -175,6 +176,18 @@ EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suit
     obs.push_back(envs.back()->reset(missions::generate_mission(family, i)));
   }
   std::vector<bool> done(static_cast<std::size_t>(episodes), false);
+  const AppliedActions applied = [&](const torch::Tensor& actions) {
+    torch::Tensor out = actions.contiguous().clone();
+    auto v = out.accessor<float, 3>();  // [episode, candidate, channel]
+    for (long i = 0; i < out.size(0); ++i)
+      for (long k = 0; k < out.size(1); ++k) {
+        const Action x =
+            envs[static_cast<std::size_t>(i)]->applied_action({v[i][k][0], v[i][k][1], v[i][k][2]});
+        for (int j = 0; j < kActionWidth; ++j)
+          v[i][k][j] = x[static_cast<std::size_t>(j)];
+      }
+    return out;
+  };
   torch::NoGradGuard guard;
   torch::Tensor a;
   for (int step = 0, remaining = episodes; remaining > 0; ++step) {
@@ -182,7 +195,7 @@ EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suit
       torch::Tensor in = torch::empty({episodes, kObservationWidth});
       for (int i = 0; i < episodes; ++i)
         std::copy(obs[i].begin(), obs[i].end(), in[i].data_ptr<float>());
-      a = decide(in).contiguous();
+      a = decide(in, applied).contiguous();
     }
     const float* av = a.data_ptr<float>();
     for (int i = 0; i < episodes; ++i) {

@@ -57,6 +57,9 @@ class Environment {
   Observation reset(const missions::Mission& mission);
   Observation reset(const missions::Mission& mission, const maps::WorldMap& world);
   EnvStep step(const Action& action);
+  // The increment `action` would apply from here, after the vehicle's limits: what a dataset
+  // records, and so what the critics learned to value.
+  Action applied_action(const Action& action) const;
 
   const missions::Episode& episode() const { return *episode_; }
   const missions::Mission& mission() const { return mission_; }

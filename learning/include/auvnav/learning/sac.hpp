@@ -3,6 +3,7 @@
 // pieces.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -113,6 +114,10 @@ struct UpdateStats {
   double value_loss = 0;               // IQL only: the expectile loss of V
 };
 
+// Maps actions [N, K, A] to the increments the vehicle would apply from each row's held
+// actuators, after its limits.
+using AppliedActions = std::function<torch::Tensor(const torch::Tensor&)>;
+
 class SacAgent {
  public:
   // At most one of cql and iql enabled.
@@ -146,9 +151,11 @@ class SacAgent {
   // The switching policy's greedy actions [N, A]: each head's (policy(k)) mean, the one of
   // highest min over the online critics taken for each row. With `flying` (the head each row
   // flies, -1 or absent: none yet; updated), a row keeps its head unless another is worth more
-  // than `margin`, as `select` flies the saved policy.
+  // than `margin`, as `select` flies the saved policy. With `applied` (proposals [N, K, A] to
+  // the increments the vehicle would apply after its limits), the critics value those, as
+  // `select` does; the head's own action is returned either way.
   torch::Tensor switch_greedy(const torch::Tensor& obs, std::vector<std::int64_t>* flying = nullptr,
-                              double margin = 0);
+                              double margin = 0, const AppliedActions& applied = {});
   const SacConfig& config() const { return config_; }
   double alpha() const { return log_alpha_.exp().item<double>(); }
 
@@ -237,9 +244,10 @@ void save_critics(EnsembleMlp& critics, const std::string& dir);
 EnsembleMlp load_critics(const std::string& dir);
 // A switching policy of several heads (CqlConfig::heads) as `select` flies it: head-K/ policy
 // folders, the critics that choose (critics.pt), actor.json without an actor of its own (its
-// "heads" says how many; load_actor refuses it) and select.json naming the heads as members.
+// "heads" says how many; load_actor refuses it) and select.json naming the heads as members and
+// the margin a head must be worth to take over.
 void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
-                           const SacConfig& config, const nlohmann::json& provenance,
+                           const SacConfig& config, const nlohmann::json& provenance, double margin,
                            const std::string& dir);
 // The action repeat a shipped policy was trained with (1 when actor.json does not say).
 int load_action_repeat(const std::string& dir);

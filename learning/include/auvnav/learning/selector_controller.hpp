@@ -16,17 +16,17 @@
 namespace auvnav::learning {
 
 // How much more, in the critics' units, another member must be worth to take over from the one
-// flying, unless `margin` says otherwise; training evaluates a switching policy with it too.
+// flying, unless `margin` says otherwise; train-cql's switch_margin by default.
 inline constexpr double kDefaultSwitchMargin = 1.0;
 
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
 // among, members joined by '+': controller names, "actor" for the folder's own actor, or a
 // path with a '/' to another policy folder (e.g. models/x), or a sub-folder of the model folder
-// that is no controller's name; default the folder's select.json ({"among": "..."}) if it has
-// one, else "actor+pid_apf+sac"; margin,
-// how much more in the critics' units another member must be worth to take over, default 1, chosen
-// for models/iql on validation_dynamic.yaml). Members are built by the registry that builds
-// `select` (Registry::creating), with their default parameters.
+// that is no controller's name; default the folder's select.json ({"among": "...", "margin": m})
+// if it has one, else "actor+pid_apf+sac"; margin, how much more in the critics' units another
+// member must be worth to take over, default the margin of the select.json that gives the
+// members, else 1, chosen for models/iql on validation_dynamic.yaml). Members are built by the
+// registry that builds `select` (Registry::creating), with their default parameters.
 void register_selector_controller(controllers::Registry& registry);
 
 }  // namespace auvnav::learning

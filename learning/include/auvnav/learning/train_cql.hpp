@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <auvnav/learning/sac.hpp>
+#include <auvnav/learning/selector_controller.hpp>
 #include <auvnav/learning/train_sac.hpp>
 
 namespace auvnav::learning {
@@ -33,6 +34,9 @@ struct TrainCqlConfig {
   // The sources of each actor head (CqlConfig::heads), two or more heads, each source in at most
   // one; rows of sources in none train only the critics. Empty: the one actor of the paper.
   std::vector<std::vector<std::string>> heads;
+  // With heads: how much more another head must be worth to take over from the one flying, in
+  // training's evaluation and as the saved folder flies (its select.json).
+  double switch_margin = kDefaultSwitchMargin;
 };
 
 // Reads a CQL config (docs/learning.md); an empty path gives the defaults (Table 2, beta 5).

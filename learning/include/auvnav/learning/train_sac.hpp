@@ -70,9 +70,10 @@ struct EvalResult {
 // `action_repeat` as the policy was trained with (actor.json).
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
                            const RewardSettings& reward, int action_repeat = 1);
-// The same for any batched greedy decision, observations [N, 30] to actions [N, 3].
-using GreedyDecision = std::function<torch::Tensor(const torch::Tensor&)>;
-EvalResult evaluate_policy(const GreedyDecision& decide, const std::string& suite, int episodes,
-                           const RewardSettings& reward, int action_repeat = 1);
+// The same for any batched greedy decision, observations [N, 30] to actions [N, 3], given what
+// each episode's vehicle would apply of candidate actions [N, K, 3] (a switch values those).
+using GreedyDecision = std::function<torch::Tensor(const torch::Tensor&, const AppliedActions&)>;
+EvalResult evaluate_decision(const GreedyDecision& decide, const std::string& suite, int episodes,
+                             const RewardSettings& reward, int action_repeat = 1);
 
 }  // namespace auvnav::learning
