@@ -2,6 +2,7 @@
 // updates and files, and resume giving the same result as an uninterrupted run.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -389,7 +390,7 @@ TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.parallel_envs = 8;
   c.start_steps = 400;
   c.updates_per_step = 0.25;
-  c.eval_every = 100000;
+  c.eval_every = 400;
   c.checkpoint_every = 100000;
   c.replay_capacity = 5000;
   c.sac = tiny();
@@ -401,8 +402,23 @@ TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   TrainSacConfig half = c;
   half.total_env_steps = 800;
   train_sac(half, (root / "resumed").string(), false, "test");
+  {  // what a kill after 1200 steps leaves behind the checkpoint at 800, the last row cut short
+    std::ofstream eval(root / "resumed" / "eval.csv", std::ios::app);
+    eval << "1200,99,99,0,0,0,0,0,0\n12";
+  }
   const TrainResult r = train_sac(c, (root / "resumed").string(), true, "test");
   EXPECT_EQ(r.env_steps, 1600);
+  // The resumed run's evaluations are the uninterrupted run's, each once (wall_s aside).
+  auto rows = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);)
+      out.push_back(line.substr(0, line.rfind(',')));
+    return out;
+  };
+  const std::vector<std::string> straight = rows(root / "straight" / "eval.csv");
+  EXPECT_EQ(straight.size(), 5u);  // the header and 400, 800, 1200, 1600 steps
+  EXPECT_EQ(rows(root / "resumed" / "eval.csv"), straight);
   Actor a = load_actor((root / "straight" / "policy").string());
   Actor b = load_actor((root / "resumed" / "policy").string());
   const auto pa = a->parameters(), pb = b->parameters();
