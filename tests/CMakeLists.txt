@@ -23,7 +23,8 @@ add_library(test_bad_version_plugin MODULE plugin/bad_version_plugin.cpp)
 auvnav_test(test_missions test_missions.cpp LIBS auvnav::missions)
 add_dependencies(test_missions test_bad_version_plugin)
 target_compile_definitions(test_missions PRIVATE
-  AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>")
+  AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>"
+  AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 auvnav_test(test_controller_contract test_controller_contract.cpp LIBS auvnav::learning)
 target_compile_options(test_controller_contract PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_paper_scenes test_paper_scenes.cpp LIBS auvnav::missions)

@@ -318,6 +318,50 @@ TEST(Suite, MissionsAreReproducibleIndependentAndPlacedAsAsked) {
   }
 }
 
+// How far the nearest moving sphere begins (t = 0) beyond keep_clear + 1 m of the start.
+double start_margin(const Mission& m, double keep_clear) {
+  double worst = 1e9;
+  for (const maps::MovingSphere& s : m.world.moving)
+    worst = std::min(
+        worst, (s.motion->position(0.0) - m.start.position).norm() - s.radius - keep_clear - 1);
+  return worst;
+}
+
+// Without start_clear, a moving sphere's phase may begin it on the start (some of the paper's
+// benchmark tasks began in contact); with it, every one begins as far off as static spheres
+// are placed, and the tasks that were clear anyway stay the same.
+TEST(Suite, StartClearKeepsMovingSpheresOffTheStartAtTimeZero) {
+  const ScenarioFamily old = load_suite(AUVNAV_EXAMPLES_DIR "/suites/validation_dynamic.yaml");
+  ASSERT_FALSE(old.moving_start_clear);
+  ScenarioFamily clear = old;
+  clear.moving_start_clear = true;
+  int crowded = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Mission before = generate_mission(old, i), after = generate_mission(clear, i);
+    ASSERT_EQ(after.world.moving.size(), 3u) << i;
+    EXPECT_GE(start_margin(after, clear.keep_clear), 0.0) << i;
+    if (start_margin(before, old.keep_clear) < 0) {
+      ++crowded;
+    } else {
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_EQ(before.world.moving[k].motion->position(0.0),
+                  after.world.moving[k].motion->position(0.0))
+            << i;
+    }
+  }
+  EXPECT_GT(crowded, 3);  // about 4 % of tasks
+  EXPECT_TRUE(load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml").moving_start_clear);
+  try {
+    const std::string text =
+        "suite: x\ngenerate:\n  moving_spheres: {count: 1, start_clear: maybe}\n";
+    parse_suite(text, "s.yaml");
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_TRUE(mentions(e.problems(), "start_clear")) << e.what();
+    EXPECT_TRUE(mentions(e.problems(), "expected true or false")) << e.what();
+  }
+}
+
 TEST(Suite, BadSuitesAreRefusedWithTheKey) {
   try {
     parse_suite("suite: x\nepisodes: 0\ngenerate: {targets: {count: 1}}\n", "s.yaml");

@@ -93,6 +93,8 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
       try {
         auto track = std::make_shared<maps::BackAndForth>(maps::back_and_forth_within(
             m.world.bounds, c, random_unit(rng), r, speed, rng.uniform()));
+        const double off_start = (track->position(0.0) - m.start.position).norm();
+        if (f.moving_start_clear && off_start < r + f.keep_clear + 1.0) continue;
         m.world.moving.push_back({r, track});
         break;
       } catch (const std::invalid_argument&) {
@@ -214,14 +216,15 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
         f.keep_clear = *v;
     }
     if (const YAML::Node s = g["moving_spheres"];
-        s.IsDefined() &&
-        r.expect_map(s, "generate.moving_spheres", {"count", "across_path", "radius", "speed"})) {
+        s.IsDefined() && r.expect_map(s, "generate.moving_spheres",
+                                      {"count", "across_path", "radius", "speed", "start_clear"})) {
       if (auto n = r.number(s, "count", "generate.moving_spheres", false, 0, 1e4))
         f.moving_spheres = static_cast<int>(*n);
       if (auto n = r.number(s, "across_path", "generate.moving_spheres", false, 0, 1e4))
         f.moving_across_path = static_cast<int>(*n);
       range(s, "radius", "generate.moving_spheres", f.moving_radius);
       range(s, "speed", "generate.moving_spheres", f.moving_speed);
+      if (auto v = r.flag(s, "start_clear", "generate.moving_spheres")) f.moving_start_clear = *v;
     }
     if (const YAML::Node c = g["current"];
         c.IsDefined() && r.expect_map(c, "generate.current", {"speed"})) {

@@ -38,6 +38,10 @@ struct ScenarioFamily {
   int moving_across_path = 0;  // how many of them cross the straight legs
   Range moving_radius{2, 4};
   Range moving_speed{0.3, 1.2};
+  // Moving spheres begin (t = 0) keep_clear + 1 m off the start, as static ones are placed.
+  // Without it (the suites that models/ were trained and chosen on) a track's phase may put one
+  // on the start: 39 of dynamic100's first 1000 tasks, 8 of them in contact at the first step.
+  bool moving_start_clear = false;
   double keep_clear = 3.0;  // m of water kept around the start and every target
 
   Range current_speed{0, 0};  // m/s, horizontal, random direction
