@@ -249,6 +249,7 @@ TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
   auto flown = registry.create_from_spec("select:model=" + (out / "policy").string());
   const missions::ScenarioFamily family = missions::load_suite(c.validation_suite);
   int successes = 0, collisions = 0, timeouts = 0;
+  long switches = 0;
   double path = 0, clearance = 0;
   for (int i = 0; i < c.validation_episodes; ++i) {
     const missions::Mission m = missions::generate_mission(family, i);
@@ -259,6 +260,7 @@ TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
     successes += s.status == missions::EpisodeStatus::success;
     collisions += s.status == missions::EpisodeStatus::collision;
     timeouts += s.status == missions::EpisodeStatus::timeout;
+    switches += std::stol(s.controller_note.substr(s.controller_note.find("switches=") + 9));
     path += s.path_length / c.validation_episodes;
     clearance += s.min_clearance / c.validation_episodes;
   }
@@ -266,6 +268,7 @@ TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
   std::snprintf(expected, sizeof expected, "20,%d,%d,%d,%d,%.3f,%.3f,", c.validation_episodes,
                 successes, collisions, timeouts, path, clearance);
   EXPECT_EQ(row.rfind(expected, 0), 0u) << "eval.csv: " << row << "\nselect: " << expected;
+  EXPECT_GT(switches, 0) << "no switch: the rows would agree whatever the valuing";
   fs::remove_all(out);
 }
 
@@ -325,7 +328,7 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
            {"heads: [[sac], []]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [[sac], [pid_apf]]\niql: {temperature: 3}\n", "heads: a CQL option"},
            {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"},
-           {"switch_margin: 1\n", ":1: switch_margin: the margin of a switch between heads"},
+           {"switch_margin: 1\n", ":1: switch_margin: given without heads"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: -1\n",
             ":2: switch_margin: expected a number >= 0"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: wide\n", "switch_margin"}}) {

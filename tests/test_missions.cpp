@@ -350,7 +350,10 @@ TEST(Suite, StartClearKeepsMovingSpheresOffTheStartAtTimeZero) {
     }
   }
   EXPECT_GT(crowded, 3);  // about 4 % of tasks
-  EXPECT_TRUE(load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml").moving_start_clear);
+  for (const char* benchmark : {"dynamic100", "currents", "disturbances", "multi_target"})
+    EXPECT_TRUE(load_suite(std::string(AUVNAV_EXAMPLES_DIR "/suites/") + benchmark + ".yaml")
+                    .moving_start_clear)
+        << benchmark;
   try {
     const std::string text =
         "suite: x\ngenerate:\n  moving_spheres: {count: 1, start_clear: maybe}\n";

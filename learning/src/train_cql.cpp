@@ -113,8 +113,7 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
   if (const YAML::Node m = root["switch_margin"]; m.IsDefined()) {
     const std::string where = path + ":" + std::to_string(m.Mark().line + 1) + ": switch_margin: ";
     if (c.heads.empty())
-      throw std::runtime_error(where +
-                               "the margin of a switch between heads, used only with heads");
+      throw std::runtime_error(where + "given without heads (only a switching policy has one)");
     if (!(c.switch_margin >= 0) || !std::isfinite(c.switch_margin))
       throw std::runtime_error(where + "expected a number >= 0 (critics' units)");
   }
@@ -294,6 +293,7 @@ TrainResult train_cql(const TrainCqlConfig& c, const std::string& dataset_path,
       return;
     }
     prov["heads"] = c.heads;
+    prov["switch_margin"] = c.switch_margin;
     std::vector<Actor*> heads;
     for (int k = 0; k < agent.heads(); ++k)
       heads.push_back(&agent.policy(k));
