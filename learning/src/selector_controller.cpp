@@ -189,7 +189,8 @@ void register_selector_controller(controllers::Registry& registry) {
       "select",
       "the critics of a policy folder choose, every decision, which of several controllers flies "
       "(parameters model, among: names joined by '+'; a folder's select.json may name its own, "
-      "and its margin; margin: how much more another must be worth to take over, default 1; "
+      "and its margin; margin: how much more another must be worth to take over, default the "
+      "folder's, else 1; "
       "critics: policy folders joined by '+' whose critics' values are averaged, default model)",
       [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
         const controllers::Registry& registry = controllers::Registry::creating();

@@ -27,12 +27,17 @@ double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p) {
   return (maps::closest_point_on_segment(a, b, p) - p).norm();
 }
 
+// The water kept around the start, for static spheres and (start_clear) moving ones at t = 0.
+bool clear_of_start(const Mission& m, const Vec3& c, double r, double keep_clear) {
+  return (c - m.start.position).norm() >= r + keep_clear + 1.0;
+}
+
 // Keeps obstacles off the start and the targets, and inside the workspace.
 bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
   const maps::Bounds& b = m.world.bounds;
   if (!(c.array() - r >= b.min.array()).all() || !(c.array() + r <= b.max.array()).all())
     return false;
-  if ((c - m.start.position).norm() < r + keep_clear + 1.0) return false;
+  if (!clear_of_start(m, c, r, keep_clear)) return false;
   for (const MissionTarget& t : m.targets) {
     if ((c - t.target.position).norm() < r + keep_clear + t.target.capture_radius) return false;
   }
@@ -93,8 +98,8 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
       try {
         auto track = std::make_shared<maps::BackAndForth>(maps::back_and_forth_within(
             m.world.bounds, c, random_unit(rng), r, speed, rng.uniform()));
-        const double off_start = (track->position(0.0) - m.start.position).norm();
-        if (f.moving_start_clear && off_start < r + f.keep_clear + 1.0) continue;
+        if (f.moving_start_clear && !clear_of_start(m, track->position(0.0), r, f.keep_clear))
+          continue;
         m.world.moving.push_back({r, track});
         break;
       } catch (const std::invalid_argument&) {
