@@ -330,7 +330,9 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
            {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"},
            {"switch_margin: 1\n", ":1: switch_margin: given without heads"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: -1\n",
-            ":2: switch_margin: expected a number >= 0"},
+            ":2: switch_margin: expected a number in [0, 1e9]"},
+           {"heads: [[sac], [pid_apf]]\nswitch_margin: 2e9\n",
+            ":2: switch_margin: expected a number in [0, 1e9]"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: wide\n", "switch_margin"}}) {
     const fs::path f = config_file(text);
     const std::string said = message_of([&] { load_train_cql_config(f.string()); });

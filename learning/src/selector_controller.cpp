@@ -134,8 +134,6 @@ std::vector<std::string> split_members(const std::string& among) {
   }
 }
 
-constexpr double kMaxMargin = 1e9;  // "never switch", finite so that sums stay numbers
-
 // How a folder says it is flown (select.json: {"among": "a+b", "margin": m}, the margin
 // optional), else the defaults.
 struct FolderSwitch {
@@ -157,7 +155,7 @@ FolderSwitch folder_switch(const std::string& dir) {
         file.string() + ": expected {\"among\": \"member+member\", \"margin\": number} (" +
         e.what() + ")");
   }
-  if (!(s.margin >= 0 && s.margin <= kMaxMargin))
+  if (!(s.margin >= 0 && s.margin <= kMaxSwitchMargin))
     throw controllers::ConfigError(file.string() + ": margin " + nlohmann::json(s.margin).dump() +
                                    ": expected a number in [0, 1e9], as the margin parameter");
   return s;
@@ -201,7 +199,7 @@ void register_selector_controller(controllers::Registry& registry) {
         // An explicit `among` replaces the folder's switch, its margin too.
         const FolderSwitch own_switch = own_list ? folder_switch(dir) : FolderSwitch{};
         const std::string among = own_list ? own_switch.among : p.text("among", "");
-        const double margin = p.number_in("margin", own_switch.margin, 0.0, kMaxMargin);
+        const double margin = p.number_in("margin", own_switch.margin, 0.0, kMaxSwitchMargin);
         // The model folder's own critics, unless `critics` names others (checked here, as the
         // loader's message would name the model folder).
         const bool other_critics = p.has("critics");

@@ -114,8 +114,10 @@ TrainCqlConfig load_train_cql_config(const std::string& path) {
     const std::string where = path + ":" + std::to_string(m.Mark().line + 1) + ": switch_margin: ";
     if (c.heads.empty())
       throw std::runtime_error(where + "given without heads (only a switching policy has one)");
-    if (!(c.switch_margin >= 0) || !std::isfinite(c.switch_margin))
-      throw std::runtime_error(where + "expected a number >= 0 (critics' units)");
+    if (!(c.switch_margin >= 0 && c.switch_margin <= kMaxSwitchMargin))
+      throw std::runtime_error(where +
+                               "expected a number in [0, 1e9] (critics' units), as "
+                               "select's margin");
   }
   missions::load_suite(c.validation_suite);  // fail now, not an hour in
   return c;
