@@ -18,6 +18,7 @@
 #include <auvnav/learning/policy_controller.hpp>
 #include <auvnav/learning/torchscript.hpp>
 #include <auvnav/learning/train_cql.hpp>
+#include <auvnav/learning/train_sac.hpp>
 #include <auvnav/missions/scenario.hpp>
 
 #include "offline_fixtures.hpp"
@@ -352,6 +353,29 @@ TEST(TrainCql, RefusesADatasetWithMissingKeysBeforeTraining) {
                std::runtime_error);
   EXPECT_FALSE(fs::exists(out / "train.csv"));
   fs::remove(bad);
+}
+
+// The configs that the models' READMEs name as their training commands must keep loading, or
+// those commands stop reproducing the models. A bfloat16 config may be refused, by name, only on
+// a CPU without bfloat16 matrix instructions. Sweeps are the sweep command's (tested there).
+TEST(TrainingExamples, EveryConfigLoads) {
+  int loaded = 0;
+  for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || name.rfind("sweep_", 0) == 0) continue;
+    SCOPED_TRACE(name);
+    const std::string said = message_of([&] {
+      if (name.rfind("sac", 0) == 0)
+        load_train_sac_config(entry.path().string());
+      else
+        load_train_cql_config(entry.path().string());
+    });
+    if (!cpu_has_bf16_matmul() && said.find("sac.bfloat16: this CPU has no") != std::string::npos)
+      continue;
+    EXPECT_EQ(said, "(nothing thrown)");
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 10);
 }
 
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <unistd.h>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -357,31 +359,61 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
   fs::remove_all(out);
 }
 
-// The shipped switching CQL policy: a select folder of two heads that says how it was made,
-// refused as a single actor, and flown through the paper's multi-target mission (Fig. 13) to
-// every target, with no collision.
-TEST(CqlHeads, TheShippedSwitchFliesTheMultiTargetMission) {
-  const std::string dir = AUVNAV_MODELS_DIR "/cql_heads";
-  std::ifstream meta_file(dir + "/actor.json");
-  const nlohmann::json meta = nlohmann::json::parse(meta_file);
-  EXPECT_EQ(meta.at("heads"), 2);
-  EXPECT_EQ(meta.at("provenance").at("algorithm"), "cql");
-  EXPECT_EQ(meta.at("provenance").at("updates"), 110000);
-  std::ifstream select(dir + "/select.json");
-  EXPECT_EQ(nlohmann::json::parse(select).at("among"), "head-0+head-1");
-  EXPECT_THROW(load_actor(dir), std::runtime_error);
+// The shipped switching CQL policies, one recipe with two seeds: each a select folder of two
+// heads that says how it was made, refused as a single actor, and flown through the paper's
+// multi-target mission (Fig. 13) to every target, with no collision.
+TEST(CqlHeads, TheShippedSwitchesFlyTheMultiTargetMission) {
+  for (const auto& [folder, seed] : {std::pair<std::string, int>{"cql_heads", 1},
+                                     std::pair<std::string, int>{"cql_heads_seed2", 2}}) {
+    SCOPED_TRACE(folder);
+    const std::string dir = AUVNAV_MODELS_DIR "/" + folder;
+    std::ifstream meta_file(dir + "/actor.json");
+    const nlohmann::json meta = nlohmann::json::parse(meta_file);
+    EXPECT_EQ(meta.at("heads"), 2);
+    EXPECT_EQ(meta.at("provenance").at("algorithm"), "cql");
+    EXPECT_EQ(meta.at("provenance").at("updates"), 110000);
+    EXPECT_EQ(meta.at("provenance").at("seed"), seed);
+    std::ifstream select(dir + "/select.json");
+    EXPECT_EQ(nlohmann::json::parse(select).at("among"), "head-0+head-1");
+    EXPECT_THROW(load_actor(dir), std::runtime_error);
 
-  controllers::Registry registry;
-  controllers::register_builtin_controllers(registry);
-  register_learning_controllers(registry);
-  auto flown = registry.create_from_spec("select:model=" + dir);
-  const missions::Mission mission =
-      missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig13_multi_target_a.yaml");
-  const missions::EpisodeResult r = missions::run_episode(
-      mission, *flown, std::make_shared<const sim::Remus100>(), maps::WorldMap(mission.world));
-  EXPECT_EQ(r.summary.status, missions::EpisodeStatus::success) << r.summary.detail;
-  EXPECT_EQ(r.summary.targets_reached, r.summary.target_count);
-  EXPECT_GT(r.summary.min_clearance, 0.0);
+    controllers::Registry registry;
+    controllers::register_builtin_controllers(registry);
+    register_learning_controllers(registry);
+    auto flown = registry.create_from_spec("select:model=" + dir);
+    const missions::Mission mission =
+        missions::load_mission(AUVNAV_EXAMPLES_DIR "/missions/fig13_multi_target_a.yaml");
+    const missions::EpisodeResult r = missions::run_episode(
+        mission, *flown, std::make_shared<const sim::Remus100>(), maps::WorldMap(mission.world));
+    EXPECT_EQ(r.summary.status, missions::EpisodeStatus::success) << r.summary.detail;
+    EXPECT_EQ(r.summary.targets_reached, r.summary.target_count);
+    EXPECT_GT(r.summary.min_clearance, 0.0);
+  }
+}
+
+// What a config holds, without its comments: the lines a loader reads.
+std::string settings_of(const std::string& file) {
+  std::ifstream in(AUVNAV_EXAMPLES_DIR "/training/" + file);
+  std::string line, kept;
+  while (std::getline(in, line))
+    if (line.rfind('#', 0) != 0) kept += line + "\n";
+  return kept;
+}
+
+// models/cql_heads_seed2 is models/cql_heads' route with another seed and nothing else: its two
+// configs are seed 1's, line for line, but the seed.
+TEST(CqlHeads, TheSecondSeedsRouteDiffersOnlyInItsSeed) {
+  for (const auto& [seed1, seed2] :
+       {std::pair<std::string, std::string>{"cql_heads_100k.yaml", "cql_heads_100k_seed2.yaml"},
+        std::pair<std::string, std::string>{"cql_heads_anneal_110k.yaml",
+                                            "cql_heads_anneal_110k_seed2.yaml"}}) {
+    SCOPED_TRACE(seed2);
+    std::string expected = settings_of(seed1);
+    const std::size_t at = expected.find("\nseed: 1\n");
+    ASSERT_NE(at, std::string::npos);
+    expected.replace(at, 9, "\nseed: 2\n");
+    EXPECT_EQ(settings_of(seed2), expected);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 # depends on its seed (models/cql_heads is seed 1's run). Only the seed differs:
 #   auvnav train-cql --dataset out/data/pid_noisy2_sac_explore2_dyn3000.h5 \
 #       --config examples/training/cql_heads_100k_seed2.yaml --out DIR
+# then cql_heads_anneal_110k_seed2.yaml with --resume on the same DIR; DIR/policy is then
+# models/cql_heads_seed2 (session 17).
 validation: {suite: ../suites/validation_dynamic.yaml, episodes: 100}
 seed: 2
 total_updates: 100000

@@ -1,5 +1,5 @@
-# Session 17: cql_heads_anneal_110k.yaml with seed 2, the second stage of the seed-2 route (see
-# cql_heads_100k_seed2.yaml). Only the seed differs:
+# Session 17: cql_heads_anneal_110k.yaml with seed 2, the second stage of models/cql_heads_seed2
+# (see cql_heads_100k_seed2.yaml). Only the seed differs:
 #   auvnav train-cql --dataset out/data/pid_noisy2_sac_explore2_dyn3000.h5 \
 #       --config examples/training/cql_heads_100k_seed2.yaml --out DIR
 #   auvnav train-cql --dataset out/data/pid_noisy2_sac_explore2_dyn3000.h5 \
