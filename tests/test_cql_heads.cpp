@@ -400,20 +400,27 @@ std::string settings_of(const std::string& file) {
   return kept;
 }
 
-// models/cql_heads_seed2 is models/cql_heads' route with another seed and nothing else: its two
-// configs are seed 1's, line for line, but the seed.
-TEST(CqlHeads, TheSecondSeedsRouteDiffersOnlyInItsSeed) {
-  for (const auto& [seed1, seed2] :
-       {std::pair<std::string, std::string>{"cql_heads_100k.yaml", "cql_heads_100k_seed2.yaml"},
-        std::pair<std::string, std::string>{"cql_heads_anneal_110k.yaml",
-                                            "cql_heads_anneal_110k_seed2.yaml"}}) {
-    SCOPED_TRACE(seed2);
-    std::string expected = settings_of(seed1);
-    const std::size_t at = expected.find("\nseed: 1\n");
-    ASSERT_NE(at, std::string::npos);
-    expected.replace(at, 9, "\nseed: 2\n");
-    EXPECT_EQ(settings_of(seed2), expected);
+// Every further seed of models/cql_heads' route (cql_heads_100k_seedN.yaml,
+// cql_heads_anneal_110k_seedN.yaml; seed 2 ships as models/cql_heads_seed2) is seed 1's config,
+// line for line, but the seed.
+TEST(CqlHeads, TheRoutesOtherSeedsDifferOnlyInTheirSeed) {
+  int seeds = 0;
+  for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
+    const std::string name = entry.path().filename().string();
+    for (const std::string base : {"cql_heads_100k", "cql_heads_anneal_110k"}) {
+      const std::string prefix = base + "_seed";
+      if (name.rfind(prefix, 0) != 0) continue;
+      SCOPED_TRACE(name);
+      const std::string seed = name.substr(prefix.size(), name.size() - prefix.size() - 5);
+      std::string expected = settings_of(base + ".yaml");
+      const std::size_t at = expected.find("\nseed: 1\n");
+      ASSERT_NE(at, std::string::npos);
+      expected.replace(at, 9, "\nseed: " + seed + "\n");
+      EXPECT_EQ(settings_of(name), expected);
+      ++seeds;
+    }
   }
+  EXPECT_GE(seeds, 2);  // seed 2's two stages at least
 }
 
 }  // namespace

@@ -1,0 +1,19 @@
+# Session 17: cql_heads_100k.yaml with seed 3, a further seed of the two-head recipe (seeds 1 and 2
+# ship as models/cql_heads and models/cql_heads_seed2). Only the seed differs:
+#   auvnav train-cql --dataset out/data/pid_noisy2_sac_explore2_dyn3000.h5 \
+#       --config examples/training/cql_heads_100k_seed3.yaml --out DIR
+# then cql_heads_anneal_110k_seed3.yaml with --resume on the same DIR: the route's end, 110k.
+validation: {suite: ../suites/validation_dynamic.yaml, episodes: 100}
+seed: 3
+total_updates: 100000
+eval_every: 5000
+checkpoint_every: 2500
+threads: 1
+heads:
+  - [pid_apf, "pid_apf:action_noise=0.3:noise_hold=5", "pid_apf:action_noise=0.6:noise_hold=5:noise_seed=1"]
+  - [sac, "sac:explore=true", "sac:explore=true:seed=1"]
+sac: {hidden: 128, layers: 4, actor_lr: 1.0e-4, critic_lr: 1.0e-4, alpha_lr: 1.0e-4, gamma: 0.99,
+      tau: 0.01, target_entropy: -3, batch: 256, action_repeat: 5, bfloat16: false,
+      policy_average: 2.0e-4}
+cql: {weight: 1, sampled_actions: 5, lagrange: false, backup_entropy: false, bc_steps: 5000,
+      reward_scale: 4, bc_weight: 0.1}
