@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -355,27 +356,50 @@ TEST(TrainCql, RefusesADatasetWithMissingKeysBeforeTraining) {
   fs::remove(bad);
 }
 
+// `config` with its critics' passes in float32, as a CPU without bfloat16 matrix instructions
+// has to run it: a copy in a folder beside the suites, since its paths are relative to its own.
+std::string float32_copy(const fs::path& config, const fs::path& dir) {
+  fs::create_directories(dir / "training");
+  if (!fs::exists(dir / "suites"))
+    fs::create_directory_symlink(AUVNAV_EXAMPLES_DIR "/suites", dir / "suites");
+  std::ifstream in(config);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = text.find("bfloat16: true")) != std::string::npos;)
+    text.replace(at, 14, "bfloat16: false");
+  const fs::path copy = dir / "training" / config.filename();
+  std::ofstream(copy) << text;
+  return copy.string();
+}
+
 // The configs that the models' READMEs name as their training commands must keep loading, or
-// those commands stop reproducing the models. A bfloat16 config may be refused, by name, only on
-// a CPU without bfloat16 matrix instructions. Sweeps are the sweep command's (tested there).
+// those commands stop reproducing the models. On a CPU without bfloat16 matrix instructions a
+// bfloat16 config must be refused saying so, and load in float32. Sweep files (sweep_*) name one
+// of these as their base; their per-variant settings are not loaded here.
 TEST(TrainingExamples, EveryConfigLoads) {
+  const fs::path copies =
+      fs::temp_directory_path() / ("auvnav_float32_" + std::to_string(getpid()));
   int loaded = 0;
   for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".yaml" || name.rfind("sweep_", 0) == 0) continue;
     SCOPED_TRACE(name);
-    const std::string said = message_of([&] {
-      if (name.rfind("sac", 0) == 0)
-        load_train_sac_config(entry.path().string());
-      else
-        load_train_cql_config(entry.path().string());
-    });
+    const auto load = [&](const std::string& file) {
+      return message_of([&] {
+        if (name.rfind("sac", 0) == 0)
+          load_train_sac_config(file);
+        else
+          load_train_cql_config(file);
+      });
+    };
+    const std::string said = load(entry.path().string());
     if (!cpu_has_bf16_matmul() && said.find("sac.bfloat16: this CPU has no") != std::string::npos)
-      continue;
-    EXPECT_EQ(said, "(nothing thrown)");
+      EXPECT_EQ(load(float32_copy(entry.path(), copies)), "(nothing thrown)");
+    else
+      EXPECT_EQ(said, "(nothing thrown)");
     ++loaded;
   }
-  EXPECT_GE(loaded, 10);
+  fs::remove_all(copies);
+  EXPECT_GE(loaded, 30);
 }
 
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <unistd.h>
 #include <utility>
@@ -400,27 +401,30 @@ std::string settings_of(const std::string& file) {
   return kept;
 }
 
-// Every further seed of models/cql_heads' route (cql_heads_100k_seedN.yaml,
+// Every further seed of models/cql_heads' route (cql_heads_100k_seedN.yaml with
 // cql_heads_anneal_110k_seedN.yaml; seed 2 ships as models/cql_heads_seed2) is seed 1's config,
-// line for line, but the seed.
+// line for line, but the seed, and comes with both stages.
 TEST(CqlHeads, TheRoutesOtherSeedsDifferOnlyInTheirSeed) {
-  int seeds = 0;
+  std::map<std::string, int> stages_of_seed;
   for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
     const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml") continue;
     for (const std::string base : {"cql_heads_100k", "cql_heads_anneal_110k"}) {
       const std::string prefix = base + "_seed";
       if (name.rfind(prefix, 0) != 0) continue;
       SCOPED_TRACE(name);
-      const std::string seed = name.substr(prefix.size(), name.size() - prefix.size() - 5);
+      const std::string seed = entry.path().stem().string().substr(prefix.size());
       std::string expected = settings_of(base + ".yaml");
       const std::size_t at = expected.find("\nseed: 1\n");
       ASSERT_NE(at, std::string::npos);
       expected.replace(at, 9, "\nseed: " + seed + "\n");
       EXPECT_EQ(settings_of(name), expected);
-      ++seeds;
+      ++stages_of_seed[seed];
     }
   }
-  EXPECT_GE(seeds, 2);  // seed 2's two stages at least
+  EXPECT_EQ(stages_of_seed.count("2"), 1u);  // models/cql_heads_seed2's route
+  for (const auto& [seed, stages] : stages_of_seed)
+    EXPECT_EQ(stages, 2) << "seed " << seed;
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ namespace auvnav::learning {
 inline constexpr double kDefaultSwitchMargin = 1.0;
 // The largest margin accepted anywhere: "never switch", finite so that sums stay numbers.
 inline constexpr double kMaxSwitchMargin = 1e9;
+static_assert(kMaxSwitchMargin == 1e9, "the refusals and docs/learning.md say [0, 1e9]");
 
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
 // among, members joined by '+': controller names, "actor" for the folder's own actor, or a
