@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """The two-head CQL recipe with two seeds. Left: success over the 1000 fresh validation tasks
-(validation_dynamic.yaml --seed 777) at each flown checkpoint of seed 1 (sessions 13, 15, 16:
-runs/f32_*, then the lower-rate branch runs/anneal_*) and seed 2 (this session: runs/seed2_16_*,
-then runs/seed2_anneal_*), beside sac and pid_apf (grey: sac's 95 % interval). Right: each seed's
-route end (110k, models/cql_heads and models/cql_heads_seed2) on the four task sets, beside the
-two sources. Reads only the summary and episodes tables of this folder and of session15-f32-120k
-and cql-session7; writes seeds.png and seeds.svg here."""
+(validation_dynamic.yaml --seed 777) at each flown checkpoint of seed 1 (runs/f32_*: 40k and 60k
+flown in session 16 and stored here, 70k-100k in session 15; then session 15's lower-rate branch,
+runs/anneal_*) and of seed 2 (this session: runs/seed2_16_*, then runs/seed2_anneal_*), beside sac
+and pid_apf (grey: sac's 95 % interval). Right: each seed's route end (110k, models/cql_heads and
+models/cql_heads_seed2) on the four task sets, beside the two sources. Reads only the summary and
+episodes tables of this folder, session15-f32-120k and cql-session7; writes seeds.png and
+seeds.svg here."""
 import csv
 import gzip
 import pathlib
@@ -14,6 +15,7 @@ import re
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "seeds"  # the same ids each run, so the SVG is reproducible
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent
