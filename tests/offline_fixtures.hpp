@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -52,6 +54,12 @@ inline bool same_parameters(torch::nn::Module& x, torch::nn::Module& y) {
   for (std::size_t i = 0; i < px.size(); ++i)
     if (!torch::equal(px[i], py[i])) return false;
   return true;
+}
+
+// A file's whole text.
+inline std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // What `f` threw, or "(nothing thrown)".

@@ -362,8 +362,7 @@ std::string float32_copy(const fs::path& config, const fs::path& dir) {
   fs::create_directories(dir / "training");
   if (!fs::exists(dir / "suites"))
     fs::create_directory_symlink(AUVNAV_EXAMPLES_DIR "/suites", dir / "suites");
-  std::ifstream in(config);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = fixtures::text_of(config);
   for (std::size_t at; (at = text.find("bfloat16: true")) != std::string::npos;)
     text.replace(at, 14, "bfloat16: false");
   const fs::path copy = dir / "training" / config.filename();

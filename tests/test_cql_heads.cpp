@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using fixtures::message_of;
+using fixtures::text_of;
 using fixtures::tiny;
 
 const float kActionOfA[3] = {0.6f, -0.4f, 0.2f};
@@ -281,10 +282,6 @@ TEST(CqlHeads, AResumeWithOtherHeadsIsRefusedKeepingTheRun) {
   const TrainCqlConfig c = two_heads(10);
   const fs::path out = scratch("auvnav_heads_other");
   train_cql(c, two_source_dataset(), out.string(), false, "test");
-  auto text_of = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   // What the run wrote (10 updates: an evaluation and a checkpoint, no train.csv row yet).
   const fs::path checkpoint = out / "checkpoints" / "update-10" / "state.json";
   const std::string curve = text_of(out / "eval.csv"), state = text_of(checkpoint);

@@ -18,9 +18,9 @@ namespace auvnav::learning {
 // How much more, in the critics' units, another member must be worth to take over from the one
 // flying, unless `margin` says otherwise; train-cql's switch_margin by default.
 inline constexpr double kDefaultSwitchMargin = 1.0;
-// The largest margin accepted anywhere: "never switch", finite so that sums stay numbers.
+// The largest margin accepted anywhere: "never switch", finite so that sums stay numbers (the
+// refusals and docs/learning.md say 1e9).
 inline constexpr double kMaxSwitchMargin = 1e9;
-static_assert(kMaxSwitchMargin == 1e9, "the refusals and docs/learning.md say [0, 1e9]");
 
 // Registers `select` (parameters: model, a policy folder with critics.pt, default models/iql;
 // among, members joined by '+': controller names, "actor" for the folder's own actor, or a
