@@ -140,3 +140,18 @@ auvnav_test(test_iql test_iql.cpp LIBS auvnav::learning)
 target_compile_definitions(test_iql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                             AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(test_iql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+# The world families of the suite generator, suites of mission files, ompl_los on the examples.
+auvnav_test(test_world_families test_world_families.cpp LIBS auvnav::missions)
+target_compile_definitions(test_world_families PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# Mission files as a suite, and one task of a suite flown alone.
+add_test(NAME cli_compare_mission_files
+         COMMAND auvnav_cli compare --missions ${PROJECT_SOURCE_DIR}/examples/missions/window_wall.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/missions/pillar_field.yaml --controllers ompl_los,los_pid
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare_missions)
+set_tests_properties(cli_compare_mission_files PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "missions, 2 tasks.*ompl_los +2 +100%")
+add_test(NAME cli_run_suite_task
+         COMMAND auvnav_cli run "${PROJECT_SOURCE_DIR}/examples/suites/walls100.yaml#3" --controller los_pid
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/run_suite_task)
+set_tests_properties(cli_run_suite_task PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "walls100/3 with los_pid: collision")

@@ -120,5 +120,49 @@ TEST(SteepTargetGuard, SpiralsWhileTheTargetIsTooSteepThenAimsAtIt) {
   EXPECT_FALSE(guard.spiralling());
 }
 
+// Hand-computed: path (0,0,0) -> (10,0,0) -> (10,10,0), vehicle at (4,1,0): projection (4,0,0),
+// cross-track 1 m, 5 m ahead along the path is (9,0,0); at (9.5,1,0) the aim turns the corner
+// to (10, 4.5, 0); past the first segment's end (x = 11) the second segment is current.
+TEST(PathFollowing, LookaheadAlongThePathAndAlongTrackSwitching) {
+  const std::vector<Vec3> path{{0, 0, 0}, {10, 0, 0}, {10, 10, 0}};
+  std::size_t segment = 0;
+  PathFollowing f = follow_path(path, segment, 1, Vec3(4, 1, 0), 5.0);
+  EXPECT_EQ(segment, 0u);
+  EXPECT_NEAR(f.cross_track, 1.0, 1e-12);
+  EXPECT_NEAR((f.aim - Vec3(9, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(f.at_end);
+  f = follow_path(path, segment, 1, Vec3(9.5, 1, 0), 5.0);
+  EXPECT_EQ(segment, 0u);
+  EXPECT_NEAR((f.aim - Vec3(10, 4.5, 0)).norm(), 0.0, 1e-12);
+  f = follow_path(path, segment, 1, Vec3(11, 2, 0), 5.0);
+  EXPECT_EQ(segment, 1u);  // the first waypoint was never captured, only passed
+  EXPECT_NEAR(f.cross_track, 1.0, 1e-12);
+  EXPECT_NEAR((f.aim - Vec3(10, 7, 0)).norm(), 0.0, 1e-12);
+  // Never back: behind the second segment's start, the projection clamps to it.
+  f = follow_path(path, segment, 1, Vec3(5, -1, 0), 5.0);
+  EXPECT_EQ(segment, 1u);
+  f = follow_path(path, segment, 1, Vec3(10, 8, 0), 5.0);
+  EXPECT_TRUE(f.at_end);
+  EXPECT_NEAR((f.aim - Vec3(10, 10, 0)).norm(), 0.0, 1e-12);
+}
+
+// A wall as a shape pushes along its face normal wherever the field is evaluated; as the
+// paper's equivalent sphere it would push from one point.
+TEST(Apf, AShapeObstaclePushesAlongItsSurfaceNormal) {
+  const maps::Shape wall = maps::Box{Vec3(10, 0, 0), Vec3(0.5, 20, 20), 0.0};
+  FieldObstacle o;
+  o.shape = &wall;
+  o.radius = 3.0;
+  ApfSettings s;
+  s.vortex = 0.0;
+  s.attraction = 0.0;
+  // 5 m off the face at y = 12: the push is straight back (-x), of eq. 34's size at d = 5.
+  const Vec3 f = apf_force(Vec3(4.5, 12, 0), Vec3(20, 12, 0), {o}, s);
+  const double dd = 5.1, excess = 1.0 / dd - 1.0 / s.influence;
+  EXPECT_NEAR(f.x(), -s.repulsion * 3.0 * excess / (dd * dd) * 1.0, 1e-9);
+  EXPECT_NEAR(f.y(), 0.0, 1e-12);
+  EXPECT_NEAR(f.z(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace auvnav::controllers

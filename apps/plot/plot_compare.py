@@ -67,6 +67,45 @@ def sphere(ax, c, r, color, alpha):
                     color=color, alpha=alpha, linewidth=0)
 
 
+def box_corners(b):
+    """The 8 corners of a box (centre, half extents, yaw about the vertical) in NED."""
+    c, h, yaw = np.array(b["center"]), np.array(b["half_extents"]), b["yaw"]
+    rot = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    return c + (signs * h) @ rot.T
+
+
+def clip(points, bounds):
+    return np.clip(points, bounds[0], bounds[1]) if bounds else points
+
+
+def draw_box(ax, ax_plan, b, bounds):
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    p = clip(box_corners(b), bounds)
+    faces = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
+    ax.add_collection3d(Poly3DCollection([p[f] for f in faces], color="tan", alpha=0.25, lw=0.3,
+                                         edgecolor="saddlebrown"))
+    top = p[[0, 2, 6, 4, 0]]
+    ax_plan.fill(top[:, 0], top[:, 1], color="tan", alpha=0.6, ec="saddlebrown", lw=0.5)
+
+
+def draw_cylinder(ax, ax_plan, c, bounds):
+    centre, axis = np.array(c["center"]), np.array(c["axis"]) / np.linalg.norm(c["axis"])
+    helper = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
+    e1 = np.cross(axis, helper)
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(axis, e1)
+    u, s = np.meshgrid(np.linspace(0, 2 * np.pi, 20), np.linspace(-c["half_length"], c["half_length"], 2))
+    pts = (centre[:, None, None] + axis[:, None, None] * s
+           + c["radius"] * (e1[:, None, None] * np.cos(u) + e2[:, None, None] * np.sin(u)))
+    if bounds:
+        for k in range(3):
+            pts[k] = np.clip(pts[k], bounds[0][k], bounds[1][k])
+    ax.plot_surface(pts[0], pts[1], pts[2], color="slategrey", alpha=0.3, linewidth=0)
+    ax_plan.fill(pts[0].ravel()[np.r_[0:20, 39:19:-1]], pts[1].ravel()[np.r_[0:20, 39:19:-1]],
+                 color="slategrey", alpha=0.6)
+
+
 def trajectory_figure(folder, out):
     scene = json.load(open(os.path.join(folder, "scene.json")))
     tracks = {}
@@ -75,10 +114,17 @@ def trajectory_figure(folder, out):
             with open(os.path.join(folder, f), newline="") as h:
                 # The file name is the controller's spec with '/' and '%' percent-encoded.
                 tracks[urllib.parse.unquote(f[:-4])] = list(csv.DictReader(h))
-    fig = plt.figure(figsize=(13, 5.5))
-    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    fig = plt.figure(figsize=(18, 5.5))
+    ax = fig.add_subplot(1, 3, 1, projection="3d")
+    plan = fig.add_subplot(1, 3, 2)
+    bounds = scene.get("bounds")
     for s in scene["spheres"]:
         sphere(ax, s[:3], s[3], "grey", 0.35)
+        plan.add_patch(plt.Circle(s[:2], s[3], color="grey", alpha=0.5))
+    for b in scene.get("boxes", []):
+        draw_box(ax, plan, b, bounds)
+    for c in scene.get("cylinders", []):
+        draw_cylinder(ax, plan, c, bounds)
     for m in scene["moving"]:
         sphere(ax, m["start"], m["radius"], "tab:red", 0.15)
         ax.plot([m["a"][0], m["b"][0]], [m["a"][1], m["b"][1]], [m["a"][2], m["b"][2]], "r--", lw=1)
@@ -93,7 +139,22 @@ def trajectory_figure(folder, out):
                        ax.get_zlim3d()[1] - ax.get_zlim3d()[0]])
     ax.invert_zaxis()
     ax.legend(loc="upper left", fontsize=8)
-    ax2 = fig.add_subplot(1, 2, 2)
+    # Plan view: the tracks over every obstacle's footprint, moving spheres where they began.
+    for m in scene["moving"]:
+        plan.add_patch(plt.Circle(m["start"][:2], m["radius"], color="tab:red", alpha=0.25))
+        plan.plot([m["a"][0], m["b"][0]], [m["a"][1], m["b"][1]], "r--", lw=1)
+    for name, rows in tracks.items():
+        plan.plot([float(r["x_m"]) for r in rows], [float(r["y_m"]) for r in rows], label=name)
+    plan.scatter([st[0]], [st[1]], marker="s", color="b", s=40)
+    for t in scene["targets"]:
+        plan.scatter([t[0]], [t[1]], marker="^", color="g", s=60)
+    if bounds:
+        plan.set_xlim(bounds[0][0], bounds[1][0])
+        plan.set_ylim(bounds[0][1], bounds[1][1])
+    plan.set_aspect("equal")
+    plan.set(xlabel="north (m)", ylabel="east (m)", title="plan view")
+    plan.grid(alpha=0.3)
+    ax2 = fig.add_subplot(1, 3, 3)
     for name, rows in tracks.items():
         ax2.plot([float(r["time_s"]) for r in rows], [min(float(r["clearance_m"]), 20) for r in rows], label=name)
     ax2.axhline(0, color="k", lw=1)

@@ -18,14 +18,19 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   auto* c = app.add_subcommand("compare",
                                "Fly several controllers over the same seeded missions "
                                "of a suite and compare them");
-  c->add_option("--suite", o.suite, "Suite file (docs/mission-format.md)")->required();
+  auto* suite = c->add_option("--suite", o.suite, "Suite file (docs/mission-format.md)");
+  auto* files = c->add_option("--missions", o.missions,
+                              "Mission files or folders of them (*.yaml), each file one task, "
+                              "instead of a suite");
+  suite->excludes(files);
+  files->excludes(suite);
   c->add_option("--controllers", o.controllers,
                 "Controllers, comma separated (parameters: name:key=value:...)")
       ->delimiter(',')
       ->capture_default_str();
   c->add_option("--plugin", o.plugins, "Shared library registering more controllers (repeatable)");
   c->add_option("--episodes", o.episodes, "Tasks 0..N-1 (default: the suite's count)");
-  c->add_option("--seed", o.seed, "Suite seed (default: the suite's)");
+  c->add_option("--seed", o.seed, "Suite seed (default: the suite's)")->excludes(files);
   c->add_option("--threads", o.threads, "Parallel episodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -52,11 +57,24 @@ nlohmann::json scene_json(const missions::Mission& m) {
   j["start"] = {m.start.position.x(), m.start.position.y(), m.start.position.z()};
   for (const auto& t : m.targets)
     j["targets"].push_back({t.target.position.x(), t.target.position.y(), t.target.position.z()});
+  const auto xyz = [](const sim::Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
   j["spheres"] = nlohmann::json::array();
+  j["boxes"] = nlohmann::json::array();
+  j["cylinders"] = nlohmann::json::array();
   for (const maps::Shape& s : m.world.shapes) {
-    if (const auto* sp = std::get_if<maps::Sphere>(&s))
+    if (const auto* sp = std::get_if<maps::Sphere>(&s)) {
       j["spheres"].push_back({sp->center.x(), sp->center.y(), sp->center.z(), sp->radius});
+    } else if (const auto* b = std::get_if<maps::Box>(&s)) {
+      j["boxes"].push_back(
+          {{"center", xyz(b->center)}, {"half_extents", xyz(b->half_extents)}, {"yaw", b->yaw}});
+    } else if (const auto* c = std::get_if<maps::Cylinder>(&s)) {
+      j["cylinders"].push_back({{"center", xyz(c->center)},
+                                {"axis", xyz(c->axis)},
+                                {"radius", c->radius},
+                                {"half_length", c->half_length}});
+    }
   }
+  j["bounds"] = {xyz(m.world.bounds.min), xyz(m.world.bounds.max)};
   j["moving"] = nlohmann::json::array();
   for (const maps::MovingSphere& ms : m.world.moving) {
     if (const auto* tr = dynamic_cast<const maps::BackAndForth*>(ms.motion.get())) {
@@ -138,7 +156,7 @@ nlohmann::json describe(const CompareOptions& o, const CompareJob& job, const st
                         double wall, const std::string& command_line) {
   missions::ScenarioFamily counted = job.suite;
   counted.episodes = job.settings.episodes;
-  return {{"suite", o.suite},
+  return {{"suite", o.suite.empty() ? job.suite.source : o.suite},
           {"seed", job.suite.seed},
           {"episodes", job.settings.episodes},
           {"straight_line_blocked", missions::count_blocked_lines(counted)},
@@ -170,7 +188,7 @@ int compare_in_parts(const CompareOptions& o, const CompareJob& job, const Proce
   const auto part_dir = [&](int k) { return dir / part_name(k, n); };
   // What a part must match to be kept by --resume: the same comparison, the same split.
   const auto identity = [&](int k) {
-    return nlohmann::json{{"suite", o.suite},
+    return nlohmann::json{{"suite", o.suite.empty() ? job.suite.source : o.suite},
                           {"seed", job.suite.seed},
                           {"episodes", job.settings.episodes},
                           {"controllers", job.settings.controllers},
@@ -229,7 +247,15 @@ int compare_in_parts(const CompareOptions& o, const CompareJob& job, const Proce
 
 int run_compare_command(const CompareOptions& o, const std::string& command_line,
                         const ProcessGroup& group) {
-  CompareJob job{missions::load_suite(o.suite), {}, all_controllers(o.plugins)};
+  if (o.suite.empty() == o.missions.empty())
+    throw std::runtime_error("compare: give --suite FILE or --missions FILES_OR_FOLDERS");
+  CompareJob job{
+      o.missions.empty() ? missions::load_suite(o.suite) : missions::suite_of_missions(o.missions),
+      {},
+      all_controllers(o.plugins)};
+  if (o.episodes > job.suite.episodes && !job.suite.missions.empty())
+    throw std::runtime_error("--episodes " + std::to_string(o.episodes) + ": only " +
+                             std::to_string(job.suite.episodes) + " mission files given");
   if (o.seed >= 0) job.suite.seed = static_cast<std::uint64_t>(o.seed);
   missions::CompareSettings& s = job.settings;
   s.controllers = o.controllers;

@@ -12,6 +12,7 @@ namespace auvnav::apps {
 
 struct CompareOptions {
   std::string suite;
+  std::vector<std::string> missions;  // mission files or folders, each file one task
   std::vector<std::string> controllers{"pid_apf", "ompl_los", "los_pid"};
   std::vector<std::string> plugins;
   int episodes = 0;     // 0: the suite's own count

@@ -1,10 +1,11 @@
 #include "plan_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 
-#include <auvnav/missions/mission.hpp>
+#include <auvnav/missions/scenario.hpp>
 #include <auvnav/planners/benchmark.hpp>
 #include <auvnav/planners/planner.hpp>
 #include <auvnav/sim/files.hpp>
@@ -17,12 +18,23 @@ void add_plan_command(CLI::App& app, PlanOptions& o) {
   auto* plan = app.add_subcommand("plan",
                                   "Plan a global path through a mission's targets (OMPL), "
                                   "or benchmark planners with OMPL's tools");
-  plan->add_option("missions", o.missions, "Mission file(s)")->required();
+  plan->add_option("missions", o.missions, "Mission file(s), or SUITE.yaml#K for task K of a suite")
+      ->required();
   plan->add_option("--planner", o.planner,
                    "RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, PRMstar")
       ->capture_default_str();
   plan->add_option("--time", o.time, "Planning time per leg, s")->capture_default_str();
   plan->add_option("--margin", o.margin, "Safety margin around the hull, m")->capture_default_str();
+  plan->add_option("--turning-radius", o.turning_radius,
+                   "Plan Dubins curves of this radius (m) from the start heading; 0: straight "
+                   "segments")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  plan->add_option("--attempts", o.attempts,
+                   "With --turning-radius: plans drawn, the shortest kept (ompl_los: 8)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  plan->add_option("--seed", o.seed, "Planner seed (default: the mission's; ompl_los: 1)");
   plan->add_flag("--benchmark", o.benchmark,
                  "Run several planners with OMPL's Benchmark and write its log");
   plan->add_option("--planners", o.planners, "Planners for --benchmark")->delimiter(',');
@@ -37,7 +49,7 @@ int run_plan_command(const PlanOptions& o) {
   if (o.benchmark) {
     std::vector<missions::Mission> ms;
     for (const std::string& f : o.missions)
-      ms.push_back(missions::load_mission(f));
+      ms.push_back(missions::load_mission_or_task(f));
     std::vector<std::unique_ptr<maps::WorldMap>> worlds;
     std::vector<planners::BenchmarkExperiment> experiments;
     for (const missions::Mission& m : ms) {
@@ -60,20 +72,24 @@ int run_plan_command(const PlanOptions& o) {
   }
   int failures = 0;
   for (const std::string& file : o.missions) {
-    const missions::Mission m = missions::load_mission(file);
+    const missions::Mission m = missions::load_mission_or_task(file);
     const maps::WorldMap world(m.world);
     planners::OmplPlannerSettings s;
     s.planner = o.planner;
     s.safety_margin = o.margin;
-    s.seed = m.seed;
+    s.turning_radius = o.turning_radius;
+    s.attempts = o.attempts;
+    s.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : m.seed;
     auto planner = planners::make_ompl_planner(world, s);
     std::ostringstream csv;
     csv << "leg,index,x_m,y_m,z_m\n";
     Vec3 a = m.start.position;
+    double heading = m.start.heading;
     double length = 0, straight = 0, clearance = 1e18, time = 0;
     for (std::size_t i = 0; i < m.targets.size(); ++i) {
       const Vec3 b = m.targets[i].target.position;
-      const planners::PlanResult r = planner->plan({a, b, o.time});
+      const planners::PlanResult r = planner->plan({a, b, o.time, heading});
+      heading = r.end_heading;
       std::printf(
           "%s leg %zu: %s, %.1f m (%.2f x straight, %.1f m before simplifying), min clearance %.2f "
           "m, "
@@ -91,7 +107,9 @@ int run_plan_command(const PlanOptions& o) {
       time += r.planning_time + r.simplify_time;
       a = b;
     }
-    const std::string path = (std::filesystem::path(o.out) / (m.name + "-waypoints.csv")).string();
+    std::string stem = m.name;  // a suite's task is named suite/K
+    std::replace(stem.begin(), stem.end(), '/', '-');
+    const std::string path = (std::filesystem::path(o.out) / (stem + "-waypoints.csv")).string();
     sim::write_file_atomically(path, csv.str());
     std::printf("%s: %.1f m (%.2f x straight), min clearance %.2f m, %.1f ms; waypoints in %s\n",
                 m.name.c_str(), length, length / straight, clearance, 1e3 * time, path.c_str());

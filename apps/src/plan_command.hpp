@@ -15,6 +15,9 @@ struct PlanOptions {
                                     "PRMstar"};
   double time = 1.0;
   double margin = 1.0;
+  double turning_radius = 0.0;
+  int attempts = 1;
+  long long seed = -1;  // -1: the mission's
   bool benchmark = false;
   int runs = 20;
   std::string out = "out/plan";

@@ -7,6 +7,7 @@
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/results.hpp>
+#include <auvnav/missions/scenario.hpp>
 
 #include "all_controllers.hpp"
 
@@ -16,7 +17,10 @@ void add_run_command(CLI::App& app, RunOptions& o) {
   auto* run = app.add_subcommand("run",
                                  "Fly a mission file: targets in order, until success, "
                                  "collision, timeout or divergence");
-  run->add_option("mission", o.mission, "Mission file (YAML, docs/mission-format.md)")->required();
+  run->add_option(
+         "mission", o.mission,
+         "Mission file (YAML, docs/mission-format.md), or SUITE.yaml#K for task K of a suite")
+      ->required();
   run->add_option("--controller", o.controller,
                   "Controller, instead of the mission's (name or name:key=value:...)");
   run->add_option("--plugin", o.plugins,
@@ -26,7 +30,7 @@ void add_run_command(CLI::App& app, RunOptions& o) {
 }
 
 int run_mission_command(const RunOptions& o) {
-  missions::Mission mission = missions::load_mission(o.mission);
+  missions::Mission mission = missions::load_mission_or_task(o.mission);
   std::vector<std::string> plugins = o.plugins;
   if (!mission.controller.plugin.empty()) plugins.push_back(mission.controller.plugin);
   const controllers::Registry registry = all_controllers(plugins);

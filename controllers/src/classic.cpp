@@ -60,7 +60,9 @@ ApfTracker::ApfTracker(const Parameters& p)
       replan_every_(static_cast<int>(p.number_in("replan_every", 5, 1, 1000))),
       lookahead_(p.number_in("lookahead", 4.0, 0.5, 50.0)),
       neighbours_(static_cast<int>(p.number_in("obstacles", 8, 1, 64))),
-      safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)) {
+      safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)),
+      surface_scale_(p.number_in("surface_scale", 3.0, 0.1, 50.0)),
+      static_influence_(p.number_in("static_influence", 3.0, 0.1, 100.0)) {
   field_.attraction = p.number_in("attraction", field_.attraction, 0.0, 1e3);
   field_.repulsion = p.number_in("repulsion", field_.repulsion, 0.0, 1e4);
   field_.influence = p.number_in("influence", field_.influence, 0.1, 100.0);
@@ -86,20 +88,34 @@ void ApfTracker::new_goal() {
   orbit_.reset();
 }
 
+std::vector<FieldObstacle> ApfTracker::field_obstacles(const Perception& p, Avoid avoid) const {
+  // Obstacles grow by the hull's half length and a margin: the field keeps the whole body away.
+  const double grow = 0.8 + safety_margin_;
+  std::vector<FieldObstacle> obstacles;
+  for (const maps::NearbyObstacle& o : *p.nearest) {
+    const bool moving = o.source == maps::NearbyObstacle::Source::moving;
+    const double influence = avoid == Avoid::static_close && !moving ? static_influence_ : 0.0;
+    const maps::Shape* shape = o.source == maps::NearbyObstacle::Source::shape && p.map
+                                   ? &p.map->shapes()[static_cast<std::size_t>(o.index)]
+                                   : nullptr;
+    if (shape && !std::holds_alternative<maps::Sphere>(*shape)) {
+      obstacles.push_back({o.center, surface_scale_, Vec3::Zero(), shape, grow, influence});
+    } else {
+      obstacles.push_back({o.center, o.radius + grow, o.velocity, nullptr, 0.0, influence});
+    }
+  }
+  return obstacles;
+}
+
 sim::ActuatorCommand ApfTracker::track(const Perception& p, const Vec3& target, bool is_target,
-                                       std::optional<double> speed) {
+                                       std::optional<double> speed, Avoid avoid) {
   const sim::VehicleState& s = *p.vehicle;
   // A path point from a planner is flyable already; the guards are for the targets themselves.
   const Vec3 goal = is_target ? steep_.aim(s, orbit_.aim(s, target)) : target;
   if (path_points_.empty() || p.step % replan_every_ == 0) {
-    // Obstacles grow by the hull's half length and a margin: the field keeps the whole body away.
-    std::vector<FieldObstacle> obstacles;
-    for (const maps::NearbyObstacle& o : *p.nearest) {
-      obstacles.push_back({o.center, o.radius + 0.8 + safety_margin_, o.velocity});
-    }
     path_.speed = std::max(s.u(), 0.5);
     path_points_ = apf_local_path(s.position, sim::body_to_earth(s.pitch, s.yaw).col(0), goal,
-                                  obstacles, field_, path_);
+                                  field_obstacles(p, avoid), field_, path_);
   }
   double nearest = 1e9;
   for (const maps::NearbyObstacle& o : *p.nearest)
@@ -107,6 +123,20 @@ sim::ActuatorCommand ApfTracker::track(const Perception& p, const Vec3& target, 
   const LosAngles los = los_angles(s, lookahead_point(s.position), p.ground_velocity);
   const double v = nearest < field_.influence ? avoid_speed_ : speed.value_or(cruise_speed_);
   return autopilot_.command(s, {los.heading, los.elevation, v}, dt_);
+}
+
+sim::ActuatorCommand ApfTracker::steer(const Perception& p, const Vec3& aim,
+                                       std::optional<double> speed) {
+  path_points_.clear();
+  const LosAngles los = los_angles(*p.vehicle, aim, p.ground_velocity);
+  return autopilot_.command(*p.vehicle, {los.heading, los.elevation, speed.value_or(cruise_speed_)},
+                            dt_);
+}
+
+bool ApfTracker::moving_near(const Perception& p) const {
+  return std::any_of(p.nearest->begin(), p.nearest->end(), [&](const maps::NearbyObstacle& o) {
+    return o.source == maps::NearbyObstacle::Source::moving && o.distance < field_.influence;
+  });
 }
 
 Vec3 ApfTracker::lookahead_point(const Vec3& position) const {
@@ -124,6 +154,7 @@ class PidApf final : public Controller {
 
   Capabilities capabilities() const override {
     Capabilities c;
+    c.map_access = true;  // for the exact surfaces of walls, boxes and cylinders
     c.nearest_obstacles = tracker_.neighbours();
     return c;
   }

@@ -72,6 +72,53 @@ double pid(const PidGains& g, PidState& state, double error, double rate, double
   return g.kp * error + g.ki * state.integral - g.kd * rate;
 }
 
+PathFollowing follow_path(const std::vector<Vec3>& path, std::size_t& segment,
+                          std::size_t last_segment, const Vec3& position, double lookahead) {
+  PathFollowing out;
+  if (path.size() < 2) {
+    out.aim = path.empty() ? position : path.front();
+    out.cross_track = (out.aim - position).norm();
+    out.at_end = true;
+    return out;
+  }
+  last_segment = std::min(last_segment, path.size() - 2);
+  segment = std::min(segment, last_segment);
+  // Along-track distance of the projection on the segment; past its end, the next segment.
+  double along = 0.0;
+  for (;;) {
+    const Vec3 d = path[segment + 1] - path[segment];
+    const double len = d.norm();
+    along = len > 1e-9 ? (position - path[segment]).dot(d) / len : len;
+    if (along < len || segment == last_segment) {
+      along = std::clamp(along, 0.0, len);
+      const Vec3 q = len > 1e-9 ? Vec3(path[segment] + along / len * d) : path[segment];
+      out.cross_track = (position - q).norm();
+      break;
+    }
+    ++segment;
+  }
+  // Walk `lookahead` metres along the path from the projection.
+  double left = lookahead;
+  std::size_t i = segment;
+  Vec3 from = path[i] + along * (path[i + 1] - path[i]).normalized();
+  if ((path[i + 1] - path[i]).norm() <= 1e-9) from = path[i];
+  for (;;) {
+    const double rest = (path[i + 1] - from).norm();
+    if (left <= rest) {
+      out.aim = from + left * (path[i + 1] - from) / std::max(rest, 1e-12);
+      return out;
+    }
+    left -= rest;
+    from = path[i + 1];
+    if (i == last_segment) {
+      out.aim = path[i + 1];
+      out.at_end = true;
+      return out;
+    }
+    ++i;
+  }
+}
+
 Vec3 apf_force(const Vec3& p, const Vec3& goal, const std::vector<FieldObstacle>& obstacles,
                const ApfSettings& f) {
   const Vec3 to_goal = goal - p;
@@ -79,14 +126,24 @@ Vec3 apf_force(const Vec3& p, const Vec3& goal, const std::vector<FieldObstacle>
   const Vec3 goal_dir = d_goal > 1e-9 ? Vec3(to_goal / d_goal) : Vec3::Zero();
   Vec3 force = f.attraction * goal_dir;
   for (const FieldObstacle& o : obstacles) {
-    const Vec3 away = p - o.center;
-    const double centre_distance = away.norm();
-    const double d = centre_distance - o.radius;  // to the surface
-    if (d >= f.influence || centre_distance < 1e-9) continue;
-    const Vec3 n = away / centre_distance;
+    const double rho = o.influence > 0 ? o.influence : f.influence;
+    Vec3 n;
+    double d;  // to the surface
+    if (o.shape) {
+      d = maps::signed_distance(*o.shape, p) - o.inflation;
+      const Vec3 away = p - maps::nearest_surface_point(*o.shape, p);
+      if (d >= rho || away.norm() < 1e-9) continue;
+      n = (d + o.inflation >= 0 ? 1.0 : -1.0) * away.normalized();  // outward, inside too
+    } else {
+      const Vec3 away = p - o.center;
+      const double centre_distance = away.norm();
+      d = centre_distance - o.radius;
+      if (d >= rho || centre_distance < 1e-9) continue;
+      n = away / centre_distance;
+    }
     const double dd = std::max(d, 0.0) + 0.1;
-    const double excess = 1.0 / dd - 1.0 / f.influence;
-    const double goal_scale = std::pow(std::min(d_goal / f.influence, 1.0), f.goal_exponent);
+    const double excess = 1.0 / dd - 1.0 / rho;
+    const double goal_scale = std::pow(std::min(d_goal / rho, 1.0), f.goal_exponent);
     const double push = f.repulsion * o.radius * excess / (dd * dd) * goal_scale;
     force += push * n;
     // Tangential part: the goal direction with its component along n removed points around the

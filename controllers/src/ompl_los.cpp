@@ -1,6 +1,8 @@
 // ompl_los: plans a global path through every mission target on the static map with OMPL, then
-// tracks it with the same local layer as pid_apf (LOS + PID + APF for what moves), aimed at a
-// carrot point on the path. Replans from where the vehicle is when it strays from the path.
+// follows it with 3-D LOS path-following guidance (a lookahead point on the path, segments
+// switched by along-track progress, so no waypoint is orbited), through the same local layer as
+// pid_apf, in which static obstacles push only when close (the plan has dealt with them; they
+// guard its corners). Replans from where the vehicle is when it strays from the path.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -17,15 +19,18 @@ class OmplLos final : public Controller {
   explicit OmplLos(const Parameters& p)
       : tracker_(p),
         plan_time_(p.number_in("plan_time", 0.5, 0.001, 600.0)),
-        carrot_(p.number_in("carrot_distance", 6.0, 0.5, 100.0)),
-        stray_(p.number_in("stray_distance", 8.0, 1.0, 1000.0)),
-        handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)) {
+        lookahead_(p.number_in("path_lookahead", 8.0, 0.5, 100.0)),
+        stray_(p.number_in("stray_distance", 6.0, 1.0, 1000.0)) {
     settings_.planner = p.text("planner", settings_.planner);
     settings_.safety_margin = p.number_in("plan_margin", settings_.safety_margin, 0.0, 50.0);
     settings_.max_flight_path_angle =
         p.number_in("max_flight_path_angle", settings_.max_flight_path_angle, 0.05, 1.4);
     settings_.waypoint_spacing =
         p.number_in("waypoint_spacing", settings_.waypoint_spacing, 0.1, 100.0);
+    // 5.5 m: the full-rudder turning circle is 9.0 m across at 1.5 m/s (auvnav trial turn), and
+    // the autopilot turns at less than full rudder.
+    settings_.turning_radius = p.number_in("turning_radius", 5.5, 0.0, 100.0);
+    settings_.attempts = static_cast<int>(p.number_in("plan_attempts", 8, 1, 1000));
     settings_.seed = static_cast<std::uint64_t>(p.number_in("plan_seed", 1, 0, 1e15));
     settings_.parameters = p.passthrough("ompl.");
     const auto names = planners::ompl_planner_names();
@@ -51,88 +56,79 @@ class OmplLos final : public Controller {
     tracker_.reset(context.vehicle ? context.vehicle->control_step() : 0.1);
     planner_.reset();
     path_.clear();
-    leg_start_.clear();
-    progress_ = 0;
+    leg_end_.clear();
+    segment_ = 0;
   }
 
-  void on_target(int) override { tracker_.new_goal(); }
+  void on_target(int index) override {
+    tracker_.new_goal();
+    if (!path_.empty()) segment_ = std::max(segment_, first_segment(index));
+  }
 
   sim::ActuatorCommand act(const Perception& p) override {
     const Vec3& here = p.vehicle->position;
-    // Close to the target the path has done its work: the local layer takes the vehicle in, as
-    // pid_apf does, and manoeuvres there (extending past the target) are not strays to replan.
-    if (!path_.empty() && (p.target->position - here).norm() < handover_) {
-      return tracker_.track(p, p.target->position, true, p.target->speed);
+    if (path_.empty()) plan_from(here, p.vehicle->yaw, p.target_index);
+    PathFollowing f = follow(here, p.target_index);
+    if (f.cross_track > stray_) {
+      plan_from(here, p.vehicle->yaw, p.target_index);
+      f = follow(here, p.target_index);
     }
-    if (path_.empty() || distance_to_path(here) > stray_) plan_from(here, p.target_index);
-    advance(here, p.target_index);
-    const Vec3 aim = carrot(here, p.target_index);
-    return tracker_.track(p, aim, aim == p.target->position, p.target->speed);
+    // On the leg's last lookahead the target itself is the aim, with the guards against
+    // orbiting it that a target gets.
+    if (f.at_end)
+      return tracker_.track(p, p.target->position, true, p.target->speed,
+                            ApfTracker::Avoid::static_close);
+    // Nothing moving near: the path is flyable as planned, steered at by LOS alone.
+    if (!tracker_.moving_near(p)) return tracker_.steer(p, f.aim, p.target->speed);
+    return tracker_.track(p, f.aim, false, p.target->speed, ApfTracker::Avoid::static_close);
   }
 
  private:
   // Plans the remaining legs (from the vehicle through targets[first..]); a leg the planner
-  // cannot solve in time is flown straight, with the APF layer avoiding what is in the way.
-  void plan_from(const Vec3& from, int first) {
+  // cannot solve in time is flown straight, with the APF layer avoiding what moves.
+  void plan_from(const Vec3& from, double from_heading, int first) {
     if (!planner_ && context_.map) planner_ = planners::make_ompl_planner(*context_.map, settings_);
-    path_.clear();
-    leg_start_.assign(context_.targets->size(), 0);
+    path_.assign(1, from);
+    leg_end_.assign(context_.targets->size(), 0);
     Vec3 a = from;
+    double heading = from_heading;
     for (std::size_t i = static_cast<std::size_t>(first); i < context_.targets->size(); ++i) {
       const Vec3 b = (*context_.targets)[i].position;
-      leg_start_[i] = path_.size();
       planners::PlanResult r;
-      if (planner_) r = planner_->plan({a, b, plan_time_});
-      if (r.ok())
-        path_.insert(path_.end(), r.waypoints.begin(), r.waypoints.end());
+      if (planner_) r = planner_->plan({a, b, plan_time_, heading});
+      const Vec3 straight = b - a;
+      heading = r.ok() ? r.end_heading : std::atan2(straight.y(), straight.x());
+      if (r.ok() && r.waypoints.size() >= 2)
+        path_.insert(path_.end(), r.waypoints.begin() + 1, r.waypoints.end());
       else
-        path_.insert(path_.end(), {a, b});
+        path_.push_back(b);
+      leg_end_[i] = path_.size() - 1;  // the target's point
       a = b;
     }
-    progress_ = 0;
+    for (int i = 0; i < first; ++i)
+      leg_end_[static_cast<std::size_t>(i)] = 0;
+    segment_ = 0;
   }
 
-  double distance_to_path(const Vec3& p) const {
-    double best = 1e18;
-    const std::size_t end = std::min(path_.size(), progress_ + 20);
-    for (std::size_t i = progress_; i + 1 < end; ++i) {
-      best = std::min(best, (maps::closest_point_on_segment(path_[i], path_[i + 1], p) - p).norm());
-    }
-    return path_.size() == 1 ? (path_[0] - p).norm() : best;
+  // The first segment of target `index`'s leg: the one that starts at the previous target.
+  std::size_t first_segment(int index) const {
+    return index > 0 ? leg_end_[static_cast<std::size_t>(index - 1)] : 0;
   }
 
-  // Moves the progress index to the nearest waypoint ahead within the current leg.
-  void advance(const Vec3& p, int target) {
-    const std::size_t leg = leg_start_[static_cast<std::size_t>(target)];
-    progress_ = std::max(progress_, leg);
-    const std::size_t end = std::min(path_.size(), progress_ + 20);
-    double best = (path_[progress_] - p).norm();
-    for (std::size_t i = progress_ + 1; i < end; ++i) {
-      const double d = (path_[i] - p).norm();
-      if (d < best) best = d, progress_ = i;
-    }
-  }
-
-  // The first waypoint at least carrot_ ahead, never beyond the current target.
-  Vec3 carrot(const Vec3& p, int target) const {
-    const Vec3 goal = (*context_.targets)[static_cast<std::size_t>(target)].position;
-    const std::size_t leg_end = static_cast<std::size_t>(target) + 1 < leg_start_.size()
-                                    ? leg_start_[static_cast<std::size_t>(target) + 1]
-                                    : path_.size();
-    for (std::size_t i = progress_; i < leg_end; ++i) {
-      if ((path_[i] - p).norm() >= carrot_) return path_[i];
-    }
-    return goal;
+  PathFollowing follow(const Vec3& here, int target) {
+    const std::size_t last = leg_end_[static_cast<std::size_t>(target)] - 1;
+    segment_ = std::max(segment_, first_segment(target));
+    return follow_path(path_, segment_, last, here, lookahead_);
   }
 
   ApfTracker tracker_;
   planners::OmplPlannerSettings settings_;
-  double plan_time_, carrot_, stray_, handover_;
+  double plan_time_, lookahead_, stray_;
   MissionContext context_;
   std::unique_ptr<planners::Planner> planner_;
   std::vector<Vec3> path_;
-  std::vector<std::size_t> leg_start_;
-  std::size_t progress_ = 0;
+  std::vector<std::size_t> leg_end_;  // index in path_ of each target's point
+  std::size_t segment_ = 0;
 };
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -6,17 +7,14 @@
 #include <auvnav/missions/scenario.hpp>
 #include <auvnav/sim/rng.hpp>
 
+#include "world_families_impl.hpp"
 #include "yaml_reader.hpp"
 
 namespace auvnav::missions {
 namespace {
 
+using detail::uniform_in;
 using detail::YamlReader;
-
-Vec3 uniform_in(const maps::Bounds& b, sim::Rng& rng) {
-  return {rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()),
-          rng.uniform(b.min.z(), b.max.z())};
-}
 
 Vec3 random_unit(sim::Rng& rng) {
   Vec3 v(rng.normal(), rng.normal(), rng.normal());
@@ -44,6 +42,42 @@ bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
   return true;
 }
 
+// The world families' structures (every static shape but a sphere).
+bool is_structure(const maps::Shape& s) {
+  return !std::holds_alternative<maps::Sphere>(s);
+}
+
+double structure_distance(const Mission& m, const Vec3& p) {
+  double best = 1e18;
+  for (const maps::Shape& s : m.world.shapes)
+    if (is_structure(s)) best = std::min(best, maps::signed_distance(s, p));
+  return best;
+}
+
+// Shortens a moving sphere's track to the water around its start point that keeps it 0.5 m off
+// every structure (it turns around there, as at the workspace's walls). False when too little
+// is left.
+bool clip_to_structures(const Mission& m, double r, std::shared_ptr<maps::BackAndForth>& track) {
+  const Vec3 c = track->position(0.0);
+  if (structure_distance(m, c) < r + 0.5) return false;
+  const auto reach = [&](const Vec3& end) {
+    const Vec3 d = end - c;
+    const double len = d.norm();
+    double t = 0.0;
+    while (t + 0.25 <= len && structure_distance(m, c + (t + 0.25) / len * d) >= r + 0.5)
+      t += 0.25;
+    return len > 1e-12 ? Vec3(c + t / len * d) : c;
+  };
+  const Vec3 a = reach(track->a()), b = reach(track->b());
+  if ((b - a).norm() < 2.0) return false;
+  // The phase is re-measured so that the sphere still begins at c, heading the same way.
+  const double along = (c - a).norm() / (b - a).norm();
+  const bool outward = track->velocity(0.0).dot(b - a) >= 0;
+  track = std::make_shared<maps::BackAndForth>(
+      a, b, track->speed(), std::fmod(outward ? 0.5 * along : 1.0 - 0.5 * along, 1.0));
+  return true;
+}
+
 // A point on one of the straight legs, between 35 % and 65 % of its length, plus a small offset.
 Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
   const int leg = static_cast<int>(rng.uniform() * static_cast<double>(m.targets.size()));
@@ -56,6 +90,7 @@ Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
 }  // namespace
 
 Mission generate_mission(const ScenarioFamily& f, int index) {
+  if (!f.missions.empty()) return f.missions.at(static_cast<std::size_t>(index));
   sim::Rng rng(sim::mix_seed(f.seed, static_cast<std::uint64_t>(index)));
   Mission m = f.base;
   m.name = f.name + "/" + std::to_string(index);
@@ -65,8 +100,11 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
   m.start.heading = sim::deg_to_rad(f.start_heading_deg.draw(rng));
   m.start.speed = f.start_speed;
   m.targets.clear();
+  m.world.shapes.clear();
+  m.world.moving.clear();
+  if (f.families.harbour.enabled) detail::add_harbour(f, index, m);
   Vec3 from = f.start_position;
-  for (int i = 0; i < f.target_count; ++i) {
+  for (int i = 0; i < f.target_count && !f.families.harbour.enabled; ++i) {
     Vec3 p = uniform_in(f.target_box, rng);
     for (int tries = 0; tries < 100 && (p - from).norm() < f.min_leg_length; ++tries) {
       p = uniform_in(f.target_box, rng);
@@ -77,8 +115,7 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
     m.targets.push_back(t);
     from = p;
   }
-  m.world.shapes.clear();
-  m.world.moving.clear();
+  detail::add_world_families(f, index, m);
   for (int i = 0; i < f.static_spheres; ++i) {
     const double r = f.static_radius.draw(rng);
     Vec3 c;
@@ -98,6 +135,7 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
       try {
         auto track = std::make_shared<maps::BackAndForth>(maps::back_and_forth_within(
             m.world.bounds, c, random_unit(rng), r, speed, rng.uniform()));
+        if (f.families.any() && !clip_to_structures(m, r, track)) continue;
         if (f.moving_start_clear && !clear_of_start(m, track->position(0.0), r, f.keep_clear))
           continue;
         m.world.moving.push_back({r, track});
@@ -113,6 +151,20 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
   return m;
 }
 
+namespace {
+
+// Whether the segment passes within 0.1 m of the shape, sampled every 5 cm: thinner than any
+// shape the generator or a mission file makes.
+bool segment_touches(const maps::Shape& s, const Vec3& a, const Vec3& b) {
+  const int n = 1 + static_cast<int>((b - a).norm() / 0.05);
+  for (int i = 0; i <= n; ++i) {
+    if (maps::signed_distance(s, a + (b - a) * (static_cast<double>(i) / n)) < 0.1) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool straight_line_blocked(const Mission& m) {
   Vec3 a = m.start.position;
   for (const MissionTarget& t : m.targets) {
@@ -120,8 +172,7 @@ bool straight_line_blocked(const Mission& m) {
     for (const maps::Shape& s : m.world.shapes) {
       if (const auto* sp = std::get_if<maps::Sphere>(&s)) {
         if (segment_distance(a, b, sp->center) < sp->radius + 0.1) return true;
-      } else if (maps::signed_distance(s, maps::closest_point_on_segment(
-                                              a, b, maps::nearest_surface_point(s, a))) < 0.1) {
+      } else if (segment_touches(s, a, b)) {
         return true;
       }
     }
@@ -178,9 +229,9 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
   }
   const YAML::Node g = root["generate"];
   if (!g.IsDefined()) r.problem(root, "generate", "missing");
-  if (g.IsDefined() &&
-      r.expect_map(g, "generate",
-                   {"start", "targets", "static_spheres", "moving_spheres", "current"})) {
+  if (g.IsDefined() && r.expect_map(g, "generate",
+                                    {"start", "targets", "static_spheres", "moving_spheres",
+                                     "current", "walls", "pillars", "boxes", "harbour"})) {
     auto range = [&](const YAML::Node& n, const char* key, const std::string& path, Range& out) {
       if (auto v = r.numbers(n, key, path, 2, false)) {
         if ((*v)[1] < (*v)[0])
@@ -235,8 +286,62 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
         c.IsDefined() && r.expect_map(c, "generate.current", {"speed"})) {
       range(c, "speed", "generate.current", f.current_speed);
     }
+    detail::parse_world_families(r, g, f.base.world.bounds, f.families);
   }
   if (!r.problems().empty()) throw MissionError(r.problems());
+  return f;
+}
+
+Mission load_mission_or_task(const std::string& spec) {
+  const std::size_t hash = spec.rfind('#');
+  if (hash == std::string::npos || hash + 1 == spec.size() ||
+      spec.find_first_not_of("0123456789", hash + 1) != std::string::npos)
+    return load_mission(spec);
+  const std::string file = spec.substr(0, hash);
+  const ScenarioFamily f = load_suite(file);
+  const std::string digits = spec.substr(hash + 1);
+  const long long k = digits.size() <= 9 ? std::stoll(digits) : -1;
+  if (k < 0 || k >= f.episodes)
+    throw MissionError({spec + ": task " + digits + " is not one of the suite's " +
+                        std::to_string(f.episodes) + " (0 to " + std::to_string(f.episodes - 1) +
+                        ")"});
+  return generate_mission(f, static_cast<int>(k));
+}
+
+ScenarioFamily suite_of_missions(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    if (!std::filesystem::is_directory(p)) {
+      files.push_back(p);  // a mission file or SUITE.yaml#K
+      continue;
+    }
+    std::vector<std::string> in_folder;
+    for (const auto& entry : std::filesystem::directory_iterator(p)) {
+      const std::string ext = entry.path().extension().string();
+      if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml"))
+        in_folder.push_back(entry.path().string());
+    }
+    if (in_folder.empty()) throw MissionError({p + ": no mission files (*.yaml) in this folder"});
+    std::sort(in_folder.begin(), in_folder.end());
+    files.insert(files.end(), in_folder.begin(), in_folder.end());
+  }
+  if (files.empty()) throw MissionError({"--missions: no mission files given"});
+  ScenarioFamily f;
+  std::vector<std::string> problems;
+  for (const std::string& file : files) {
+    try {
+      f.missions.push_back(load_mission_or_task(file));
+    } catch (const MissionError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+    }
+  }
+  if (!problems.empty()) throw MissionError(problems);
+  const std::filesystem::path first(paths.front());
+  f.name = paths.size() == 1 ? (first.has_filename() ? first : first.parent_path()).stem().string()
+                             : "missions";
+  f.source = paths.size() == 1 ? paths.front() : std::to_string(paths.size()) + " paths";
+  f.episodes = static_cast<int>(f.missions.size());
+  f.seed = 0;
   return f;
 }
 

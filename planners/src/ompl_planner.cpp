@@ -53,10 +53,11 @@ class OmplPlanner final : public Planner {
                                   "': expected length or clearance");
     }
     if (!(s.max_flight_path_angle > 0 && s.max_flight_path_angle < 1.5) ||
-        !(s.waypoint_spacing > 0) || !(s.safety_margin >= 0)) {
+        !(s.waypoint_spacing > 0) || !(s.safety_margin >= 0) || !(s.turning_radius >= 0) ||
+        s.attempts < 1) {
       throw std::invalid_argument(
           "planner settings: expected 0 < max_flight_path_angle < 1.5 rad, "
-          "waypoint_spacing > 0 m, safety_margin >= 0 m");
+          "waypoint_spacing > 0 m, safety_margin >= 0 m, turning_radius >= 0 m, attempts >= 1");
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // Validate the planner's parameters once, now.
@@ -87,12 +88,54 @@ class OmplPlanner final : public Planner {
     if (!world_.is_valid(r.start, radius)) return fail(out, PlanStatus::invalid_start);
     if (!world_.is_valid(r.goal, radius)) return fail(out, PlanStatus::invalid_goal);
 
-    auto si = make_space_information();
+    if (s_.turning_radius > 0) return plan_curves(r, out);
+    ob::SpaceInformationPtr si;
+    ob::PlannerStatus status;
+    std::vector<Vec3> pts = raw_plan(r, s_.seed, si, status, out);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+        status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+      return fail(out, PlanStatus::no_solution);
+    }
+    const auto t1 = Clock::now();
+    if (s_.simplify) pts = smooth(si, simplify(*si, pts));
+    out.waypoints = resample(pts);
+    out.simplify_time = std::chrono::duration<double>(Clock::now() - t1).count();
+    out.length = path_length(out.waypoints);
+    out.min_clearance = clearance_along(out.waypoints);
+    const Vec3 last = out.waypoints.back() - out.waypoints[out.waypoints.size() - 2];
+    out.end_heading = std::atan2(last.y(), last.x());
+    out.status =
+        status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::exact : PlanStatus::approximate;
+    return out;
+  }
+
+ private:
+  // The straight-segment problem solved with `seed`: the solution's points (empty without one),
+  // its space in `si`, the planner's status, the times and raw length in `out`.
+  std::vector<Vec3> raw_plan(const PlanRequest& r, std::uint64_t seed, ob::SpaceInformationPtr& si,
+                             ob::PlannerStatus& status, PlanResult& out) const {
+    si = make_space_information(seed);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
     set(start.get(), r.start);
     set(goal.get(), r.goal);
     pdef->setStartAndGoalStates(start, goal);
+    status = solve(si, pdef, r.time_budget, seed, out);
+    std::vector<Vec3> pts;
+    if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+        status != ob::PlannerStatus::APPROXIMATE_SOLUTION)
+      return pts;
+    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 0; i < path->getStateCount(); ++i)
+      pts.push_back(to_vec(path->getState(i)));
+    out.raw_length = path_length(pts);
+    return pts;
+  }
+
+  // Runs the configured planner on the problem within the budget, timing it into `out`.
+  ob::PlannerStatus solve(const ob::SpaceInformationPtr& si,
+                          const std::shared_ptr<ob::ProblemDefinition>& pdef, double budget,
+                          std::uint64_t seed, PlanResult& out) const {
     if (s_.objective == "clearance")
       pdef->setOptimizationObjective(std::make_shared<ob::MaximizeMinClearanceObjective>(si));
     else
@@ -103,7 +146,7 @@ class OmplPlanner final : public Planner {
         [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost) {
           if (first < 0) first = std::chrono::duration<double>(Clock::now() - t0).count();
         });
-    ob::PlannerPtr planner = planner_table().at(s_.planner)(si, s_.seed);
+    ob::PlannerPtr planner = planner_table().at(s_.planner)(si, seed);
     for (const auto& [key, value] : s_.parameters)
       planner->params().setParam(key, value);
     planner->setProblemDefinition(pdef);
@@ -113,33 +156,122 @@ class OmplPlanner final : public Planner {
     const ob::PlannerTerminationCondition found(
         [&] { return first >= 0 || pdef->hasExactSolution(); });
     const ob::PlannerTerminationCondition ptc =
-        s_.stop_at_first_solution ? ob::plannerOrTerminationCondition(
-                                        ob::timedPlannerTerminationCondition(r.time_budget), found)
-                                  : ob::timedPlannerTerminationCondition(r.time_budget);
+        s_.stop_at_first_solution
+            ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(budget), found)
+            : ob::timedPlannerTerminationCondition(budget);
     const ob::PlannerStatus status = planner->solve(ptc);
     out.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
     out.first_solution_time = first >= 0 ? first : out.planning_time;
-    if (status != ob::PlannerStatus::EXACT_SOLUTION &&
-        status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-      return fail(out, PlanStatus::no_solution);
-    }
-    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    return status;
+  }
+
+  // The straight-segment plan made flyable by Dubins curves: the pulled polyline is sampled
+  // every metre (each sample heading along its segment, corners along their bisector); from the
+  // start pose, the farthest sample that one valid Dubins curve reaches, no longer than the
+  // polyline to it plus one turning circle, is the next pose, and so on to the goal. Where no
+  // sample is reachable, the next one is flown straight, as the plan checked it.
+  PlanResult plan_curves(const PlanRequest& r, PlanResult out) const {
     std::vector<Vec3> pts;
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      pts.push_back(to_vec(path->getState(i)));
-    out.raw_length = path_length(pts);
+    double planning = 0, simplifying = 0;
+    for (int k = 0; k < s_.attempts; ++k) {
+      const std::vector<Vec3> candidate = straight_plan(r, k, out);
+      planning += out.planning_time, simplifying += out.simplify_time;
+      if (!candidate.empty() && (pts.empty() || path_length(candidate) < path_length(pts)))
+        pts = candidate;
+    }
+    out.planning_time = planning;
+    if (pts.empty()) return fail(out, PlanStatus::no_solution);
     const auto t1 = Clock::now();
-    if (s_.simplify) pts = smooth(si, simplify(*si, pts));
-    out.waypoints = resample(pts);
-    out.simplify_time = std::chrono::duration<double>(Clock::now() - t1).count();
+    auto space = std::make_shared<DubinsDepthSpace>(world_.bounds(), s_.turning_radius);
+    space->setLongestValidSegmentFraction(world_.resolution() / space->getMaximumExtent());
+    auto curves = std::make_shared<ob::SpaceInformation>(space);
+    configure(curves, world_, planning_radius(s_.safety_margin), s_.max_flight_path_angle,
+              dubins_geometry());
+    std::vector<Pose> samples = poses_along(pts);
+    samples.front().heading = r.start_heading;
+    out.waypoints.push_back(pts.front());
+    std::size_t at = 0;
+    while (at + 1 < samples.size()) {
+      std::size_t next = at + 1;
+      for (std::size_t j = samples.size() - 1; j > at; --j) {
+        const double budget =
+            samples[j].along - samples[at].along + 2 * sim::kPi * s_.turning_radius;
+        if (curve_to(*curves, samples[at], samples[j], budget, out.waypoints)) {
+          next = j;
+          break;
+        }
+        if (j == at + 1) out.waypoints.push_back(samples[j].position);  // straight, as planned
+      }
+      at = next;
+    }
+    out.end_heading = samples.back().heading;
+    out.simplify_time = simplifying + std::chrono::duration<double>(Clock::now() - t1).count();
     out.length = path_length(out.waypoints);
     out.min_clearance = clearance_along(out.waypoints);
-    out.status =
-        status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::exact : PlanStatus::approximate;
+    out.status = PlanStatus::exact;
     return out;
   }
 
- private:
+  struct Pose {
+    Vec3 position;
+    double heading = 0;  // rad
+    double along = 0;    // m along the polyline
+  };
+
+  // The polyline every metre or so, with headings (segment directions, bisectors at corners).
+  static std::vector<Pose> poses_along(const std::vector<Vec3>& pts) {
+    const auto yaw_of = [](const Vec3& d) { return std::atan2(d.y(), d.x()); };
+    std::vector<Pose> out{{pts.front(), yaw_of(pts[1] - pts[0]), 0.0}};
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      const Vec3 d = pts[k] - pts[k - 1];
+      const int n = std::max(1, static_cast<int>(std::ceil(d.norm())));
+      for (int i = 1; i <= n; ++i)
+        out.push_back({pts[k - 1] + d * (static_cast<double>(i) / n), yaw_of(d),
+                       out.back().along + d.norm() / n});
+      if (k + 1 < pts.size()) {
+        const Vec3 e = pts[k + 1] - pts[k];
+        const Vec3 bisector =
+            Vec3(d.x(), d.y(), 0).normalized() + Vec3(e.x(), e.y(), 0).normalized();
+        if (bisector.norm() > 1e-6) out.back().heading = yaw_of(bisector);
+      }
+    }
+    return out;
+  }
+
+  // Appends the points (a metre apart) of the Dubins curve from a to b if it is valid and no
+  // longer than `budget`.
+  bool curve_to(const ob::SpaceInformation& curves, const Pose& a, const Pose& b, double budget,
+                std::vector<Vec3>& points) const {
+    ob::ScopedState<> sa(curves.getStateSpace()), sb(curves.getStateSpace());
+    set_dubins(sa.get(), a.position, a.heading);
+    set_dubins(sb.get(), b.position, b.heading);
+    const double length = dubins_horizontal(*curves.getStateSpace(), sa.get(), sb.get());
+    if (length > budget || !curves.checkMotion(sa.get(), sb.get())) return false;
+    const int n = std::max(1, static_cast<int>(std::ceil(length)));
+    ob::ScopedState<> p(curves.getStateSpace());
+    for (int i = 1; i <= n; ++i) {
+      curves.getStateSpace()->interpolate(sa.get(), sb.get(), static_cast<double>(i) / n, p.get());
+      points.push_back(dubins_position(p.get()));
+    }
+    return true;
+  }
+
+  // Attempt k of a straight-segment plan (seed k of the settings' seed), string-pulled; empty
+  // without an exact solution. Its times and raw length go to `out`.
+  std::vector<Vec3> straight_plan(const PlanRequest& r, int k, PlanResult& out) const {
+    const std::uint64_t seed =
+        k == 0 ? s_.seed : sim::mix_seed(s_.seed, static_cast<std::uint64_t>(k));
+    ob::SpaceInformationPtr si;
+    ob::PlannerStatus status;
+    out.simplify_time = 0;
+    std::vector<Vec3> pts = raw_plan(r, seed, si, status, out);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) return {};
+    const auto t1 = Clock::now();
+    pts = simplify(*si, pts);
+    out.simplify_time = std::chrono::duration<double>(Clock::now() - t1).count();
+    return pts;
+  }
+
   static PlanResult fail(PlanResult& out, PlanStatus s) {
     out.status = s;
     return out;
@@ -147,8 +279,9 @@ class OmplPlanner final : public Planner {
 
   // A new space for each plan: its samplers are numbered from the first, so that a plan does not
   // depend on the plans before it.
-  ob::SpaceInformationPtr make_space_information() const {
-    auto si = std::make_shared<ob::SpaceInformation>(make_space(world_, s_.seed));
+  ob::SpaceInformationPtr make_space_information() const { return make_space_information(s_.seed); }
+  ob::SpaceInformationPtr make_space_information(std::uint64_t seed) const {
+    auto si = std::make_shared<ob::SpaceInformation>(make_space(world_, seed));
     configure(si, world_, planning_radius(s_.safety_margin), s_.max_flight_path_angle);
     return si;
   }

@@ -10,6 +10,7 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
@@ -37,28 +38,67 @@ inline void set(ob::State* s, const Vec3& p) {
   v->values[0] = p.x(), v->values[1] = p.y(), v->values[2] = p.z();
 }
 
+// States of the Dubins-and-depth space: (x, y, yaw) on a Dubins curve, and z.
+inline const ob::SE2StateSpace::StateType* plan_view(const ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
+}
+inline Vec3 dubins_position(const ob::State* s) {
+  const auto* c = s->as<ob::CompoundState>();
+  return {plan_view(s)->getX(), plan_view(s)->getY(),
+          c->as<ob::RealVectorStateSpace::StateType>(1)->values[0]};
+}
+inline void set_dubins(ob::State* s, const Vec3& p, double yaw) {
+  auto* c = s->as<ob::CompoundState>();
+  auto* se2 = c->as<ob::SE2StateSpace::StateType>(0);
+  se2->setXY(p.x(), p.y());
+  se2->setYaw(yaw);
+  c->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = p.z();
+}
+
+// How a space's states give the vehicle's position and a motion's length in plan view.
+struct StateGeometry {
+  Vec3 (*position)(const ob::State*) = &to_vec;
+  // 0 for straight segments (the plan-view distance of the end points).
+  double (*horizontal)(const ob::StateSpace&, const ob::State*, const ob::State*) = nullptr;
+};
+
+inline double dubins_horizontal(const ob::StateSpace& space, const ob::State* a,
+                                const ob::State* b) {
+  const auto& compound = *space.as<ob::CompoundStateSpace>();
+  return compound.getSubspace(0)->distance(a->as<ob::CompoundState>()->components[0],
+                                           b->as<ob::CompoundState>()->components[0]);
+}
+inline StateGeometry dubins_geometry() {
+  return {&dubins_position, &dubins_horizontal};
+}
+
 // The vehicle as a ball of planning_radius, checked against the static world.
 class WorldValidity final : public ob::StateValidityChecker {
  public:
-  WorldValidity(const ob::SpaceInformationPtr& si, const maps::WorldMap& world, double radius)
-      : ob::StateValidityChecker(si), world_(world), radius_(radius) {
+  WorldValidity(const ob::SpaceInformationPtr& si, const maps::WorldMap& world, double radius,
+                StateGeometry geometry = {})
+      : ob::StateValidityChecker(si), world_(world), radius_(radius), geometry_(geometry) {
     specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
   }
-  bool isValid(const ob::State* s) const override { return world_.is_valid(to_vec(s), radius_); }
+  bool isValid(const ob::State* s) const override {
+    return world_.is_valid(geometry_.position(s), radius_);
+  }
   double clearance(const ob::State* s) const override {
-    return world_.static_clearance(to_vec(s)) - radius_;
+    return world_.static_clearance(geometry_.position(s)) - radius_;
   }
 
  private:
   const maps::WorldMap& world_;
   double radius_;
+  StateGeometry geometry_;
 };
 
 // Segments steeper than the vehicle's flight-path limit are invalid motions.
 class PitchLimitedMotion final : public ob::DiscreteMotionValidator {
  public:
-  PitchLimitedMotion(const ob::SpaceInformationPtr& si, double max_angle)
-      : ob::DiscreteMotionValidator(si), tan_max_(std::tan(max_angle)) {}
+  PitchLimitedMotion(const ob::SpaceInformationPtr& si, double max_angle,
+                     StateGeometry geometry = {})
+      : ob::DiscreteMotionValidator(si), tan_max_(std::tan(max_angle)), geometry_(geometry) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
     return flyable(a, b) && ob::DiscreteMotionValidator::checkMotion(a, b);
   }
@@ -74,10 +114,13 @@ class PitchLimitedMotion final : public ob::DiscreteMotionValidator {
 
  private:
   bool flyable(const ob::State* a, const ob::State* b) const {
-    const Vec3 d = to_vec(b) - to_vec(a);
-    return std::abs(d.z()) <= tan_max_ * std::hypot(d.x(), d.y()) + 1e-9;
+    const Vec3 d = geometry_.position(b) - geometry_.position(a);
+    const double run = geometry_.horizontal ? geometry_.horizontal(*si_->getStateSpace(), a, b)
+                                            : std::hypot(d.x(), d.y());
+    return std::abs(d.z()) <= tan_max_ * run + 1e-9;
   }
   double tan_max_;
+  StateGeometry geometry_;
 };
 
 // Uniform sampling from auvnav's seeded generator, so that a plan is a function of its seed.
@@ -129,6 +172,24 @@ class SeededSpace final : public ob::RealVectorStateSpace {
   std::uint64_t stream_ = 0;
 };
 
+// Dubins curves of a turning radius in plan view, depth linear along them: the space in which
+// a straight-segment plan is made flyable (no planner samples it).
+class DubinsDepthSpace final : public ob::CompoundStateSpace {
+ public:
+  DubinsDepthSpace(const maps::Bounds& b, double turning_radius) {
+    auto plan = std::make_shared<ob::DubinsStateSpace>(turning_radius);
+    ob::RealVectorBounds xy(2);
+    xy.setLow(0, b.min.x()), xy.setHigh(0, b.max.x());
+    xy.setLow(1, b.min.y()), xy.setHigh(1, b.max.y());
+    plan->setBounds(xy);
+    auto depth = std::make_shared<ob::RealVectorStateSpace>(1);
+    depth->setBounds(b.min.z(), b.max.z());
+    addSubspace(plan, 1.0);
+    addSubspace(depth, 1.0);
+    lock();
+  }
+};
+
 // A planner whose own draws (goal bias, roadmap growth) come from a given seed instead of OMPL's
 // process-wide generator, whose seeds depend on how many generators the process made before.
 template <class P>
@@ -174,9 +235,9 @@ inline std::shared_ptr<SeededSpace> make_space(const maps::WorldMap& world, std:
 }
 
 inline void configure(const ob::SpaceInformationPtr& si, const maps::WorldMap& world, double radius,
-                      double max_flight_path_angle) {
-  si->setStateValidityChecker(std::make_shared<WorldValidity>(si, world, radius));
-  si->setMotionValidator(std::make_shared<PitchLimitedMotion>(si, max_flight_path_angle));
+                      double max_flight_path_angle, StateGeometry geometry = {}) {
+  si->setStateValidityChecker(std::make_shared<WorldValidity>(si, world, radius, geometry));
+  si->setMotionValidator(std::make_shared<PitchLimitedMotion>(si, max_flight_path_angle, geometry));
   si->setup();
 }
 

@@ -18,14 +18,24 @@ class ApfTracker {
 
   void reset(double dt);
   void new_goal();  // forget the local path (a new target)
+  // How the obstacles push the local path: all alike, or the static ones only within
+  // `static_influence` (a global plan has dealt with them; they guard its corners).
+  enum class Avoid { everything, static_close };
   // `goal` is the target itself (to be captured) or an intermediate point (a carrot on a path);
   // only a target gets the guards against orbiting it or climbing too steeply toward it.
+  // Static shapes other than spheres push with their exact surfaces when `p.map` is set.
   sim::ActuatorCommand track(const Perception& p, const Vec3& goal, bool is_target,
-                             std::optional<double> speed);
+                             std::optional<double> speed, Avoid avoid = Avoid::everything);
+  // LOS straight at `aim` with the autopilot, no local path: for an aim that is already on a
+  // flyable path with nothing moving near. Forgets the local path.
+  sim::ActuatorCommand steer(const Perception& p, const Vec3& aim, std::optional<double> speed);
+  // Whether a moving obstacle's surface is within the field's influence distance.
+  bool moving_near(const Perception& p) const;
   int neighbours() const { return neighbours_; }
 
  private:
   Vec3 lookahead_point(const Vec3& position) const;
+  std::vector<FieldObstacle> field_obstacles(const Perception& p, Avoid avoid) const;
 
   Autopilot autopilot_;
   SteepTargetGuard steep_;
@@ -37,6 +47,8 @@ class ApfTracker {
   double lookahead_;
   int neighbours_;
   double safety_margin_;
+  double surface_scale_;
+  double static_influence_;
   double dt_ = 0.1;
   std::vector<Vec3> path_points_;
 };

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include <auvnav/maps/shapes.hpp>
 #include <auvnav/sim/types.hpp>
 
 namespace auvnav::controllers {
@@ -65,6 +66,20 @@ class OrbitGuard {
   bool extending_ = false;
 };
 
+// LOS guidance for path following (lookahead-based steering, as in Lekkas and Fossen,
+// "Line-of-Sight Guidance for Path Following of Marine Vehicles", 2013), on a polyline in 3-D:
+// the vehicle's projection onto the current segment, then the point `lookahead` metres further
+// along the path. The segment switches when
+// the projection passes its end (along-track switching), so no waypoint is ever orbited.
+struct PathFollowing {
+  Vec3 aim = Vec3::Zero();   // the point to steer at
+  double cross_track = 0.0;  // m from the vehicle to the path (its current segment)
+  bool at_end = false;       // the aim is the path's last point
+};
+// `segment` (index of the segment's first point) is advanced in place; never moves back.
+PathFollowing follow_path(const std::vector<Vec3>& path, std::size_t& segment,
+                          std::size_t last_segment, const Vec3& position, double lookahead);
+
 struct PidGains {
   double kp = 0.0, ki = 0.0, kd = 0.0;
   double integral_limit = 0.0;  // |ki * integral| never exceeds this (anti-windup)
@@ -78,11 +93,15 @@ struct PidState {
 // quantity (derivative on measurement: no kick when the reference jumps).
 double pid(const PidGains& g, PidState& state, double error, double rate, double dt);
 
-// An obstacle as the potential field sees it: a sphere moving at constant velocity.
+// An obstacle as the potential field sees it: a sphere moving at constant velocity, or a static
+// shape whose exact surface pushes (its nearest point from wherever the field is evaluated).
 struct FieldObstacle {
   Vec3 center = Vec3::Zero();
-  double radius = 0.0;
+  double radius = 0.0;  // of the sphere; for a shape, the R that scales its push in eq. 34
   Vec3 velocity = Vec3::Zero();
+  const maps::Shape* shape = nullptr;  // set: the field uses this surface, grown by `inflation`
+  double inflation = 0.0;              // m
+  double influence = 0.0;              // m: > 0 replaces the field's rho_o for this obstacle
 };
 
 struct ApfSettings {

@@ -7,13 +7,9 @@
 #include <string>
 
 #include <auvnav/missions/mission.hpp>
+#include <auvnav/missions/world_families.hpp>
 
 namespace auvnav::missions {
-
-struct Range {
-  double lo = 0.0, hi = 0.0;
-  double draw(sim::Rng& rng) const { return rng.uniform(lo, hi); }
-};
 
 struct ScenarioFamily {
   std::string name = "suite";
@@ -46,7 +42,22 @@ struct ScenarioFamily {
 
   Range current_speed{0, 0};  // m/s, horizontal, random direction
   // The ocean's Gauss-Markov sigma and disturbances come from base.ocean.
+
+  WorldFamilies families;  // walls, pillars, boxes, harbour (world_families.hpp)
+
+  // A suite of mission files (compare --missions): task k is missions[k], flown as written.
+  std::vector<Mission> missions;
 };
+
+// A mission file, or task K of a suite written SUITE.yaml#K (the name a generated mission
+// carries as its source), so that one task of a benchmark can be flown, planned or drawn alone.
+// Throws MissionError naming the file, or K when it is not a task of the suite.
+Mission load_mission_or_task(const std::string& spec);
+
+// The mission files as one suite, named after the folder (or the single file); a folder's
+// *.yaml files are taken in name order; SUITE.yaml#K names one task. Throws MissionError naming a
+// bad file.
+ScenarioFamily suite_of_missions(const std::vector<std::string>& paths);
 
 // Mission `index` of the family (0 <= index < episodes).
 Mission generate_mission(const ScenarioFamily& family, int index);

@@ -26,7 +26,8 @@ const char* to_string(PlanStatus s);
 struct PlanRequest {
   Vec3 start = Vec3::Zero();
   Vec3 goal = Vec3::Zero();
-  double time_budget = 1.0;  // s of planning (simplification not included)
+  double time_budget = 1.0;    // s of planning (simplification not included)
+  double start_heading = 0.0;  // rad; used when the planner plans curves (turning_radius > 0)
 };
 
 struct PlanResult {
@@ -38,6 +39,7 @@ struct PlanResult {
   double length = 0;               // m of the final path
   double raw_length = 0;           // m before simplification
   double min_clearance = 0;        // m, sampled along the final path
+  double end_heading = 0;          // rad, of the path's last piece (the next leg's start heading)
   bool ok() const { return status == PlanStatus::exact; }
 };
 
@@ -54,6 +56,13 @@ struct OmplPlannerSettings {
   double safety_margin = 1.0;           // m of water kept around the hull (a 0.8 m sphere) as well
   double max_flight_path_angle = 0.65;  // rad: no segment climbs or dives steeper (pitch limit 0.7)
   double waypoint_spacing = 3.0;        // m between waypoints of the final path
+  // > 0: plan Dubins curves of this radius in plan view, with depth changing linearly along them
+  // (OMPL's DubinsStateSpace x R), from the request's start heading to any heading at the goal,
+  // so that the path is one the vehicle can turn along. 0: straight segments in R^3.
+  double turning_radius = 0.0;  // m
+  // With turning_radius > 0: plans drawn with seeds seed, mix_seed(seed, 1), ...; the shortest
+  // after string pulling is made flyable (one RRTConnect plan's detours persist in its pulling).
+  int attempts = 1;
   bool simplify = true;                 // shortcut and smooth the planner's path
   std::string objective = "length";     // length | clearance (maximize the minimum clearance)
   std::uint64_t seed = 1;               // OMPL's random seed (planners are randomized)
