@@ -171,16 +171,45 @@ TEST(MissionsSuite, AFolderOfMissionFilesIsASuite) {
   std::filesystem::remove_all(dir);
 }
 
+// A wall 15 m ahead across the whole workspace, with a 7 m door 11-18 m to one side (east for
+// side = 1, west for -1): pid_apf's gap seeking turns toward the door, whichever side it is on,
+// and flies through it; without it the vehicle runs into the wall.
+Mission door_mission(double side, int max_steps) {
+  const auto y = [&](double v) { return std::to_string(side * v); };
+  return parse_mission(
+      "name: door\nseed: 5\nstart: {position: [0, 0, 0], heading_deg: 0, speed: 1.4}\n"
+      "targets:\n  - {position: [30, 0, 0]}\nworld:\n  bounds: {min: [-36, -36, -36], max: "
+      "[36, 36, 36]}\n  obstacles:\n    - box: {center: [15, " +
+          y(-13) + ", 0], half_extents: [0.5, 24, 37]}\n    - box: {center: [15, " + y(27.5) +
+          ", 0], half_extents: [0.5, 9.5, 37]}\nlimits: {max_steps: " + std::to_string(max_steps) +
+          "}\n",
+      "door.yaml");
+}
+
+EpisodeResult fly(const Mission& m, const std::string& spec) {
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  auto c = registry.create_from_spec(spec);
+  const maps::WorldMap world(m.world);
+  return run_episode(m, *c, std::make_shared<const sim::Remus100>(), world);
+}
+
+TEST(PidApfGapSeeking, TurnsTowardTheDoorAndFliesThroughIt) {
+  for (const double side : {1.0, -1.0}) {
+    const EpisodeResult start = fly(door_mission(side, 40), "pid_apf");
+    EXPECT_GT(side * start.trajectory.back().state.yaw, 0.5) << "side " << side;
+    EXPECT_EQ(fly(door_mission(side, 1200), "pid_apf").summary.status, EpisodeStatus::success);
+    EXPECT_EQ(fly(door_mission(side, 1200), "pid_apf:gap_seek=false").summary.status,
+              EpisodeStatus::collision);
+  }
+}
+
 class ExampleMission : public ::testing::TestWithParam<const char*> {};
 
 // The hand-written missions of every family fly to success with ompl_los.
 TEST_P(ExampleMission, OmplLosFliesIt) {
   const Mission m = load_mission(kMissions + GetParam() + ".yaml");
-  controllers::Registry registry;
-  controllers::register_builtin_controllers(registry);
-  auto c = registry.create_from_spec("ompl_los");
-  const maps::WorldMap world(m.world);
-  const EpisodeResult r = run_episode(m, *c, std::make_shared<const sim::Remus100>(), world);
+  const EpisodeResult r = fly(m, "ompl_los");
   EXPECT_EQ(r.summary.status, EpisodeStatus::success)
       << GetParam() << ": " << to_string(r.summary.status) << ", " << r.summary.targets_reached
       << " targets, " << r.summary.detail;

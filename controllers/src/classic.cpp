@@ -62,7 +62,10 @@ ApfTracker::ApfTracker(const Parameters& p)
       neighbours_(static_cast<int>(p.number_in("obstacles", 8, 1, 64))),
       safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)),
       surface_scale_(p.number_in("surface_scale", 3.0, 0.1, 50.0)),
-      static_influence_(p.number_in("static_influence", 3.0, 0.1, 100.0)) {
+      static_influence_(p.number_in("static_influence", 3.0, 0.1, 100.0)),
+      gap_seek_(p.flag("gap_seek", true)),
+      gap_range_(p.number_in("gap_range", 40.0, 5.0, 200.0)),
+      gap_clearance_(p.number_in("gap_clearance", 1.5, 0.1, 20.0)) {
   field_.attraction = p.number_in("attraction", field_.attraction, 0.0, 1e3);
   field_.repulsion = p.number_in("repulsion", field_.repulsion, 0.0, 1e4);
   field_.influence = p.number_in("influence", field_.influence, 0.1, 100.0);
@@ -80,9 +83,12 @@ void ApfTracker::reset(double dt) {
   orbit_.reset();
   dt_ = dt;
   path_points_.clear();
+  subgoal_.reset();
+  gap_side_ = 0.0;
 }
 
 void ApfTracker::new_goal() {
+  subgoal_.reset();
   path_points_.clear();
   steep_.reset();
   orbit_.reset();
@@ -111,8 +117,9 @@ sim::ActuatorCommand ApfTracker::track(const Perception& p, const Vec3& target, 
                                        std::optional<double> speed, Avoid avoid) {
   const sim::VehicleState& s = *p.vehicle;
   // A path point from a planner is flyable already; the guards are for the targets themselves.
-  const Vec3 goal = is_target ? steep_.aim(s, orbit_.aim(s, target)) : target;
+  Vec3 goal = is_target ? steep_.aim(s, orbit_.aim(s, target)) : target;
   if (path_points_.empty() || p.step % replan_every_ == 0) {
+    if (avoid == Avoid::everything && gap_seek_ && p.map) goal = seek_gap(p, goal);
     path_.speed = std::max(s.u(), 0.5);
     path_points_ = apf_local_path(s.position, sim::body_to_earth(s.pitch, s.yaw).col(0), goal,
                                   field_obstacles(p, avoid), field_, path_);
@@ -137,6 +144,85 @@ bool ApfTracker::moving_near(const Perception& p) const {
   return std::any_of(p.nearest->begin(), p.nearest->end(), [&](const maps::NearbyObstacle& o) {
     return o.source == maps::NearbyObstacle::Source::moving && o.distance < field_.influence;
   });
+}
+
+namespace {
+
+// Distance from p to the nearest structure (static shape other than a sphere): the paper's
+// spheres are the field's business alone.
+double structure_clearance(const maps::WorldMap& map, const Vec3& p) {
+  double best = 1e18;
+  for (const maps::Shape& shape : map.shapes())
+    if (!std::holds_alternative<maps::Sphere>(shape))
+      best = std::min(best, maps::signed_distance(shape, p));
+  return best;
+}
+
+// Whether the segment keeps `clearance` from every structure, sampled every half metre.
+bool segment_clear(const maps::WorldMap& map, const Vec3& a, const Vec3& b, double clearance) {
+  const int n = 1 + static_cast<int>((b - a).norm() / 0.5);
+  for (int i = 1; i <= n; ++i)
+    if (structure_clearance(map, a + (b - a) * (static_cast<double>(i) / n)) < clearance)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+namespace {
+
+// How far along the unit `d` from `a` the structures leave `clearance`, up to `range`, in steps
+// of a metre.
+double free_run(const maps::WorldMap& map, const Vec3& a, const Vec3& d, double range,
+                double clearance) {
+  double run = 0.0;
+  while (run + 1.0 <= range) {
+    const Vec3 q = a + (run + 1.0) * d;
+    if (!map.bounds().contains(q) || structure_clearance(map, q) < clearance) break;
+    run += 1.0;
+  }
+  return run;
+}
+
+}  // namespace
+
+Vec3 ApfTracker::seek_gap(const Perception& p, const Vec3& goal) {
+  const Vec3 here = p.vehicle->position;
+  if (subgoal_ && (*subgoal_ - here).norm() < 4.0) subgoal_.reset();  // reached: look again
+  if (segment_clear(*p.map, here, goal, gap_clearance_)) {
+    subgoal_.reset();
+    return goal;
+  }
+  // A fan of rays (every 5 deg around; 0, +-15 and +-30 deg of climb), each as far as the
+  // structures leave the clearance (up to gap_range). Of the ends that see the goal, the one on
+  // the shortest way to it (a ray through an opening runs on past the wall and sees it); if none
+  // does, the longest ray, which follows the wall. Switching sides costs 5 m, so that the
+  // vehicle does not dither in front of a wall.
+  const Vec3 to_goal = goal - here;
+  const double bearing = std::atan2(to_goal.y(), to_goal.x());
+  double best = 1e18;
+  std::optional<Vec3> choice;
+  double side = 0.0;
+  for (int k = 0; k < 72; ++k) {
+    const double yaw = bearing + sim::deg_to_rad(5.0 * k);
+    const double this_side = k == 0 || k == 36 ? 0.0 : (k < 36 ? 1.0 : -1.0);
+    for (const double climb : {0.0, 15.0, -15.0, 30.0, -30.0}) {
+      const double c = sim::deg_to_rad(climb);
+      const Vec3 d(std::cos(c) * std::cos(yaw), std::cos(c) * std::sin(yaw), -std::sin(c));
+      const double run = free_run(*p.map, here, d, gap_range_, gap_clearance_);
+      if (run < 3.0) continue;
+      const Vec3 end = here + run * d;
+      const bool switching = gap_side_ != 0.0 && this_side != 0.0 && this_side != gap_side_;
+      const bool sees = run >= 8.0 && segment_clear(*p.map, end, goal, gap_clearance_);
+      // Seeing ends score their way's length; blind ones 1e6 less their run (the longest wins).
+      const double score = (sees ? run + (goal - end).norm() : 1e6 - run) + (switching ? 5.0 : 0.0);
+      if (score < best) best = score, choice = end, side = this_side;
+    }
+  }
+  if (!choice) return subgoal_.value_or(goal);
+  subgoal_ = choice;
+  if (side != 0.0) gap_side_ = side;
+  return *subgoal_;
 }
 
 Vec3 ApfTracker::lookahead_point(const Vec3& position) const {

@@ -35,6 +35,9 @@ class ApfTracker {
 
  private:
   Vec3 lookahead_point(const Vec3& position) const;
+  // The goal, or while a structure blocks the straight way to it, a sub-goal through the
+  // opening that brings the vehicle nearest to it (see docs/controllers.md, "Walls").
+  Vec3 seek_gap(const Perception& p, const Vec3& goal);
   std::vector<FieldObstacle> field_obstacles(const Perception& p, Avoid avoid) const;
 
   Autopilot autopilot_;
@@ -49,6 +52,10 @@ class ApfTracker {
   double safety_margin_;
   double surface_scale_;
   double static_influence_;
+  bool gap_seek_;
+  double gap_range_, gap_clearance_;
+  std::optional<Vec3> subgoal_;
+  double gap_side_ = 0.0;  // the side (of the goal's bearing) the last sub-goal lay on
   double dt_ = 0.1;
   std::vector<Vec3> path_points_;
 };
