@@ -165,11 +165,12 @@ class OmplPlanner final : public Planner {
     return status;
   }
 
-  // The straight-segment plan made flyable by Dubins curves: the pulled polyline is sampled
-  // every metre (each sample heading along its segment, corners along their bisector); from the
-  // start pose, the farthest sample that one valid Dubins curve reaches, no longer than the
-  // polyline to it plus one turning circle, is the next pose, and so on to the goal. Where no
-  // sample is reachable, the next one is flown straight, as the plan checked it.
+  // The straight-segment plan made flyable by Dubins curves: the shortest of `attempts` pulled
+  // polylines; from the start pose, a curve to the farthest point of its first segment that one
+  // valid curve reaches (no longer than that stretch plus a turning circle: the vehicle may
+  // first have to turn around); then curves from corner to corner, each corner passed along the
+  // bisector of its segments. A curve that is not valid is split at its segment's midpoint, up to
+  // four times; what is still not valid is flown as the straight segment the plan checked.
   PlanResult plan_curves(const PlanRequest& r, PlanResult out) const {
     std::vector<Vec3> pts;
     double planning = 0, simplifying = 0;
@@ -187,24 +188,26 @@ class OmplPlanner final : public Planner {
     auto curves = std::make_shared<ob::SpaceInformation>(space);
     configure(curves, world_, planning_radius(s_.safety_margin), s_.max_flight_path_angle,
               dubins_geometry());
-    std::vector<Pose> samples = poses_along(pts);
-    samples.front().heading = r.start_heading;
+    // From the start pose: the farthest sample of the first segment that one curve reaches (the
+    // vehicle may first have to turn around); from there, corner to corner.
+    std::vector<Pose> corners = poses_along(pts, /*corners_only=*/true);
+    std::vector<Pose> first = poses_along({pts[0], pts[1]}, false);
+    first.front().heading = r.start_heading;
     out.waypoints.push_back(pts.front());
-    std::size_t at = 0;
-    while (at + 1 < samples.size()) {
-      std::size_t next = at + 1;
-      for (std::size_t j = samples.size() - 1; j > at; --j) {
-        const double budget =
-            samples[j].along - samples[at].along + 2 * sim::kPi * s_.turning_radius;
-        if (curve_to(*curves, samples[at], samples[j], budget, out.waypoints)) {
-          next = j;
-          break;
-        }
-        if (j == at + 1) out.waypoints.push_back(samples[j].position);  // straight, as planned
+    Pose at = first.front();
+    for (std::size_t j = first.size() - 1; j > 0; --j) {
+      const double budget = first[j].along + 2 * sim::kPi * s_.turning_radius;
+      if (curve_to(*curves, at, first[j], budget, out.waypoints)) {
+        at = first[j];
+        break;
       }
-      at = next;
     }
-    out.end_heading = samples.back().heading;
+    for (std::size_t k = 1; k < corners.size(); ++k) {
+      if ((corners[k].position - at.position).norm() < 1e-9) continue;  // reached already
+      fly_to(*curves, at, corners[k], 0, out.waypoints);
+      at = corners[k];
+    }
+    out.end_heading = corners.back().heading;
     out.simplify_time = simplifying + std::chrono::duration<double>(Clock::now() - t1).count();
     out.length = path_length(out.waypoints);
     out.min_clearance = clearance_along(out.waypoints);
@@ -218,13 +221,14 @@ class OmplPlanner final : public Planner {
     double along = 0;    // m along the polyline
   };
 
-  // The polyline every metre or so, with headings (segment directions, bisectors at corners).
-  static std::vector<Pose> poses_along(const std::vector<Vec3>& pts) {
+  // The polyline every metre or so (or its corners only), with headings: segment directions,
+  // bisectors at corners.
+  static std::vector<Pose> poses_along(const std::vector<Vec3>& pts, bool corners_only) {
     const auto yaw_of = [](const Vec3& d) { return std::atan2(d.y(), d.x()); };
     std::vector<Pose> out{{pts.front(), yaw_of(pts[1] - pts[0]), 0.0}};
     for (std::size_t k = 1; k < pts.size(); ++k) {
       const Vec3 d = pts[k] - pts[k - 1];
-      const int n = std::max(1, static_cast<int>(std::ceil(d.norm())));
+      const int n = corners_only ? 1 : std::max(1, static_cast<int>(std::ceil(d.norm())));
       for (int i = 1; i <= n; ++i)
         out.push_back({pts[k - 1] + d * (static_cast<double>(i) / n), yaw_of(d),
                        out.back().along + d.norm() / n});
@@ -236,6 +240,21 @@ class OmplPlanner final : public Planner {
       }
     }
     return out;
+  }
+
+  // Appends the curve from a to b, or those of its halves (split at the segment's midpoint, up
+  // to four times), or b itself: the straight segment, as the plan checked it.
+  void fly_to(const ob::SpaceInformation& curves, const Pose& a, const Pose& b, int depth,
+              std::vector<Vec3>& points) const {
+    if (curve_to(curves, a, b, 1e18, points)) return;
+    if (depth < 4 && (b.position - a.position).norm() > 2.0) {
+      const Vec3 d = b.position - a.position;
+      const Pose mid{a.position + 0.5 * d, std::atan2(d.y(), d.x()), 0.5 * (a.along + b.along)};
+      fly_to(curves, a, mid, depth + 1, points);
+      fly_to(curves, mid, b, depth + 1, points);
+      return;
+    }
+    points.push_back(b.position);
   }
 
   // Appends the points (a metre apart) of the Dubins curve from a to b if it is valid and no
