@@ -20,7 +20,8 @@ class OmplLos final : public Controller {
       : tracker_(p),
         plan_time_(p.number_in("plan_time", 0.5, 0.001, 600.0)),
         lookahead_(p.number_in("path_lookahead", 8.0, 0.5, 100.0)),
-        stray_(p.number_in("stray_distance", 6.0, 1.0, 1000.0)) {
+        stray_(p.number_in("stray_distance", 6.0, 1.0, 1000.0)),
+        handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)) {
     settings_.planner = p.text("planner", settings_.planner);
     settings_.safety_margin = p.number_in("plan_margin", settings_.safety_margin, 0.0, 50.0);
     settings_.max_flight_path_angle =
@@ -67,6 +68,10 @@ class OmplLos final : public Controller {
 
   sim::ActuatorCommand act(const Perception& p) override {
     const Vec3& here = p.vehicle->position;
+    // Close to a target in open water the path has done its work: the local layer takes the
+    // vehicle in, as pid_apf does (a late handover at the path's end leaves it orbiting).
+    if ((p.target->position - here).norm() < handover_ && in_open_water(here, p.target->position))
+      return tracker_.track(p, p.target->position, true, p.target->speed);
     if (path_.empty()) plan_from(here, p.vehicle->yaw, p.target_index);
     PathFollowing f = follow(here, p.target_index);
     if (f.cross_track > stray_) {
@@ -110,6 +115,17 @@ class OmplLos final : public Controller {
     segment_ = 0;
   }
 
+  // Whether the straight segment keeps the planning clearance from every static obstacle.
+  bool in_open_water(const Vec3& a, const Vec3& b) const {
+    if (!context_.map) return true;
+    const double keep = planners::planning_radius(settings_.safety_margin);
+    const int n = 1 + static_cast<int>((b - a).norm() / 0.5);
+    for (int i = 0; i <= n; ++i)
+      if (context_.map->static_clearance(a + (b - a) * (static_cast<double>(i) / n)) < keep)
+        return false;
+    return true;
+  }
+
   // The first segment of target `index`'s leg: the one that starts at the previous target.
   std::size_t first_segment(int index) const {
     return index > 0 ? leg_end_[static_cast<std::size_t>(index - 1)] : 0;
@@ -123,7 +139,7 @@ class OmplLos final : public Controller {
 
   ApfTracker tracker_;
   planners::OmplPlannerSettings settings_;
-  double plan_time_, lookahead_, stray_;
+  double plan_time_, lookahead_, stray_, handover_;
   MissionContext context_;
   std::unique_ptr<planners::Planner> planner_;
   std::vector<Vec3> path_;
