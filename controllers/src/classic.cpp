@@ -148,28 +148,17 @@ bool ApfTracker::moving_near(const Perception& p) const {
 
 namespace {
 
-// Distance from p to the nearest structure (static shape other than a sphere): the paper's
-// spheres are the field's business alone.
+// Distance from p to the nearest structure: the paper's spheres are the field's business alone.
 double structure_clearance(const maps::WorldMap& map, const Vec3& p) {
-  double best = 1e18;
-  for (const maps::Shape& shape : map.shapes())
-    if (!std::holds_alternative<maps::Sphere>(shape))
-      best = std::min(best, maps::signed_distance(shape, p));
-  return best;
+  return maps::structure_distance(map.shapes(), p);
 }
 
-// Whether the segment keeps `clearance` from every structure, sampled every half metre.
+// Whether the segment keeps `clearance` from every structure, sampled every half metre. Its
+// start is not asked: the vehicle passing a door frame closer than that still sees through it.
 bool segment_clear(const maps::WorldMap& map, const Vec3& a, const Vec3& b, double clearance) {
-  const int n = 1 + static_cast<int>((b - a).norm() / 0.5);
-  for (int i = 1; i <= n; ++i)
-    if (structure_clearance(map, a + (b - a) * (static_cast<double>(i) / n)) < clearance)
-      return false;
-  return true;
+  return maps::holds_along(
+      a, b, 0.5, [&](const Vec3& q) { return q == a || structure_clearance(map, q) >= clearance; });
 }
-
-}  // namespace
-
-namespace {
 
 // How far along the unit `d` from `a` the structures leave `clearance`, up to `range`, in steps
 // of a metre.

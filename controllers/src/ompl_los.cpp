@@ -61,10 +61,7 @@ class OmplLos final : public Controller {
     segment_ = 0;
   }
 
-  void on_target(int index) override {
-    tracker_.new_goal();
-    if (!path_.empty()) segment_ = std::max(segment_, first_segment(index));
-  }
+  void on_target(int) override { tracker_.new_goal(); }
 
   sim::ActuatorCommand act(const Perception& p) override {
     const Vec3& here = p.vehicle->position;
@@ -119,11 +116,8 @@ class OmplLos final : public Controller {
   bool in_open_water(const Vec3& a, const Vec3& b) const {
     if (!context_.map) return true;
     const double keep = planners::planning_radius(settings_.safety_margin);
-    const int n = 1 + static_cast<int>((b - a).norm() / 0.5);
-    for (int i = 0; i <= n; ++i)
-      if (context_.map->static_clearance(a + (b - a) * (static_cast<double>(i) / n)) < keep)
-        return false;
-    return true;
+    return maps::holds_along(
+        a, b, 0.5, [&](const Vec3& q) { return context_.map->static_clearance(q) >= keep; });
   }
 
   // The first segment of target `index`'s leg: the one that starts at the previous target.

@@ -140,6 +140,13 @@ double signed_distance(const Shape& shape, const Vec3& p) {
   return inside(shape, p) ? -d : d;
 }
 
+double structure_distance(const std::vector<Shape>& shapes, const Vec3& p) {
+  double best = 1e18;
+  for (const Shape& s : shapes)
+    if (!std::holds_alternative<Sphere>(s)) best = std::min(best, signed_distance(s, p));
+  return best;
+}
+
 Bounds bounding_box(const Shape& shape) {
   return std::visit(
       Overloaded{[](const Sphere& s) {

@@ -42,16 +42,8 @@ bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
   return true;
 }
 
-// The world families' structures (every static shape but a sphere).
-bool is_structure(const maps::Shape& s) {
-  return !std::holds_alternative<maps::Sphere>(s);
-}
-
 double structure_distance(const Mission& m, const Vec3& p) {
-  double best = 1e18;
-  for (const maps::Shape& s : m.world.shapes)
-    if (is_structure(s)) best = std::min(best, maps::signed_distance(s, p));
-  return best;
+  return maps::structure_distance(m.world.shapes, p);
 }
 
 // Shortens a moving sphere's track to the water around its start point that keeps it 0.5 m off
@@ -156,11 +148,8 @@ namespace {
 // Whether the segment passes within 0.1 m of the shape, sampled every 5 cm: thinner than any
 // shape the generator or a mission file makes.
 bool segment_touches(const maps::Shape& s, const Vec3& a, const Vec3& b) {
-  const int n = 1 + static_cast<int>((b - a).norm() / 0.05);
-  for (int i = 0; i <= n; ++i) {
-    if (maps::signed_distance(s, a + (b - a) * (static_cast<double>(i) / n)) < 0.1) return true;
-  }
-  return false;
+  return !maps::holds_along(a, b, 0.05,
+                            [&](const Vec3& q) { return maps::signed_distance(s, q) >= 0.1; });
 }
 
 }  // namespace

@@ -36,6 +36,16 @@ inline Capsule hull_capsule(const sim::VehicleState& s, const sim::Remus100Param
   return hull_capsule(s.position, s.pitch, s.yaw, p.length, p.diameter);
 }
 
+// Whether `holds(q)` is true at points q of segment [a, b] at most `step` apart, both ends
+// included.
+template <class Predicate>
+bool holds_along(const Vec3& a, const Vec3& b, double step, Predicate&& holds) {
+  const int n = 1 + static_cast<int>((b - a).norm() / step);
+  for (int i = 0; i <= n; ++i)
+    if (!holds(Vec3(a + (b - a) * (static_cast<double>(i) / n)))) return false;
+  return true;
+}
+
 // The point of segment [a, b] closest to p.
 Vec3 closest_point_on_segment(const Vec3& a, const Vec3& b, const Vec3& p);
 

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include <auvnav/maps/geometry.hpp>
 
@@ -37,6 +38,11 @@ Vec3 nearest_surface_point(const Shape& s, const Vec3& p);
 
 // Signed distance from p to the shape's surface: negative inside.
 double signed_distance(const Shape& s, const Vec3& p);
+
+// Signed distance from p to the nearest structure among `shapes` (a box or cylinder: every shape
+// but a sphere), 1e18 without any. The world families' walls, piles and hulls, as against the
+// paper's spheres.
+double structure_distance(const std::vector<Shape>& shapes, const Vec3& p);
 
 // Axis-aligned bounding box of the shape.
 Bounds bounding_box(const Shape& s);
