@@ -24,6 +24,7 @@ set_target_properties(bench_planners PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 
 add_executable(bench_learning bench_learning.cpp)
 target_link_libraries(bench_learning PRIVATE auvnav::learning benchmark::benchmark)
+target_include_directories(bench_learning PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCLUDE})
 target_compile_definitions(bench_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                   AUVNAV_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(bench_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

@@ -2,19 +2,24 @@
 // LibTorch code, beside the same work in Debian's PyTorch (bench/reference/sac_update.py) at the
 // same thread count, in the same invocation; and environment steps per second without learning.
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
+#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
-#include <auvnav/learning/allocator.hpp>
-#include <auvnav/learning/critic_pass.hpp>
-#include <auvnav/learning/environment.hpp>
-#include <auvnav/learning/greedy_policy.hpp>
-#include <auvnav/learning/sac.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/mdp/environment.hpp>
+#include <auvnav/learning/policies/greedy_policy.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/training/online.hpp>
+#include <auvnav/learning/training/training.hpp>
 #include <auvnav/missions/scenario.hpp>
+
+#include "nn/critic_pass.hpp"
 
 namespace {
 
@@ -43,7 +48,7 @@ void BM_SacUpdate(benchmark::State& state) {
     state.SkipWithError("no bfloat16 matrix instructions on this CPU");
     return;
   }
-  learning::SacAgent agent(sac, 1);
+  learning::Sac agent(sac, 1);
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -76,7 +81,6 @@ BENCHMARK(BM_SacUpdate)
 void BM_CqlUpdate(benchmark::State& state) {
   learning::set_compute_threads(static_cast<int>(state.range(0)));
   learning::CqlConfig cql;
-  cql.enabled = true;
   cql.sampled_actions = static_cast<int>(state.range(1));
   learning::SacConfig sac;
   sac.bfloat16 = state.range(2) != 0;
@@ -84,7 +88,7 @@ void BM_CqlUpdate(benchmark::State& state) {
     state.SkipWithError("no bfloat16 matrix instructions on this CPU");
     return;
   }
-  learning::SacAgent agent(sac, 1, cql);
+  learning::Cql agent(sac, cql, 1);
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -219,10 +223,44 @@ void report_pytorch_reference() {
 
 }  // namespace
 
+// The console's report, keeping each run's GFLOP/s by name for the shares printed after it.
+class SharesReporter : public benchmark::ConsoleReporter {
+ public:
+  // Coloured on a terminal only, as the library's own console report.
+  SharesReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs)
+      if (const auto it = r.counters.find("GFLOP_per_s"); it != r.counters.end())
+        rates_[r.benchmark_name()] = it->second.value;
+  }
+  // Each float32 update's arithmetic rate as a share of the float32 matmul peak at its thread
+  // count, measured in this run.
+  void print_shares() const {
+    for (const auto& [name, rate] : rates_) {
+      if (name.find("Update") == std::string::npos || name.find("bf16:0") == std::string::npos)
+        continue;
+      const bool two = name.find("threads:2") != std::string::npos;
+      const std::string peak_name =
+          std::string("BM_PeakMatmul/threads:") + (two ? "2" : "1") + "/bf16:0";
+      const auto peak = rates_.lower_bound(peak_name);
+      if (peak == rates_.end() || peak->first.rfind(peak_name, 0) != 0 || peak->second <= 0)
+        continue;
+      std::printf("%s: %.1f GFLOP/s, %.0f %% of the %d-thread float32 matmul peak (%.1f GFLOP/s)\n",
+                  name.c_str(), rate, 100 * rate / peak->second, two ? 2 : 1, peak->second);
+    }
+  }
+
+ private:
+  std::map<std::string, double> rates_;
+};
+
 int main(int argc, char** argv) {
   auvnav::learning::keep_freed_memory_for_reuse();  // as the auvnav trainer runs
   benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
+  SharesReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_shares();
   benchmark::Shutdown();
   report_pytorch_reference();
   return 0;

@@ -30,6 +30,7 @@ target_compile_options(test_controller_contract PRIVATE -Wno-old-style-cast -Wno
 auvnav_test(test_paper_scenes test_paper_scenes.cpp LIBS auvnav::missions)
 target_compile_definitions(test_paper_scenes PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 auvnav_test(test_learning test_learning.cpp LIBS auvnav::learning)
+target_include_directories(test_learning PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCLUDE})
 target_compile_definitions(test_learning PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_planners test_planners.cpp LIBS auvnav::planners)
@@ -102,10 +103,17 @@ add_test(NAME cli_torchscript_policies
                  ${PROJECT_SOURCE_DIR}/examples/missions/fig10_dynamic.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/torchscript ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_sac.yaml)
 set_tests_properties(cli_torchscript_policies PROPERTIES LABELS cli)
+add_test(NAME cli_train_offline
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_train_offline.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/train_offline ${CMAKE_CURRENT_SOURCE_DIR}/cli/tiny_offline.yaml)
+set_tests_properties(cli_train_offline PROPERTIES LABELS cli)
 auvnav_test(test_cql test_cql.cpp LIBS auvnav::learning)
+target_include_directories(test_cql PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCLUDE})
 target_compile_definitions(test_cql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_cql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_cql_heads test_cql_heads.cpp LIBS auvnav::learning)
+target_include_directories(test_cql_heads PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCLUDE})
 target_compile_definitions(test_cql_heads PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                   AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(test_cql_heads PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
@@ -137,6 +145,7 @@ else()
   message(STATUS "auvnav: no MPI or no mpirun: the MPI scale-out test is not built")
 endif()
 auvnav_test(test_iql test_iql.cpp LIBS auvnav::learning)
+target_include_directories(test_iql PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCLUDE})
 target_compile_definitions(test_iql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                             AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(test_iql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

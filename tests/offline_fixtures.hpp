@@ -10,9 +10,12 @@
 #include <unistd.h>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/collect.hpp>
-#include <auvnav/learning/sac.hpp>
-#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/agents/iql.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/training/offline.hpp>
 #include <auvnav/missions/scenario.hpp>
 
 namespace auvnav::learning::fixtures {
@@ -74,14 +77,15 @@ inline std::string message_of(const std::function<void()>& f) {
 
 // Trains `c` into root/straight in one go, and into root/resumed stopped at checkpoint_every and
 // resumed; returns the resumed run's result. The caller compares the two folders.
-inline TrainResult train_straight_and_resumed(const TrainCqlConfig& c,
+inline TrainResult train_straight_and_resumed(const TrainOfflineConfig& c,
                                               const std::filesystem::path& root) {
   std::filesystem::remove_all(root);
-  train_cql(c, small_dataset(), (root / "straight").string(), false, "test");
-  TrainCqlConfig half = c;
+  train_offline(c, small_dataset(), (root / "straight").string(), Start::kAfresh, "test");
+  TrainOfflineConfig half = c;
   half.total_updates = c.checkpoint_every;
-  train_cql(half, small_dataset(), (root / "resumed").string(), false, "test");
-  return train_cql(c, small_dataset(), (root / "resumed").string(), true, "test");
+  train_offline(half, small_dataset(), (root / "resumed").string(), Start::kAfresh, "test");
+  return train_offline(c, small_dataset(), (root / "resumed").string(), Start::kFromCheckpoint,
+                       "test");
 }
 
 }  // namespace auvnav::learning::fixtures

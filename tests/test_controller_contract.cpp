@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/policy_controller.hpp>
-#include <auvnav/learning/sac.hpp>
-#include <auvnav/learning/torchscript.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/policies/torchscript.hpp>
 #include <auvnav/missions/episode.hpp>
 
 namespace auvnav::missions {

@@ -12,16 +12,19 @@
 #include <torch/script.h>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/collect.hpp>
-#include <auvnav/learning/critic_choice.hpp>
-#include <auvnav/learning/critic_pass.hpp>
-#include <auvnav/learning/greedy_policy.hpp>
-#include <auvnav/learning/policy_controller.hpp>
-#include <auvnav/learning/torchscript.hpp>
-#include <auvnav/learning/train_cql.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/agents/iql.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/policies/critic_choice.hpp>
+#include <auvnav/learning/policies/greedy_policy.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
+#include <auvnav/learning/policies/torchscript.hpp>
+#include <auvnav/learning/training/offline.hpp>
+#include <auvnav/learning/training/online.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "nn/critic_pass.hpp"
 #include "offline_fixtures.hpp"
 
 namespace auvnav::learning {
@@ -40,9 +43,8 @@ TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
     replay.add(&d.observations[i * kObservationWidth], &d.actions[i * kActionWidth], d.rewards[i],
                &d.next_observations[i * kObservationWidth], d.terminals[i] != 0);
   CqlConfig cql;
-  cql.enabled = true;
   cql.sampled_actions = 4;
-  SacAgent agent(tiny(), 5, cql);
+  Cql agent(tiny(), cql, 5);
   sim::Rng rng(9);
   UpdateStats first, last;
   for (int i = 0; i < 300; ++i) {
@@ -81,7 +83,7 @@ TEST(CriticPass, ForwardAndBackwardEqualAutograd) {
   CriticTape tape;
   const torch::Tensor q = critic_forward(*net, states, actions, &tape);
   EXPECT_TRUE(torch::allclose(q, q_ref.detach(), 1e-5, 1e-6));
-  const torch::Tensor da = critic_backward(*net, tape, weights, true, true);
+  const torch::Tensor da = critic_backward(*net, tape, weights, CriticGradients::kBoth);
   const auto params = net->parameters();
   for (std::size_t i = 0; i < params.size(); ++i)
     EXPECT_TRUE(torch::allclose(params[i].grad(), grads_ref[i], 1e-4, 1e-5)) << "parameter " << i;
@@ -209,13 +211,13 @@ TEST(CriticChoice, BadProposalsAreRefusedNamingWhatIsWrong) {
 }
 
 TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
-  TrainCqlConfig c = load_train_cql_config("");
+  TrainOfflineConfig c = load_train_offline_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 2;
   c.sac = tiny();
   c.sac.policy_average = 0.1;  // the averaged policy is what ships: it must resume too
-  c.cql.sampled_actions = 3;
-  c.cql.bc_steps = 45;  // the resume at 30 falls inside the cloning warm start
+  c.settings.cql.sampled_actions = 3;
+  c.settings.cql.bc_steps = 45;  // the resume at 30 falls inside the cloning warm start
   c.total_updates = 60;
   c.eval_every = 60;
   c.checkpoint_every = 30;
@@ -237,24 +239,24 @@ TEST(TrainCql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
 // A run killed between checkpoints had logged rows past its last one, the last perhaps cut short;
 // the resumed run logs them again, once.
 TEST(TrainCql, AResumeDropsTheRowsLoggedPastItsCheckpoint) {
-  TrainCqlConfig c = load_train_cql_config("");
+  TrainOfflineConfig c = load_train_offline_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 2;
   c.sac = tiny();
-  c.cql.sampled_actions = 3;
+  c.settings.cql.sampled_actions = 3;
   c.total_updates = 20;
   c.eval_every = 10;
   c.checkpoint_every = 20;
   const fs::path out =
       fs::temp_directory_path() / ("auvnav_cql_killed_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  train_cql(c, small_dataset(), out.string(), false, "test");
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
   {  // what a kill after update 30 leaves behind the checkpoint at 20, the last row cut short
     std::ofstream eval(out / "eval.csv", std::ios::app);
     eval << "30,99,99,0,0,0,0,0,0\n4";
   }
   c.total_updates = 40;
-  train_cql(c, small_dataset(), out.string(), true, "test");
+  train_offline(c, small_dataset(), out.string(), Start::kFromCheckpoint, "test");
   std::ifstream eval(out / "eval.csv");
   std::string line;
   std::getline(eval, line);
@@ -265,42 +267,109 @@ TEST(TrainCql, AResumeDropsTheRowsLoggedPastItsCheckpoint) {
   fs::remove_all(out);
 }
 
-TEST(CqlConfig, ACollisionPenaltyIsKeptOnlyWhenGivenAndMustBeANumber) {
-  EXPECT_FALSE(CqlConfig::from_json(nlohmann::json::object()).collision_penalty);
+TEST(DatasetHandling, ACollisionPenaltyIsKeptOnlyWhenGivenAndMustBeANumber) {
+  EXPECT_FALSE(DatasetHandling::from_json(nlohmann::json::object()).collision_penalty);
   EXPECT_FALSE(
-      CqlConfig::from_json(nlohmann::json::object()).to_json().contains("collision_penalty"));
-  const CqlConfig dear = CqlConfig::from_json({{"collision_penalty", -10000}});
+      DatasetHandling::from_json(nlohmann::json::object()).to_json().contains("collision_penalty"));
+  const DatasetHandling dear = DatasetHandling::from_json({{"collision_penalty", -10000}});
   ASSERT_TRUE(dear.collision_penalty);
   EXPECT_EQ(*dear.collision_penalty, -10000.0);
-  EXPECT_EQ(*CqlConfig::from_json(dear.to_json()).collision_penalty, -10000.0);
+  EXPECT_EQ(*DatasetHandling::from_json(dear.to_json()).collision_penalty, -10000.0);
   try {
-    CqlConfig::from_json({{"collision_penalty", "dear"}});
+    DatasetHandling::from_json({{"collision_penalty", "dear"}});
     FAIL() << "expected a refusal";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cql.collision_penalty: expected a number"),
+    EXPECT_NE(std::string(e.what()).find("dataset.collision_penalty: expected a finite number"),
               std::string::npos)
         << e.what();
   }
 }
 
 // Ten updates of a tiny network, one evaluation and one checkpoint at the end.
-TrainCqlConfig ten_updates() {
-  TrainCqlConfig c = load_train_cql_config("");
+TrainOfflineConfig ten_updates() {
+  TrainOfflineConfig c = load_train_offline_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 1;
   c.sac = tiny();
-  c.cql.sampled_actions = 2;
+  c.settings.cql.sampled_actions = 2;
   c.total_updates = c.eval_every = c.checkpoint_every = 10;
   return c;
 }
 
+// A steps schedule is the same run as one stopped at the step and resumed with the new rates
+// (how models/cql_heads was first made, in two commands), bit for bit.
+TEST(TrainOffline, AStepsScheduleIsAResumeWithTheNewRates) {
+  const fs::path root = fs::temp_directory_path() / ("auvnav_schedule_" + std::to_string(getpid()));
+  TrainOfflineConfig scheduled = ten_updates();
+  scheduled.total_updates = scheduled.eval_every = 20;
+  scheduled.lr_schedule.kind = LearningRateSchedule::Kind::kSteps;
+  scheduled.lr_schedule.at = {10};
+  scheduled.lr_schedule.actor_lr = {3e-5};
+  scheduled.lr_schedule.critic_lr = {2e-5};
+  train_offline(scheduled, small_dataset(), (root / "scheduled").string(), Start::kAfresh, "test");
+  TrainOfflineConfig first = ten_updates(), then = ten_updates();
+  then.total_updates = 20;
+  then.sac.actor_lr = 3e-5;
+  then.sac.critic_lr = 2e-5;
+  train_offline(first, small_dataset(), (root / "two").string(), Start::kAfresh, "test");
+  train_offline(then, small_dataset(), (root / "two").string(), Start::kFromCheckpoint, "test");
+  for (const char* file : {"actor.pt", "critics.pt", "critics_target.pt", "actor_adam.pt"})
+    EXPECT_EQ(fixtures::text_of(root / "scheduled" / "checkpoints" / "update-20" / file),
+              fixtures::text_of(root / "two" / "checkpoints" / "update-20" / file))
+        << file;
+  // And the rates did change: a run that keeps them ends elsewhere.
+  TrainOfflineConfig constant = scheduled;
+  constant.lr_schedule = {};
+  train_offline(constant, small_dataset(), (root / "constant").string(), Start::kAfresh, "test");
+  EXPECT_NE(fixtures::text_of(root / "scheduled" / "checkpoints" / "update-20" / "actor.pt"),
+            fixtures::text_of(root / "constant" / "checkpoints" / "update-20" / "actor.pt"));
+  fs::remove_all(root);
+}
+
+TEST(LearningRateSchedule, StepsAndCosineGiveTheRatesTheyName) {
+  LearningRateSchedule steps;
+  steps.kind = LearningRateSchedule::Kind::kSteps;
+  steps.at = {10, 20};
+  steps.actor_lr = {5, 6};
+  steps.critic_lr = {7, 8};
+  EXPECT_EQ(steps.rates(9, 30, 1, 2), std::make_pair(1.0, 2.0));
+  EXPECT_EQ(steps.rates(10, 30, 1, 2), std::make_pair(5.0, 7.0));
+  EXPECT_EQ(steps.rates(29, 30, 1, 2), std::make_pair(6.0, 8.0));
+  LearningRateSchedule cosine;
+  cosine.kind = LearningRateSchedule::Kind::kCosine;
+  cosine.final_factor = 0.2;
+  EXPECT_DOUBLE_EQ(cosine.rates(0, 100, 1, 2).first, 1.0);
+  EXPECT_DOUBLE_EQ(cosine.rates(50, 100, 1, 2).second, 2 * 0.6);  // 0.2 + 0.8 * 0.5
+  EXPECT_DOUBLE_EQ(cosine.rates(100, 100, 1, 2).first, 0.2);
+}
+
+// A checkpoint of a newer format is refused by name, and nothing of the run is lost.
+TEST(TrainOffline, ACheckpointOfANewerFormatIsRefusedByName) {
+  const fs::path out = fs::temp_directory_path() / ("auvnav_format_" + std::to_string(getpid()));
+  const TrainOfflineConfig c = ten_updates();
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
+  const fs::path state = out / "checkpoints" / "update-10" / "state.json";
+  nlohmann::json j = nlohmann::json::parse(fixtures::text_of(state));
+  EXPECT_EQ(j.at("checkpoint_format"), 2);
+  j["checkpoint_format"] = 3;
+  std::ofstream(state) << j.dump();
+  const std::string eval = fixtures::text_of(out / "eval.csv");
+  const std::string why = message_of(
+      [&] { train_offline(c, small_dataset(), out.string(), Start::kFromCheckpoint, "test"); });
+  EXPECT_NE(why.find(state.string() + ": checkpoint_format 3, this auvnav reads formats 1 to 2"),
+            std::string::npos)
+      << why;
+  EXPECT_EQ(fixtures::text_of(out / "eval.csv"), eval);
+  fs::remove_all(out);
+}
+
 // SAC-N: more than the twins train, export and load back as one ensemble.
 TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
-  TrainCqlConfig c = ten_updates();
+  TrainOfflineConfig c = ten_updates();
   c.sac.critics = 4;
   const fs::path out = fs::temp_directory_path() / ("auvnav_cql_n_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  train_cql(c, small_dataset(), out.string(), false, "test");
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
   EnsembleMlp critics = load_critics((out / "policy").string());
   const torch::Tensor q = critics->forward(torch::zeros({1, kObservationWidth + kActionWidth}));
   EXPECT_EQ(q.size(0), 4);
@@ -310,21 +379,23 @@ TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
 }
 
 TEST(TrainCql, AResumeWithOtherCriticsOrAnotherCollisionPriceIsRefusedNamingTheSetting) {
-  const TrainCqlConfig c = ten_updates();
+  const TrainOfflineConfig c = ten_updates();
   const fs::path out =
       fs::temp_directory_path() / ("auvnav_cql_resume_bad_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  train_cql(c, small_dataset(), out.string(), false, "test");
-  TrainCqlConfig more = c;
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
+  TrainOfflineConfig more = c;
   more.total_updates = 20;
   more.sac.critics = 4;
-  auto resume = [&] { train_cql(more, small_dataset(), out.string(), true, "test"); };
+  auto resume = [&] {
+    train_offline(more, small_dataset(), out.string(), Start::kFromCheckpoint, "test");
+  };
   const std::string other_critics = message_of(resume);
   EXPECT_NE(other_critics.find("sac.critics"), std::string::npos) << other_critics;
   more.sac.critics = 2;
-  more.cql.collision_penalty = -5000.0;
+  more.dataset.collision_penalty = -5000.0;
   const std::string other_price = message_of(resume);
-  EXPECT_NE(other_price.find("cql.collision_penalty"), std::string::npos) << other_price;
+  EXPECT_NE(other_price.find("dataset.collision_penalty"), std::string::npos) << other_price;
   fs::remove_all(out);
 }
 
@@ -335,10 +406,11 @@ TEST(TrainCql, RepricingADatasetWithoutRewardConstantsIsRefusedNamingTheFile) {
       (fs::temp_directory_path() / ("auvnav_cql_no_reward_" + std::to_string(::getpid()) + ".h5"))
           .string();
   write_dataset(path, d);
-  TrainCqlConfig c = load_train_cql_config("");
-  c.cql.collision_penalty = -10000.0;
+  TrainOfflineConfig c = load_train_offline_config("");
+  c.dataset.collision_penalty = -10000.0;
   const fs::path out = fs::temp_directory_path() / "auvnav_cql_no_reward_out";
-  const std::string why = message_of([&] { train_cql(c, path, out.string(), false, "test"); });
+  const std::string why =
+      message_of([&] { train_offline(c, path, out.string(), Start::kAfresh, "test"); });
   EXPECT_NE(why.find(path), std::string::npos) << why;
   EXPECT_NE(why.find("metadata 'reward'"), std::string::npos) << why;
   EXPECT_FALSE(fs::exists(out / "train.csv"));
@@ -350,55 +422,51 @@ TEST(TrainCql, RefusesADatasetWithMissingKeysBeforeTraining) {
   const std::string bad = (fs::temp_directory_path() / "auvnav_cql_not_h5.h5").string();
   std::ofstream(bad) << "x";
   const fs::path out = fs::temp_directory_path() / "auvnav_cql_bad_out";
-  EXPECT_THROW(train_cql(load_train_cql_config(""), bad, out.string(), false, "test"),
-               std::runtime_error);
+  EXPECT_THROW(
+      train_offline(load_train_offline_config(""), bad, out.string(), Start::kAfresh, "test"),
+      std::runtime_error);
   EXPECT_FALSE(fs::exists(out / "train.csv"));
   fs::remove(bad);
 }
 
-// `config` with its critics' passes in float32, as a CPU without bfloat16 matrix instructions
-// has to run it: a copy in a folder beside the suites, since its paths are relative to its own.
-std::string float32_copy(const fs::path& config, const fs::path& dir) {
-  fs::create_directories(dir / "training");
-  if (!fs::exists(dir / "suites"))
-    fs::create_directory_symlink(AUVNAV_EXAMPLES_DIR "/suites", dir / "suites");
-  std::string text = fixtures::text_of(config);
-  for (std::size_t at; (at = text.find("bfloat16: true")) != std::string::npos;)
-    text.replace(at, 14, "bfloat16: false");
-  const fs::path copy = dir / "training" / config.filename();
-  std::ofstream(copy) << text;
-  return copy.string();
-}
-
 // The configs that the models' READMEs name as their training commands must keep loading, or
-// those commands stop reproducing the models. On a CPU without bfloat16 matrix instructions a
-// bfloat16 config must be refused saying so, and load in float32. Sweep files (sweep_*) name one
-// of these as their base; their per-variant settings are not loaded here.
-TEST(TrainingExamples, EveryConfigLoads) {
-  const fs::path copies =
-      fs::temp_directory_path() / ("auvnav_float32_" + std::to_string(getpid()));
-  int loaded = 0;
+// those commands stop reproducing the models; each opens with one line of purpose and the command
+// that runs it, and there are a handful. On a CPU without bfloat16 matrix instructions a bfloat16
+// config must be refused saying so, and load with --set sac.bfloat16=false. Sweep files
+// (sweep_*) name one of these as their config; their per-variant settings are not loaded here.
+TEST(TrainingExamples, EveryConfigLoadsAndSaysWhatItIsFor) {
+  int configs = 0;
   for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || name.rfind("sweep_", 0) == 0) continue;
+    if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(name);
-    const auto load = [&](const std::string& file) {
+    ++configs;
+    std::ifstream in(entry.path());
+    std::string purpose, command;
+    std::getline(in, purpose), std::getline(in, command);
+    EXPECT_EQ(purpose.rfind("# ", 0), 0u) << purpose;
+    EXPECT_NE(
+        command.find("#   " + std::string(name.rfind("sweep_", 0) == 0 ? "mpirun" : "auvnav")),
+        std::string::npos)
+        << command;
+    EXPECT_NE(command.find("examples/training/" + name), std::string::npos) << command;
+    if (name.rfind("sweep_", 0) == 0) continue;
+    const auto load = [&](const ConfigOverrides& overrides) {
       return message_of([&] {
         if (name.rfind("sac", 0) == 0)
-          load_train_sac_config(file);
+          load_train_sac_config(entry.path().string(), overrides);
         else
-          load_train_cql_config(file);
+          load_train_offline_config(entry.path().string(), "", overrides);
       });
     };
-    const std::string said = load(entry.path().string());
+    const std::string said = load({});
     if (!cpu_has_bf16_matmul() && said.find("sac.bfloat16: this CPU has no") != std::string::npos)
-      EXPECT_EQ(load(float32_copy(entry.path(), copies)), "(nothing thrown)");
+      EXPECT_EQ(load({std::nullopt, {"sac.bfloat16=false"}}), "(nothing thrown)");
     else
       EXPECT_EQ(said, "(nothing thrown)");
-    ++loaded;
   }
-  fs::remove_all(copies);
-  EXPECT_GE(loaded, 30);
+  EXPECT_GE(configs, 5);
+  EXPECT_LE(configs, 8);
 }
 
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {

@@ -15,13 +15,16 @@
 #include <nlohmann/json.hpp>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/collect.hpp>
-#include <auvnav/learning/critic_pass.hpp>
-#include <auvnav/learning/policy_controller.hpp>
-#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/agents/iql.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
+#include <auvnav/learning/training/offline.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "nn/critic_pass.hpp"
 #include "offline_fixtures.hpp"
 
 namespace auvnav::learning {
@@ -62,14 +65,13 @@ const std::string& two_source_dataset() {
   return path;
 }
 
-TrainCqlConfig two_heads(long updates) {
-  TrainCqlConfig c = load_train_cql_config("");
+TrainOfflineConfig two_heads(long updates) {
+  TrainOfflineConfig c = load_train_offline_config("");
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 1;
   c.sac = tiny();
-  c.cql.sampled_actions = 2;
+  c.settings.cql.sampled_actions = 2;
   c.heads = {{"a"}, {"b"}};
-  c.cql.heads = 2;
   c.total_updates = c.eval_every = c.checkpoint_every = updates;
   return c;
 }
@@ -81,10 +83,10 @@ fs::path scratch(const std::string& name) {
 }
 
 TEST(CqlHeads, EachHeadLearnsTheActionsOfItsOwnSources) {
-  TrainCqlConfig c = two_heads(300);
-  c.cql.bc_steps = 300;  // cloning only: each head's mean goes to its sources' one action
+  TrainOfflineConfig c = two_heads(300);
+  c.settings.cql.bc_steps = 300;  // cloning only: each head's mean goes to its sources' one action
   const fs::path out = scratch("auvnav_heads_own");
-  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  train_offline(c, two_source_dataset(), out.string(), Start::kAfresh, "test");
   // On observations of the data (the first rows, A's), the mean of each head's greedy action
   // (A and B differ by 0.7 or more in every channel).
   const Dataset d = read_dataset(two_source_dataset());
@@ -100,10 +102,8 @@ TEST(CqlHeads, EachHeadLearnsTheActionsOfItsOwnSources) {
 }
 
 TEST(CqlHeads, TheSwitchFliesEachRowsHeadOfHighestValue) {
-  CqlConfig cql;
-  cql.enabled = true;
-  cql.heads = 3;
-  SacAgent agent(tiny(), 5, cql);
+  Cql cql(tiny(), {}, 5, 3);
+  ActorCritic& agent = cql.model();
   ASSERT_EQ(agent.heads(), 3);
   torch::manual_seed(9);
   const torch::Tensor obs = torch::randn({64, kObservationWidth});
@@ -130,10 +130,8 @@ TEST(CqlHeads, TheSwitchFliesEachRowsHeadOfHighestValue) {
 
 // As `select` flies it: a row keeps its head until another is worth more than the margin.
 TEST(CqlHeads, TheSwitchKeepsEachRowsHeadUnlessAnotherIsWorthTheMargin) {
-  CqlConfig cql;
-  cql.enabled = true;
-  cql.heads = 3;
-  SacAgent agent(tiny(), 5, cql);
+  Cql cql(tiny(), {}, 5, 3);
+  ActorCritic& agent = cql.model();
   torch::manual_seed(11);
   const torch::Tensor first = torch::randn({64, kObservationWidth});
   const torch::Tensor then = torch::randn({64, kObservationWidth});
@@ -181,16 +179,17 @@ TEST(CqlHeads, TheSwitchKeepsEachRowsHeadUnlessAnotherIsWorthTheMargin) {
 }
 
 TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
-  TrainCqlConfig c = two_heads(20);
+  TrainOfflineConfig c = two_heads(20);
   c.sac.policy_average = 0.1;
-  c.cql.bc_steps = 5;
+  c.settings.cql.bc_steps = 5;
   c.checkpoint_every = 10;
   const fs::path root = scratch("auvnav_heads_resume");
-  train_cql(c, two_source_dataset(), (root / "straight").string(), false, "test");
-  TrainCqlConfig half = c;
+  train_offline(c, two_source_dataset(), (root / "straight").string(), Start::kAfresh, "test");
+  TrainOfflineConfig half = c;
   half.total_updates = 10;
-  train_cql(half, two_source_dataset(), (root / "resumed").string(), false, "test");
-  train_cql(c, two_source_dataset(), (root / "resumed").string(), true, "test");
+  train_offline(half, two_source_dataset(), (root / "resumed").string(), Start::kAfresh, "test");
+  train_offline(c, two_source_dataset(), (root / "resumed").string(), Start::kFromCheckpoint,
+                "test");
   for (const char* head : {"head-0", "head-1"}) {
     Actor x = load_actor((root / "straight" / "policy" / head).string());
     Actor y = load_actor((root / "resumed" / "policy" / head).string());
@@ -237,12 +236,12 @@ TEST(CqlHeads, TheTrainedFolderFliesAsSelectAndResumesExactly) {
 // their limits, where the critics must value what the vehicle applies; margin 0 (recorded in
 // select.json) lets untrained critics switch heads.
 TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
-  TrainCqlConfig c = two_heads(20);
-  c.cql.bc_steps = 5;
+  TrainOfflineConfig c = two_heads(20);
+  c.settings.cql.bc_steps = 5;
   c.switch_margin = 0;
   c.validation_episodes = 3;
   const fs::path out = scratch("auvnav_heads_eval");
-  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  train_offline(c, two_source_dataset(), out.string(), Start::kAfresh, "test");
   std::ifstream eval(out / "eval.csv");
   std::string header, row;
   ASSERT_TRUE(std::getline(eval, header) && std::getline(eval, row));
@@ -279,26 +278,24 @@ TEST(CqlHeads, TrainingEvaluatesWhatSelectFlies) {
 // A checkpoint continues only with the heads it was trained with: fewer would drop a head
 // without a word, others would give a head rows it never learned from.
 TEST(CqlHeads, AResumeWithOtherHeadsIsRefusedKeepingTheRun) {
-  const TrainCqlConfig c = two_heads(10);
+  const TrainOfflineConfig c = two_heads(10);
   const fs::path out = scratch("auvnav_heads_other");
-  train_cql(c, two_source_dataset(), out.string(), false, "test");
+  train_offline(c, two_source_dataset(), out.string(), Start::kAfresh, "test");
   // What the run wrote (10 updates: an evaluation and a checkpoint, no train.csv row yet).
   const fs::path checkpoint = out / "checkpoints" / "update-10" / "state.json";
   const std::string curve = text_of(out / "eval.csv"), state = text_of(checkpoint);
   ASSERT_FALSE(curve.empty());
   ASSERT_FALSE(state.empty());
-  TrainCqlConfig swapped = two_heads(20);
+  TrainOfflineConfig swapped = two_heads(20);
   swapped.heads = {{"b"}, {"a"}};
-  TrainCqlConfig one = two_heads(20);
+  TrainOfflineConfig one = two_heads(20);
   one.heads.clear();
-  one.cql.heads = 1;
-  for (const auto& [config, want] : std::vector<std::pair<TrainCqlConfig, std::string>>{
+  for (const auto& [config, want] : std::vector<std::pair<TrainOfflineConfig, std::string>>{
            {swapped, R"(heads [["b"],["a"]], but the checkpoint was trained with [["a"],["b"]])"},
-           {one,
-            "a checkpoint of a run with 2 actor heads (actor.pt, actor-1.pt, ...) cannot "
-            "continue with 1"}}) {
-    const std::string said =
-        message_of([&] { train_cql(config, two_source_dataset(), out.string(), true, "test"); });
+           {one, R"(heads [], but the checkpoint was trained with [["a"],["b"]])"}}) {
+    const std::string said = message_of([&] {
+      train_offline(config, two_source_dataset(), out.string(), Start::kFromCheckpoint, "test");
+    });
     EXPECT_NE(said.find(want), std::string::npos) << said;
     EXPECT_EQ(text_of(out / "eval.csv"), curve);
     EXPECT_EQ(text_of(checkpoint), state);
@@ -313,20 +310,20 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
     return p;
   };
   const fs::path ok = config_file("heads: [[sac], [pid_apf, \"pid_apf:action_noise=0.3\"]]\n");
-  const TrainCqlConfig c = load_train_cql_config(ok.string());
+  const TrainOfflineConfig c = load_train_offline_config(ok.string());
   EXPECT_EQ(c.heads.size(), 2u);
-  EXPECT_EQ(c.cql.heads, 2);
   EXPECT_EQ(c.heads[1][1], "pid_apf:action_noise=0.3");
   EXPECT_EQ(c.switch_margin, kDefaultSwitchMargin);
   fs::remove(ok);
   const fs::path margin = config_file("heads: [[sac], [pid_apf]]\nswitch_margin: 0.25\n");
-  EXPECT_EQ(load_train_cql_config(margin.string()).switch_margin, 0.25);
+  EXPECT_EQ(load_train_offline_config(margin.string()).switch_margin, 0.25);
   fs::remove(margin);
   for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
            {"heads: [[sac]]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [sac, pid_apf]\n", ":1: heads: expected a list of two or more heads"},
            {"heads: [[sac], []]\n", ":1: heads: expected a list of two or more heads"},
-           {"heads: [[sac], [pid_apf]]\niql: {temperature: 3}\n", "heads: a CQL option"},
+           {"heads: [[sac], [pid_apf]]\nalgorithm: iql\n",
+            "heads: an actor of several heads is trained by cql"},
            {"heads: [[sac], [pid_apf]]\nclone_sources: [sac]\n", "heads and clone_sources"},
            {"switch_margin: 1\n", ":1: switch_margin: given without heads"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: -1\n",
@@ -335,7 +332,7 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
             ":2: switch_margin: expected a number in [0, 1e9]"},
            {"heads: [[sac], [pid_apf]]\nswitch_margin: wide\n", "switch_margin"}}) {
     const fs::path f = config_file(text);
-    const std::string said = message_of([&] { load_train_cql_config(f.string()); });
+    const std::string said = message_of([&] { load_train_offline_config(f.string()); });
     EXPECT_NE(said.find(f.string()), std::string::npos) << said;
     EXPECT_NE(said.find(want), std::string::npos) << said;
     fs::remove(f);
@@ -347,10 +344,10 @@ TEST(CqlHeads, BadHeadsAreRefusedNamingWhatIsWrong) {
            {{{"a"}, {"c"}},
             "heads: 'c' is not a source of " + two_source_dataset() + " (its sources: a, b)"},
            {{{"a"}, {"a", "b"}}, "heads: 'a' is in heads 0 and 1"}}) {
-    TrainCqlConfig bad = two_heads(10);
+    TrainOfflineConfig bad = two_heads(10);
     bad.heads = heads;
-    const std::string said =
-        message_of([&] { train_cql(bad, two_source_dataset(), out.string(), false, "test"); });
+    const std::string said = message_of(
+        [&] { train_offline(bad, two_source_dataset(), out.string(), Start::kAfresh, "test"); });
     EXPECT_NE(said.find(want), std::string::npos) << said;
     EXPECT_FALSE(fs::exists(out / "train.csv"));
   }
@@ -387,41 +384,6 @@ TEST(CqlHeads, TheShippedSwitchesFlyTheMultiTargetMission) {
     EXPECT_EQ(r.summary.targets_reached, r.summary.target_count);
     EXPECT_GT(r.summary.min_clearance, 0.0);
   }
-}
-
-// What a config holds, without its comments: the lines a loader reads.
-std::string settings_of(const std::string& file) {
-  std::ifstream in(AUVNAV_EXAMPLES_DIR "/training/" + file);
-  std::string line, kept;
-  while (std::getline(in, line))
-    if (line.rfind('#', 0) != 0) kept += line + "\n";
-  return kept;
-}
-
-// Every further seed of models/cql_heads' route (cql_heads_100k_seedN.yaml with
-// cql_heads_anneal_110k_seedN.yaml; seed 2 ships as models/cql_heads_seed2) is seed 1's config,
-// line for line, but the seed, and comes with both stages.
-TEST(CqlHeads, TheRoutesOtherSeedsDifferOnlyInTheirSeed) {
-  std::map<std::string, int> stages_of_seed;
-  for (const auto& entry : fs::directory_iterator(AUVNAV_EXAMPLES_DIR "/training")) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml") continue;
-    for (const std::string base : {"cql_heads_100k", "cql_heads_anneal_110k"}) {
-      const std::string prefix = base + "_seed";
-      if (name.rfind(prefix, 0) != 0) continue;
-      SCOPED_TRACE(name);
-      const std::string seed = entry.path().stem().string().substr(prefix.size());
-      std::string expected = settings_of(base + ".yaml");
-      const std::size_t at = expected.find("\nseed: 1\n");
-      ASSERT_NE(at, std::string::npos);
-      expected.replace(at, 9, "\nseed: " + seed + "\n");
-      EXPECT_EQ(settings_of(name), expected);
-      ++stages_of_seed[seed];
-    }
-  }
-  EXPECT_EQ(stages_of_seed.count("2"), 1u);  // models/cql_heads_seed2's route
-  for (const auto& [seed, stages] : stages_of_seed)
-    EXPECT_EQ(stages, 2) << "seed " << seed;
 }
 
 }  // namespace

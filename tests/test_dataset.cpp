@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/collect.hpp>
+#include <auvnav/learning/data/collect.hpp>
 #include <auvnav/missions/scenario.hpp>
 
 namespace auvnav::learning {

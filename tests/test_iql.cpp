@@ -10,13 +10,17 @@
 #include <nlohmann/json.hpp>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/actor_pass.hpp>
-#include <auvnav/learning/collect.hpp>
-#include <auvnav/learning/policy_controller.hpp>
-#include <auvnav/learning/train_cql.hpp>
+#include <auvnav/learning/agents/behaviour_cloning.hpp>
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/agents/iql.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
+#include <auvnav/learning/training/offline.hpp>
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "nn/actor_pass.hpp"
 #include "offline_fixtures.hpp"
 
 namespace auvnav::learning {
@@ -30,7 +34,6 @@ using fixtures::tiny;
 
 IqlConfig iql(double temperature) {
   IqlConfig c;
-  c.enabled = true;
   c.temperature = temperature;
   return c;
 }
@@ -82,17 +85,17 @@ Batch two_actions() {
   return b;
 }
 
-double greedy_first_actuator(SacAgent& agent) {
+double greedy_first_actuator(Algorithm& agent) {
   torch::Tensor obs = torch::zeros({1, kObservationWidth});
   obs[0][0] = 1;
-  return agent.greedy(obs)[0][0].item<double>();
+  return agent.model().greedy(obs)[0][0].item<double>();
 }
 
 TEST(Iql, ClonesTheLoggedActionThatPaysMoreByItsWorkedOutWeight) {
   const Batch b = two_actions();
   SacConfig c = tiny();
   c.tau = 0.05;
-  SacAgent sharp(c, 3, {}, iql(3)), even(c, 3, {}, iql(0));
+  Iql sharp(c, iql(3), 3), even(c, iql(0), 3);
   sim::Rng rng(4);
   UpdateStats last;
   for (int i = 0; i < 3000; ++i) {
@@ -123,7 +126,7 @@ TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
   SacConfig c = tiny();
   c.tau = 0.05;
   c.initial_alpha = 0.01;  // the entropy's weight small beside Q's range of 1
-  SacAgent cloning(c, 3, {}, iql(3)), climbing(c, 3, {}, max_q(0)), held(c, 3, {}, max_q(100));
+  Iql cloning(c, iql(3), 3), climbing(c, max_q(0), 3), held(c, max_q(100), 3);
   sim::Rng rng(4);
   for (int i = 0; i < 3000; ++i) {
     cloning.update(b, rng);
@@ -133,7 +136,7 @@ TEST(Iql, MaxQExtractionClimbsTheCriticsAndLeavesThemAsWeightedCloningDoes) {
   EXPECT_GT(greedy_first_actuator(climbing), 0.49);
   EXPECT_NEAR(greedy_first_actuator(held), 0.0, 0.05);
   EXPECT_NEAR(greedy_first_actuator(cloning), 0.460, 0.03);
-  EXPECT_TRUE(fixtures::same_parameters(*cloning.critics(), *climbing.critics()));
+  EXPECT_TRUE(fixtures::same_parameters(*cloning.model().critics(), *climbing.model().critics()));
   EXPECT_TRUE(fixtures::same_parameters(*cloning.value(), *held.value()));
 }
 
@@ -146,7 +149,7 @@ TEST(Iql, CloningOnlyTheMarkedRowsFollowsThoseRowsActions) {
   SacConfig c = tiny();
   c.tau = 0.05;
   c.initial_alpha = 0.01;
-  SacAgent even(c, 3, {}, iql(0)), held(c, 3, {}, max_q(100));
+  Iql even(c, iql(0), 3), held(c, max_q(100), 3);
   sim::Rng rng(4);
   for (int i = 0; i < 3000; ++i) {
     even.update(marked, rng);
@@ -156,43 +159,27 @@ TEST(Iql, CloningOnlyTheMarkedRowsFollowsThoseRowsActions) {
   EXPECT_NEAR(greedy_first_actuator(held), 0.5, 0.05);
 }
 
-double first_actuator_q(SacAgent& agent, float action) {
-  torch::Tensor x = torch::zeros({1, kObservationWidth + kActionWidth});
-  x[0][0] = 1;
-  x[0][kObservationWidth] = action;
-  return std::get<0>(agent.critics()->forward(x).min(0)).item<double>();
-}
-
-// CQL's penalty (a light one, beta 0.1 against rewards of 1) beside IQL's backup: the critics
-// still rank the two logged actions and price the unlogged +0.9 below what the plain critics
-// extrapolate (about 0.3 against 1.1), so the max-Q actor stays near the paying action (0.49)
-// instead of climbing towards the box's edge (0.98). (At beta 1 the penalty, pushing down where the
-// actor goes and up on every logged action, ranks the unpaid -0.5 above the paid +0.5.)
-TEST(Iql, TheConservativePenaltyLowersUnloggedActionsAndHoldsTheActorNearTheData) {
+// Behaviour cloning is IQL's actor with every advantage weight 1 (temperature 0) and no critic:
+// the same seed gives the same actor, bit for bit, whatever IQL's critics learn.
+TEST(BehaviourCloning, ClonesAsIqlDoesAtTemperatureZero) {
   const Batch b = two_actions();
-  SacConfig c = tiny();
-  c.tau = 0.05;
-  c.initial_alpha = 0.01;
-  IqlConfig penalized = max_q(0);
-  penalized.conservative_weight = 0.1;
-  penalized.sampled_actions = 2;
-  SacAgent plain(c, 3, {}, max_q(0)), held(c, 3, {}, penalized);
-  sim::Rng rng(4);
-  for (int i = 0; i < 1500; ++i) {
-    plain.update(b, rng);
-    held.update(b, rng);
+  Iql even(tiny(), iql(0), 3);
+  BehaviourCloning bc(tiny(), 3);
+  sim::Rng r1(4), r2(4);
+  for (int i = 0; i < 50; ++i) {
+    even.update(b, r1);
+    bc.update(b, r2);
   }
-  EXPECT_LT(first_actuator_q(held, 0.9f), first_actuator_q(plain, 0.9f) - 0.5);
-  EXPECT_GT(first_actuator_q(held, 0.5f), first_actuator_q(held, -0.5f) + 0.5);
-  EXPECT_LT(greedy_first_actuator(held), greedy_first_actuator(plain) - 0.2);
+  EXPECT_TRUE(fixtures::same_parameters(*even.model().actors()[0], *bc.model().actors()[0]));
+  EXPECT_NEAR(greedy_first_actuator(bc), 0.0, 0.2);
 }
 
-TEST(Iql, SacAndCqlHaveNoValueAndBothMethodsAtOnceAreRefused) {
-  CqlConfig cql;
-  cql.enabled = true;
-  EXPECT_THROW(SacAgent(tiny(), 1, cql, iql(3)), std::invalid_argument);
-  SacAgent sac(tiny(), 1);
-  EXPECT_FALSE(sac.value());
+TEST(Iql, TheOfflineAlgorithmsAreMadeByNameAndOnlyCqlTakesHeads) {
+  for (const std::string& name : offline_algorithm_names())
+    EXPECT_EQ(make_offline_algorithm(name, tiny(), {}, 1, 1)->name(), name);
+  EXPECT_THROW(make_offline_algorithm("iql", tiny(), {}, 1, 2), std::invalid_argument);
+  EXPECT_THROW(make_offline_algorithm("awac", tiny(), {}, 1, 1), std::invalid_argument);
+  EXPECT_EQ(make_offline_algorithm("cql", tiny(), {}, 1, 2)->model().heads(), 2);
 }
 
 fs::path config_file(const std::string& text) {
@@ -205,16 +192,11 @@ fs::path config_file(const std::string& text) {
 
 TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
   const IqlConfig d = IqlConfig::from_json(nlohmann::json::object());
-  EXPECT_TRUE(d.enabled);
   EXPECT_EQ(IqlConfig::from_json(d.to_json()).to_json(), d.to_json());
   const IqlConfig q = IqlConfig::from_json({{"extraction", "max_q"}, {"bc_weight", 0.3}});
   EXPECT_EQ(q.extraction, IqlConfig::Extraction::kMaxQ);
   EXPECT_EQ(q.bc_weight, 0.3);
   EXPECT_EQ(IqlConfig::from_json(q.to_json()).to_json(), q.to_json());
-  const IqlConfig cq = IqlConfig::from_json({{"conservative_weight", 2}, {"sampled_actions", 3}});
-  EXPECT_EQ(cq.conservative_weight, 2.0);
-  EXPECT_EQ(cq.sampled_actions, 3);
-  EXPECT_EQ(IqlConfig::from_json(cq.to_json()).to_json(), cq.to_json());
   for (const auto& [j, want] : std::vector<std::pair<nlohmann::json, std::string>>{
            {{{"expectile", 1.0}}, "0 < expectile < 1"},
            {{{"temperature", -1}}, "temperature >= 0"},
@@ -223,31 +205,34 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
            {{{"extraction", "awr"}}, "iql.extraction: expected weighted_cloning or max_q"},
            {{{"bc_weight", 0.5}}, "iql.bc_weight: only used with extraction: max_q"},
            {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight: expected"},
-           {{{"conservative_weight", -1}}, "iql.conservative_weight: expected"},
-           {{{"sampled_actions", 2.5}}, "iql.sampled_actions: expected a whole number"}}) {
+           {{{"conservative_weight", 1}}, "iql.conservative_weight: unknown key"}}) {
     const std::string why = message_of([&] { IqlConfig::from_json(j); });
     EXPECT_NE(why.find(want), std::string::npos) << why;
   }
-  // With an iql section, cql may only say how the dataset is read.
-  const fs::path words = config_file("iql: {extraction: max_q, bc_weight: 0.2}\n");
-  const TrainCqlConfig w = load_train_cql_config(words.string());
-  EXPECT_EQ(w.iql.extraction, IqlConfig::Extraction::kMaxQ);
-  EXPECT_EQ(w.iql.bc_weight, 0.2);
-  fs::remove(words);
-  const fs::path ok = config_file("cql: {reward_scale: 20}\niql: {temperature: 10}\n");
-  const TrainCqlConfig c = load_train_cql_config(ok.string());
-  EXPECT_TRUE(c.iql.enabled);
-  EXPECT_FALSE(c.cql.enabled);
-  EXPECT_EQ(c.cql.reward_scale, 20.0);
-  EXPECT_EQ(c.iql.temperature, 10.0);
+  // The algorithm is named (in the config or on the command line); only its section is read.
+  const fs::path words = config_file("algorithm: iql\niql: {extraction: max_q, bc_weight: 0.2}\n");
+  const TrainOfflineConfig w = load_train_offline_config(words.string());
+  EXPECT_EQ(w.algorithm, "iql");
+  EXPECT_EQ(w.settings.iql.extraction, IqlConfig::Extraction::kMaxQ);
+  EXPECT_EQ(w.settings.iql.bc_weight, 0.2);
+  const fs::path ok = config_file("dataset: {reward_scale: 20}\niql: {temperature: 10}\n");
+  const TrainOfflineConfig c = load_train_offline_config(ok.string(), "iql");
+  EXPECT_EQ(c.algorithm, "iql");
+  EXPECT_EQ(c.dataset.reward_scale, 20.0);
+  EXPECT_EQ(c.settings.iql.temperature, 10.0);
   const fs::path bad = config_file("cql: {weight: 5}\niql: {temperature: 10}\n");
-  const std::string why = message_of([&] { load_train_cql_config(bad.string()); });
+  const std::string why = message_of([&] { load_train_offline_config(bad.string(), "iql"); });
   EXPECT_NE(why.find(bad.string()), std::string::npos) << why;
-  EXPECT_NE(why.find("cql.weight: not used with an iql section"), std::string::npos) << why;
+  EXPECT_NE(why.find("cql: a section of cql, which this run (iql) does not train"),
+            std::string::npos)
+      << why;
+  const std::string other = message_of([&] { load_train_offline_config(words.string(), "cql"); });
+  EXPECT_NE(other.find("algorithm: iql, but the command trains cql"), std::string::npos) << other;
+  fs::remove(words);
   fs::remove(ok);
   fs::remove(bad);
   const fs::path named = config_file("clone_sources: [sac, \"sac:explore=true\"]\n");
-  EXPECT_EQ(load_train_cql_config(named.string()).clone_sources,
+  EXPECT_EQ(load_train_offline_config(named.string()).clone_sources,
             (std::vector<std::string>{"sac", "sac:explore=true"}));
   fs::remove(named);
   for (const auto& [text, want] : std::vector<std::pair<std::string, std::string>>{
@@ -255,7 +240,7 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
            {"clone_sources: []\n", ":1: clone_sources: expected a list"},
            {"clone_sources: [[sac]]\n", ":1: clone_sources: expected source names"}}) {
     const fs::path f = config_file(text);
-    const std::string said = message_of([&] { load_train_cql_config(f.string()); });
+    const std::string said = message_of([&] { load_train_offline_config(f.string()); });
     EXPECT_NE(said.find(f.string() + want), std::string::npos) << said;
     fs::remove(f);
   }
@@ -263,9 +248,9 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
 
 // The value and its optimizer are in the checkpoint: a resumed run ends where a straight one does.
 TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
-  TrainCqlConfig c = load_train_cql_config("");
-  c.cql.enabled = false;
-  c.iql = iql(3);
+  TrainOfflineConfig c = load_train_offline_config("");
+  c.algorithm = "iql";
+  c.settings.iql = iql(3);
   c.validation_suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
   c.validation_episodes = 1;
   c.sac = tiny();
@@ -285,25 +270,28 @@ TEST(TrainIql, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   EXPECT_EQ(j.at("provenance").at("algorithm"), "iql");
   EXPECT_EQ(j.at("provenance").at("iql").at("temperature"), 3.0);
   // A CQL checkpoint has no value to continue from: refused, naming what is missing.
-  TrainCqlConfig cql = c;
-  cql.iql.enabled = false;
-  cql.cql.enabled = true;
-  cql.cql.sampled_actions = 2;
+  TrainOfflineConfig cql = c;
+  cql.algorithm = "cql";
+  cql.settings.cql.sampled_actions = 2;
   cql.total_updates = cql.eval_every = cql.checkpoint_every = 10;
-  train_cql(cql, small_dataset(), (root / "cql").string(), false, "test");
+  train_offline(cql, small_dataset(), (root / "cql").string(), Start::kAfresh, "test");
   // A source the dataset does not hold is refused before training, listing the ones it does.
-  TrainCqlConfig unknown = c;
+  TrainOfflineConfig unknown = c;
   unknown.clone_sources = {"sac"};
-  const std::string no_sac = message_of(
-      [&] { train_cql(unknown, small_dataset(), (root / "unknown").string(), false, "test"); });
+  const std::string no_sac = message_of([&] {
+    train_offline(unknown, small_dataset(), (root / "unknown").string(), Start::kAfresh, "test");
+  });
   EXPECT_NE(no_sac.find("clone_sources: 'sac' is not a source of " + small_dataset() +
                         " (its sources: pid_apf)"),
             std::string::npos)
       << no_sac;
   EXPECT_FALSE(fs::exists(root / "unknown" / "train.csv"));
-  const std::string why =
-      message_of([&] { train_cql(c, small_dataset(), (root / "cql").string(), true, "test"); });
-  EXPECT_NE(why.find("no value.pt"), std::string::npos) << why;
+  const std::string why = message_of([&] {
+    train_offline(c, small_dataset(), (root / "cql").string(), Start::kFromCheckpoint, "test");
+  });
+  EXPECT_NE(why.find("algorithm \"iql\", but the checkpoint was trained with \"cql\""),
+            std::string::npos)
+      << why;
   fs::remove_all(root);
 }
 

@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include <auvnav/learning/actor_pass.hpp>
-#include <auvnav/learning/environment.hpp>
-#include <auvnav/learning/flat_adam.hpp>
-#include <auvnav/learning/sac.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/agents/sac.hpp>
+#include <auvnav/learning/mdp/environment.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/training/online.hpp>
+
+#include "nn/actor_pass.hpp"
+#include "nn/flat_adam.hpp"
 
 namespace auvnav::learning {
 namespace {
@@ -145,7 +147,7 @@ TEST(Environment, StepsTheSameEpisodeLoopAsEveryController) {
   for (int k = 0; k < 200 && !direct.done(); ++k) {
     const Action a{0.3f, -0.2f, static_cast<float>(std::sin(0.05 * k))};
     const EnvStep st = env.step(a);
-    direct.perceive(false);
+    direct.perceive(missions::Episode::MapView::kNearestOnly);
     direct.step(apply_action(direct.vehicle().actuators, a));
     ASSERT_EQ(env.episode().vehicle().position, direct.vehicle().position) << k;
     ASSERT_EQ(st.terminated || st.truncated, direct.done());
@@ -188,38 +190,70 @@ void add_random_transitions(ReplayBuffer& replay, int count, sim::Rng& rng) {
 }
 
 TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
-  SacAgent agent(tiny(), 1);
+  Sac agent(tiny(), 1);
   ReplayBuffer replay(1000);
   sim::Rng rng(2);
   add_random_transitions(replay, 200, rng);
   const torch::Tensor probe = torch::ones({1, kObservationWidth});
-  const torch::Tensor before = agent.greedy(probe).clone();
+  const torch::Tensor before = agent.model().greedy(probe).clone();
   UpdateStats st;
   for (int i = 0; i < 20; ++i)
     st = agent.update(replay.sample(32, rng), rng);
   EXPECT_TRUE(std::isfinite(st.critic_loss) && std::isfinite(st.actor_loss));
-  EXPECT_FALSE(torch::equal(before, agent.greedy(probe)));
+  EXPECT_FALSE(torch::equal(before, agent.model().greedy(probe)));
   const fs::path dir = fs::temp_directory_path() / "auvnav_test_sac";
   fs::remove_all(dir);
-  save_actor(agent.actor(), tiny(), {{"test", true}}, dir.string());
+  save_actor(agent.model().actors()[0], tiny(), {{"test", true}}, dir.string());
   Actor loaded = load_actor(dir.string());
-  EXPECT_TRUE(torch::equal(agent.greedy(probe), loaded->greedy(probe)));
+  EXPECT_TRUE(torch::equal(agent.model().greedy(probe), loaded->greedy(probe)));
   agent.save((dir / "agent").string());
-  SacAgent other(tiny(), 99);
+  Sac other(tiny(), 99);
   other.load((dir / "agent").string());
-  EXPECT_TRUE(torch::equal(agent.greedy(probe), other.greedy(probe)));
+  EXPECT_TRUE(torch::equal(agent.model().greedy(probe), other.model().greedy(probe)));
   // The loaded agent's optimizers still move its networks: both continue alike.
   sim::Rng ra(6), rb(6);
   const Batch batch = replay.sample(32, rng);
   agent.update(batch, ra);
   other.update(batch, rb);
-  EXPECT_FALSE(torch::equal(loaded->greedy(probe), other.greedy(probe)));
-  EXPECT_TRUE(torch::equal(agent.greedy(probe), other.greedy(probe)));
+  EXPECT_FALSE(torch::equal(loaded->greedy(probe), other.model().greedy(probe)));
+  EXPECT_TRUE(torch::equal(agent.model().greedy(probe), other.model().greedy(probe)));
   replay.save((dir / "replay.bin").string());
   ReplayBuffer again(1000);
   again.load((dir / "replay.bin").string());
   sim::Rng r1(5), r2(5);
   EXPECT_TRUE(torch::equal(replay.sample(8, r1).obs, again.sample(8, r2).obs));
+}
+
+// Policy folders carry their format: one written before formats were numbered (format 1, no
+// critics count or action repeat) is read with that format's defaults; a newer one is refused.
+TEST(PolicyFolder, AnOlderFormatIsConvertedAndANewerOneRefusedByName) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav_policy_format_" + std::to_string(::getpid()));
+  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  SacConfig c = tiny();
+  c.action_repeat = 3;
+  save_actor(actor, c, {{"test", true}}, dir.string());
+  const fs::path meta_file = dir / "actor.json";
+  nlohmann::json meta = nlohmann::json::parse(std::ifstream(meta_file));
+  EXPECT_EQ(meta.at("policy_format"), kPolicyFormat);
+  EXPECT_EQ(load_action_repeat(dir.string()), 3);
+  for (const char* key : {"policy_format", "critics", "action_repeat"})
+    meta.erase(key);
+  std::ofstream(meta_file) << meta.dump();
+  EXPECT_EQ(load_action_repeat(dir.string()), 1);
+  EXPECT_EQ(load_policy_meta(dir.string()).at("critics"), 2);
+  load_actor(dir.string());
+  meta["policy_format"] = kPolicyFormat + 1;
+  std::ofstream(meta_file) << meta.dump();
+  try {
+    load_actor(dir.string());
+    FAIL() << "a newer format was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(meta_file.string() + ": policy_format 3"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 // Rows added unclonable are marked 0 in every batch that draws them; a buffer without such rows
@@ -249,36 +283,36 @@ TEST(ReplayBuffer, MarksTheRowsThatMayNotBeCloned) {
 TEST(Sac, ThePolicyAverageFollowsTheActor) {
   SacConfig c = tiny();
   c.policy_average = 0.25;
-  SacAgent agent(c, 1);
-  EXPECT_NE(agent.policy().get(), agent.actor().get());
+  Sac agent(c, 1);
+  EXPECT_NE(agent.model().policy().get(), agent.model().actors()[0].get());
   ReplayBuffer replay(100);
   sim::Rng rng(3);
   add_random_transitions(replay, 64, rng);
   std::vector<torch::Tensor> expected;
-  for (const torch::Tensor& p : agent.actor()->parameters())
+  for (const torch::Tensor& p : agent.model().actors()[0]->parameters())
     expected.push_back(p.detach().clone());
   for (int step = 0; step < 5; ++step) {
     agent.update(replay.sample(32, rng), rng);
-    const auto actor = agent.actor()->parameters();
+    const auto actor = agent.model().actors()[0]->parameters();
     for (std::size_t i = 0; i < expected.size(); ++i)
       expected[i] = 0.75 * expected[i] + 0.25 * actor[i].detach();
   }
-  const auto averaged = agent.policy()->parameters();
+  const auto averaged = agent.model().policy()->parameters();
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_TRUE(torch::allclose(averaged[i], expected[i], 1e-5, 1e-6)) << i;
-    EXPECT_FALSE(torch::equal(averaged[i], agent.actor()->parameters()[i])) << i;
+    EXPECT_FALSE(torch::equal(averaged[i], agent.model().actors()[0]->parameters()[i])) << i;
   }
   const fs::path dir =
       fs::temp_directory_path() / ("auvnav_test_average_" + std::to_string(::getpid()));
   agent.save(dir.string());
-  SacAgent other(c, 9);
+  Sac other(c, 9);
   other.load(dir.string());
-  const auto loaded = other.policy()->parameters();
+  const auto loaded = other.model().policy()->parameters();
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(torch::equal(loaded[i], averaged[i])) << i;
-  SacAgent plain(tiny(), 1);
-  EXPECT_EQ(plain.policy().get(), plain.actor().get());
-  SacAgent needs_average(c, 1);
+  Sac plain(tiny(), 1);
+  EXPECT_EQ(plain.model().policy().get(), plain.model().actors()[0].get());
+  Sac needs_average(c, 1);
   plain.save((dir / "plain").string());
   try {
     needs_average.load((dir / "plain").string());
@@ -398,15 +432,15 @@ TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   c.curriculum = {{AUVNAV_EXAMPLES_DIR "/suites/train_open.yaml", 6}};
   const fs::path root = fs::temp_directory_path() / "auvnav_test_resume";
   fs::remove_all(root);
-  train_sac(c, (root / "straight").string(), false, "test");
+  train_sac(c, (root / "straight").string(), Start::kAfresh, "test");
   TrainSacConfig half = c;
   half.total_env_steps = 800;
-  train_sac(half, (root / "resumed").string(), false, "test");
+  train_sac(half, (root / "resumed").string(), Start::kAfresh, "test");
   {  // what a kill after 1200 steps leaves behind the checkpoint at 800, the last row cut short
     std::ofstream eval(root / "resumed" / "eval.csv", std::ios::app);
     eval << "1200,99,99,0,0,0,0,0,0\n12";
   }
-  const TrainResult r = train_sac(c, (root / "resumed").string(), true, "test");
+  const TrainResult r = train_sac(c, (root / "resumed").string(), Start::kFromCheckpoint, "test");
   EXPECT_EQ(r.env_steps, 1600);
   // The resumed run's evaluations are the uninterrupted run's, each once (wall_s aside).
   auto rows = [](const fs::path& file) {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <auvnav/controllers/registry.hpp>
-#include <auvnav/learning/policy_controller.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
 
 namespace auvnav::apps {
 

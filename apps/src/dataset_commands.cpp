@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <set>
 
-#include <auvnav/learning/collect.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/training/online.hpp>
 
 #include "all_controllers.hpp"
 

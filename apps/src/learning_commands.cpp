@@ -2,14 +2,44 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
-#include <auvnav/learning/torchscript.hpp>
-#include <auvnav/learning/train_cql.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/policies/torchscript.hpp>
+#include <auvnav/learning/training/evaluation.hpp>
+#include <auvnav/learning/training/offline.hpp>
+#include <auvnav/learning/training/online.hpp>
 
 namespace auvnav::apps {
 
-void add_learning_commands(CLI::App& app, TrainOptions& t, TrainCqlOptions& q, ExportOptions& x,
+namespace {
+
+const char* const kOfflineCommands[] = {"train-offline", "train-cql", "train-iql", "train-bc"};
+
+void add_overrides(CLI::App* cmd, TrainOptions& o) {
+  cmd->add_option("--out", o.out, "Folder for checkpoints, curves and the policy")->required();
+  cmd->add_flag("--resume", o.resume, "Continue from the newest checkpoint in --out");
+  cmd->add_option("--seed", o.seed, "The run's seed, in place of the config's")
+      ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
+  cmd->add_option("--set", o.sets,
+                  "Change a config key, KEY.PATH=VALUE (YAML value; repeatable), e.g. "
+                  "--set sac.actor_lr=3e-4");
+}
+
+learning::Start start_of(const TrainOptions& o) {
+  return o.resume ? learning::Start::kFromCheckpoint : learning::Start::kAfresh;
+}
+
+learning::ConfigOverrides overrides_of(const TrainOptions& o) {
+  learning::ConfigOverrides x;
+  if (o.seed >= 0) x.seed = static_cast<std::uint64_t>(o.seed);
+  x.sets = o.sets;
+  return x;
+}
+
+}  // namespace
+
+void add_learning_commands(CLI::App& app, TrainOptions& t, TrainOfflineOptions& q, ExportOptions& x,
                            EvaluateOptions& e) {
   auto* exp = app.add_subcommand(
       "export", "Write a policy as TorchScript (observation -> action), for Python's torch.jit");
@@ -17,13 +47,24 @@ void add_learning_commands(CLI::App& app, TrainOptions& t, TrainCqlOptions& q, E
   exp->add_option("--out", x.out, "TorchScript file (default: MODEL/policy.ts.pt)");
   auto* train = app.add_subcommand("train-sac", "Train a SAC policy online over a scenario family");
   train->add_option("config", t.config, "Training config (YAML, docs/learning.md)")->required();
-  train->add_option("--out", t.out, "Folder for checkpoints, curves and the policy")->required();
-  train->add_flag("--resume", t.resume, "Continue from the newest checkpoint in --out");
-  auto* cql = app.add_subcommand("train-cql", "Train a CQL policy offline from a dataset");
-  cql->add_option("--dataset", q.dataset, "Dataset file (auvnav collect, D4RL layout)")->required();
-  cql->add_option("--config", q.config, "Training config (YAML; default: Table 2, beta 5)");
-  cql->add_option("--out", q.out, "Folder for checkpoints, curves and the policy")->required();
-  cql->add_flag("--resume", q.resume, "Continue from the newest checkpoint in --out");
+  add_overrides(train, t);
+  for (const char* name : kOfflineCommands) {
+    const std::string algorithm = std::string(name).substr(6);  // after "train-"
+    auto* cmd = app.add_subcommand(
+        name, algorithm == "offline"
+                  ? "Train a policy offline from a dataset (--algorithm cql, iql or bc)"
+                  : "Train a policy offline from a dataset with " + algorithm +
+                        " (train-offline --algorithm " + algorithm + ")");
+    cmd->add_option("--dataset", q.dataset, "Dataset file (auvnav collect, D4RL layout)")
+        ->required();
+    cmd->add_option("--config", q.config,
+                    "Training config (YAML; default: Table 2, CQL's beta 5, docs/learning.md)");
+    if (algorithm == "offline")
+      cmd->add_option("--algorithm", q.algorithm,
+                      "cql (the paper's), iql or bc (default: the config's, else cql)")
+          ->check(CLI::IsMember({"cql", "iql", "bc"}));
+    add_overrides(cmd, q);
+  }
   auto* eval = app.add_subcommand("evaluate", "Fly a trained policy greedily over a suite");
   eval->add_option("model", e.model, "Policy folder (actor.json, actor.pt)")->required();
   eval->add_option("--suite", e.suite, "Suite file")->required();
@@ -31,8 +72,9 @@ void add_learning_commands(CLI::App& app, TrainOptions& t, TrainCqlOptions& q, E
 }
 
 int run_train_sac(const TrainOptions& o, const std::string& command_line) {
-  const learning::TrainSacConfig config = learning::load_train_sac_config(o.config);
-  const learning::TrainResult r = learning::train_sac(config, o.out, o.resume, command_line);
+  const learning::TrainSacConfig config =
+      learning::load_train_sac_config(o.config, overrides_of(o));
+  const learning::TrainResult r = learning::train_sac(config, o.out, start_of(o), command_line);
   std::printf(
       "train-sac: %ld env steps, %ld updates, %ld episodes in %.0f s%s; validation success "
       "%.1f %%, collisions %.1f %%; policy in %s/policy\n",
@@ -42,15 +84,26 @@ int run_train_sac(const TrainOptions& o, const std::string& command_line) {
   return 0;
 }
 
-int run_train_cql(const TrainCqlOptions& o, const std::string& command_line) {
-  const learning::TrainCqlConfig config = learning::load_train_cql_config(o.config);
+bool got_offline_command(const CLI::App& app) {
+  for (const char* name : kOfflineCommands)
+    if (app.got_subcommand(name)) return true;
+  return false;
+}
+
+int run_train_offline(CLI::App& app, TrainOfflineOptions& o, const std::string& command_line) {
+  for (const char* name : kOfflineCommands)
+    if (app.got_subcommand(name) && std::string(name) != "train-offline")
+      o.algorithm = std::string(name).substr(6);
+  const learning::TrainOfflineConfig config =
+      learning::load_train_offline_config(o.config, o.algorithm, overrides_of(o));
   const learning::TrainResult r =
-      learning::train_cql(config, o.dataset, o.out, o.resume, command_line);
+      learning::train_offline(config, o.dataset, o.out, start_of(o), command_line);
   std::printf(
-      "train-cql: %ld updates in %.0f s%s; validation success %.1f %%, collisions %.1f %%; "
+      "train-%s: %ld updates in %.0f s%s; validation success %.1f %%, collisions %.1f %%; "
       "policy in %s/policy\n",
-      r.updates, r.wall_seconds, r.interrupted ? " (interrupted, checkpoint saved)" : "",
-      100 * r.validation_success, 100 * r.validation_collision, o.out.c_str());
+      config.algorithm.c_str(), r.updates, r.wall_seconds,
+      r.interrupted ? " (interrupted, checkpoint saved)" : "", 100 * r.validation_success,
+      100 * r.validation_collision, o.out.c_str());
   return 0;
 }
 

@@ -10,7 +10,7 @@
 #include <fcl/config.h>
 #include <torch/version.h>
 
-#include <auvnav/learning/allocator.hpp>
+#include <auvnav/learning/training/training.hpp>
 #include <auvnav/planners/planner.hpp>
 
 #include "compare_command.hpp"
@@ -138,9 +138,9 @@ int main(int argc, char** argv) {
   auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
   auvnav::apps::EvaluateOptions evaluate_options;
-  auvnav::apps::TrainCqlOptions cql_options;
+  auvnav::apps::TrainOfflineOptions offline_options;
   auvnav::apps::ExportOptions export_options;
-  auvnav::apps::add_learning_commands(app, train_options, cql_options, export_options,
+  auvnav::apps::add_learning_commands(app, train_options, offline_options, export_options,
                                       evaluate_options);
   auvnav::apps::CollectOptions collect_options;
   auvnav::apps::DatasetOptions dataset_options;
@@ -174,8 +174,8 @@ int main(int argc, char** argv) {
                                                           command_line, group);
         rc >= 0)
       return rc;
-    if (app.got_subcommand("train-cql"))
-      return auvnav::apps::run_train_cql(cql_options, command_line);
+    if (auvnav::apps::got_offline_command(app))
+      return auvnav::apps::run_train_offline(app, offline_options, command_line);
     if (app.got_subcommand("export")) return auvnav::apps::run_export(export_options);
     if (app.got_subcommand("evaluate")) return auvnav::apps::run_evaluate(evaluate_options);
     return run_trial_command(trial_options, out_dir, current, current_sigma, disturbance);

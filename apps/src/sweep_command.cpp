@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include <auvnav/learning/train_cql.hpp>
-#include <auvnav/learning/train_sac.hpp>
+#include <auvnav/learning/training/offline.hpp>
+#include <auvnav/learning/training/online.hpp>
 #include <auvnav/sim/files.hpp>
 
 namespace auvnav::apps {
@@ -58,6 +58,9 @@ void make_paths_absolute(YAML::Node config, const fs::path& base) {
   };
   fix(config);
   fix(config["validation"]);
+  if (config["base"])
+    config["base"] =
+        fs::absolute(base / config["base"].as<std::string>()).lexically_normal().string();
   if (config["curriculum"])
     for (YAML::Node stage : config["curriculum"])
       fix(stage);
@@ -95,17 +98,21 @@ Sweep load_sweep(const std::string& file) {
   }
   const fs::path base = fs::path(file).parent_path();
   Sweep s;
-  if (!root["algorithm"]) throw std::runtime_error(file + ": algorithm: missing (sac or cql)");
+  if (!root["algorithm"])
+    throw std::runtime_error(file + ": algorithm: missing (sac, cql, iql or bc)");
   s.algorithm = root["algorithm"].as<std::string>();
-  if (s.algorithm != "sac" && s.algorithm != "cql")
-    fail(file, root["algorithm"], "algorithm: '" + s.algorithm + "' (expected sac or cql)");
+  const bool offline = s.algorithm == "cql" || s.algorithm == "iql" || s.algorithm == "bc";
+  if (s.algorithm != "sac" && !offline)
+    fail(file, root["algorithm"],
+         "algorithm: '" + s.algorithm + "' (expected sac, cql, iql or bc)");
   if (!root["config"]) throw std::runtime_error(file + ": config: missing (a training config)");
   const fs::path config_path = base / root["config"].as<std::string>();
-  if (s.algorithm == "cql") {
-    if (!root["dataset"]) throw std::runtime_error(file + ": dataset: missing (cql needs one)");
+  if (offline) {
+    if (!root["dataset"])
+      throw std::runtime_error(file + ": dataset: missing (" + s.algorithm + " learns from one)");
     s.dataset = fs::absolute(base / root["dataset"].as<std::string>()).lexically_normal().string();
   } else if (root["dataset"]) {
-    fail(file, root["dataset"], "dataset: only for algorithm cql");
+    fail(file, root["dataset"], "dataset: only for the offline algorithms (cql, iql, bc)");
   }
   YAML::Node seeds = root["seeds"];
   if (!seeds || !seeds.IsSequence() || seeds.size() == 0)
@@ -172,7 +179,7 @@ std::string write_and_check_config(const SweepOptions& o, const Sweep& s, const 
     if (s.algorithm == "sac")
       learning::load_train_sac_config(check.string());
     else
-      learning::load_train_cql_config(check.string());
+      learning::load_train_offline_config(check.string(), s.algorithm);
     fs::remove(check);
   } catch (const std::exception& e) {
     fs::remove(check);
@@ -187,11 +194,13 @@ nlohmann::json train_run(const SweepOptions& o, const Sweep& s, const SweepRun& 
   const std::string config = write_and_check_config(o, s, r, true);
   const std::string out = (run_dir(o, r) / "train").string();
   learning::TrainResult t;
+  const learning::Start start =
+      resume ? learning::Start::kFromCheckpoint : learning::Start::kAfresh;
   if (s.algorithm == "sac")
-    t = learning::train_sac(learning::load_train_sac_config(config), out, resume, command_line);
+    t = learning::train_sac(learning::load_train_sac_config(config), out, start, command_line);
   else
-    t = learning::train_cql(learning::load_train_cql_config(config), s.dataset, out, resume,
-                            command_line);
+    t = learning::train_offline(learning::load_train_offline_config(config, s.algorithm), s.dataset,
+                                out, start, command_line);
   if (t.interrupted) throw std::runtime_error(r.name + ": interrupted (checkpoint saved)");
   return {{"run", r.name},
           {"variant", r.variant},

@@ -16,7 +16,7 @@ class NoisyController final : public Controller {
   Capabilities capabilities() const override { return inner_->capabilities(); }
 
   void reset(const MissionContext& context) override {
-    rng_ = sim::Rng(sim::mix_seed(context.seed, 0x4e015e + noise_.seed));
+    rng_ = sim::Rng(sim::stream_seed(context.seed, sim::RngStream::kActionNoise, noise_.seed));
     limits_ = context.vehicle ? context.vehicle->limits() : sim::ActuatorLimits{};
     steps_ = 0;
     inner_->reset(context);

@@ -1,8 +1,5 @@
-# The shipped SAC policy. The paper's Table 2 (4 x 128, lr 1e-4, gamma 0.99, tau 0.01, target
-# entropy -3, batch 256) on examples/suites/train.yaml, with three additions that session 2's
-# runs showed SAC needs here (docs/learning.md, docs/experiments/sac-session2): each decision
-# held for 5 steps (action_repeat), the progress reward (k_progress, on by default), and a
-# curriculum that starts in open water.
+# models/sac: SAC online over train.yaml, the paper's Table 2 with decisions held 5 steps.
+#   auvnav train-sac examples/training/sac.yaml --out DIR
 suite: ../suites/train.yaml
 curriculum:
   - {suite: ../suites/train_open.yaml, episodes: 800}

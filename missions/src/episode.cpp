@@ -61,7 +61,7 @@ Episode::Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> ve
   if (summary_.min_clearance <= 0) end(EpisodeStatus::collision, "the hull starts in contact");
 }
 
-const controllers::Perception& Episode::perceive(bool with_map) {
+const controllers::Perception& Episode::perceive(MapView view) {
   const sim::VehicleState& s = sim_.state();
   nearest_ = world_.nearest(s.position, static_cast<std::size_t>(nearest_k_));
   perception_.vehicle = &s;
@@ -70,7 +70,7 @@ const controllers::Perception& Episode::perceive(bool with_map) {
   perception_.target =
       &targets_[static_cast<std::size_t>(std::min<int>(target_, summary_.target_count - 1))];
   perception_.nearest = &nearest_;
-  perception_.map = with_map ? &world_ : nullptr;
+  perception_.map = view == MapView::kWithMap ? &world_ : nullptr;
   perception_.time = s.time;
   perception_.step = summary_.steps;
   return perception_;
@@ -148,7 +148,8 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
   using Clock = std::chrono::steady_clock;
   int target = 0;
   while (!episode.done()) {
-    const controllers::Perception& p = episode.perceive(caps.map_access);
+    const controllers::Perception& p = episode.perceive(
+        caps.map_access ? Episode::MapView::kWithMap : Episode::MapView::kNearestOnly);
     sim::ActuatorCommand command;
     const auto t0 = Clock::now();
     try {

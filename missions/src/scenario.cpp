@@ -87,7 +87,8 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
   Mission m = f.base;
   m.name = f.name + "/" + std::to_string(index);
   m.source = f.source + "#" + std::to_string(index);
-  m.seed = sim::mix_seed(f.seed ^ 0x5eedu, static_cast<std::uint64_t>(index));
+  m.seed = sim::mix_seed(sim::salted(f.seed, sim::RngStream::kMissionSeed),
+                         static_cast<std::uint64_t>(index));
   m.start.position = f.start_position;
   m.start.heading = sim::deg_to_rad(f.start_heading_deg.draw(rng));
   m.start.speed = f.start_speed;

@@ -13,11 +13,6 @@ using maps::Box;
 using maps::Cylinder;
 using maps::Shape;
 
-constexpr std::uint64_t kWallsStream = 0x3a11;
-constexpr std::uint64_t kPillarsStream = 0x9111a5;
-constexpr std::uint64_t kBoxesStream = 0xb0e5;
-constexpr std::uint64_t kHarbourStream = 0x4a7b;
-
 [[noreturn]] void cannot(const ScenarioFamily& f, int index, const std::string& key,
                          const std::string& why) {
   throw MissionError({f.source + ": " + key + ": task " + std::to_string(index) + ": " + why});
@@ -91,7 +86,8 @@ std::vector<Shape> wall_pieces(const maps::Bounds& bounds, const Vec3& p, const 
 void add_walls(const ScenarioFamily& f, int index, Mission& m) {
   const WallsFamily& w = f.families.walls;
   if (w.count <= 0) return;
-  sim::Rng rng(sim::mix_seed(f.seed ^ kWallsStream, static_cast<std::uint64_t>(index)));
+  sim::Rng rng(sim::mix_seed(sim::salted(f.seed, sim::RngStream::kWallsFamily),
+                             static_cast<std::uint64_t>(index)));
   // Every wall crosses the first leg, parallel to the others: crossing walls could close a region.
   const Vec3 a = leg_start(m, 0), b = m.targets[0].target.position;
   const Vec3 n = horizontal_direction(a, b, m.start.heading);
@@ -146,7 +142,8 @@ Cylinder pillar_at(const maps::Bounds& bounds, double x, double y, double radius
 void add_pillars(const ScenarioFamily& f, int index, Mission& m) {
   const PillarsFamily& pf = f.families.pillars;
   if (pf.count <= 0 && pf.pipes <= 0) return;
-  sim::Rng rng(sim::mix_seed(f.seed ^ kPillarsStream, static_cast<std::uint64_t>(index)));
+  sim::Rng rng(sim::mix_seed(sim::salted(f.seed, sim::RngStream::kPillarsFamily),
+                             static_cast<std::uint64_t>(index)));
   const maps::Bounds& bounds = m.world.bounds;
   std::vector<Cylinder> placed;
   for (int i = 0; i < pf.count; ++i) {
@@ -201,7 +198,8 @@ void add_pillars(const ScenarioFamily& f, int index, Mission& m) {
 void add_boxes(const ScenarioFamily& f, int index, Mission& m) {
   const BoxesFamily& bf = f.families.boxes;
   if (bf.count <= 0) return;
-  sim::Rng rng(sim::mix_seed(f.seed ^ kBoxesStream, static_cast<std::uint64_t>(index)));
+  sim::Rng rng(sim::mix_seed(sim::salted(f.seed, sim::RngStream::kBoxesFamily),
+                             static_cast<std::uint64_t>(index)));
   for (int i = 0; i < bf.count; ++i) {
     Box box;
     box.half_extents = 0.5 * Vec3(bf.length.draw(rng), bf.width.draw(rng), bf.height.draw(rng));
@@ -242,7 +240,8 @@ void add_world_families(const ScenarioFamily& f, int index, Mission& m) {
 
 // The harbour's structures, then its targets inside the basin (they replace the target box).
 void add_harbour(const ScenarioFamily& f, int index, Mission& m) {
-  sim::Rng rng(sim::mix_seed(f.seed ^ kHarbourStream, static_cast<std::uint64_t>(index)));
+  sim::Rng rng(sim::mix_seed(sim::salted(f.seed, sim::RngStream::kHarbourFamily),
+                             static_cast<std::uint64_t>(index)));
   // A layout whose basin cannot take the targets is drawn again.
   for (int layout = 0; layout < 20; ++layout) {
     if (try_harbour(f, index, rng, m)) return;

@@ -196,7 +196,8 @@ template <class P>
 ob::PlannerPtr seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
   struct Seeded final : P {
     Seeded(const ob::SpaceInformationPtr& s, std::uint64_t k) : P(s) {
-      this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(sim::mix_seed(k, 0xB1A5)));
+      this->rng_.setLocalSeed(
+          static_cast<std::uint_fast32_t>(sim::stream_seed(k, sim::RngStream::kPlannerSampler)));
     }
   };
   return std::make_shared<Seeded>(si, seed);

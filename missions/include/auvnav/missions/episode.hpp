@@ -53,8 +53,11 @@ class Episode {
   int target_index() const { return target_; }
   const std::vector<controllers::Target>& targets() const { return targets_; }
 
+  // Whether a controller's perception holds the world map (controllers ask for it by
+  // Capabilities::map_access) or only the nearest obstacles.
+  enum class MapView { kNearestOnly, kWithMap };
   // What the controller sees now (valid until the next step).
-  const controllers::Perception& perceive(bool with_map);
+  const controllers::Perception& perceive(MapView view);
 
   // Applies one command; returns the record of the step. Ends the episode on success, contact,
   // step limit, leg timeout or divergence.

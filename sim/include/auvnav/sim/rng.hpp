@@ -21,6 +21,34 @@ constexpr std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// Every stream a component derives its generator from, named in one place so that two components
+// never share one by accident. The values are fixed: changing one changes every result drawn
+// from it. Streams marked "salt" are XORed into a suite's seed before mixing with the task index;
+// the others are mix_seed's stream argument (stream_seed), some plus an offset.
+enum class RngStream : std::uint64_t {
+  kOfflineTraining = 7,        // offline trainer: batches and the updates' draws
+  kOnlineTraining = 77,        // train-sac: batches, exploration and the updates' draws
+  kWarmupActions = 1000,       // train-sac's warm-up actions, + the environment slot
+  kPolicyExploration = 0xac7,  // a policy controller's exploration, + its `seed` parameter
+  kActionNoise = 0x4e015e,     // the action_noise wrapper, + its `noise_seed` parameter
+  kPlannerSampler = 0xB1A5,    // OMPL planners' own generators
+  kMissionSeed = 0x5eed,       // salt: a generated mission's episode seed
+  kWallsFamily = 0x3a11,       // salt: the walls family's draws
+  kPillarsFamily = 0x9111a5,   // salt: the pillars family's
+  kBoxesFamily = 0xb0e5,       // salt: the boxes family's
+  kHarbourFamily = 0x4a7b,     // salt: the harbour family's
+};
+
+// The seed of stream `stream` (+ offset) of `seed`.
+constexpr std::uint64_t stream_seed(std::uint64_t seed, RngStream stream,
+                                    std::uint64_t offset = 0) {
+  return mix_seed(seed, static_cast<std::uint64_t>(stream) + offset);
+}
+// A seed salted by a stream's value (XOR), for generators mixed with a task index after.
+constexpr std::uint64_t salted(std::uint64_t seed, RngStream stream) {
+  return seed ^ static_cast<std::uint64_t>(stream);
+}
+
 // A copyable random generator. The engine (mt19937_64) has a standardized output sequence, and
 // the distributions are written here rather than taken from <random>, whose distributions differ
 // between standard libraries: the same seed draws the same numbers with any compiler.

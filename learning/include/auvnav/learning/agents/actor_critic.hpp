@@ -1,0 +1,142 @@
+// The actor-critic core every algorithm (agents/sac.hpp, cql.hpp, iql.hpp,
+// behaviour_cloning.hpp) trains: the actor heads, the critic ensemble and its target, SAC's
+// temperature, the averaged policy, each with its optimizer, and the steps they share. An
+// algorithm is an update rule over this model; the model holds no algorithm's switches.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include <auvnav/learning/agents/actor_heads.hpp>
+#include <auvnav/learning/agents/settings.hpp>
+#include <auvnav/learning/data/replay.hpp>
+#include <auvnav/learning/nn/networks.hpp>
+#include <auvnav/sim/rng.hpp>
+
+namespace auvnav::learning {
+
+// What one update reports (the trainer's train.csv columns).
+struct UpdateStats {
+  double critic_loss = 0, actor_loss = 0, alpha = 0, q_mean = 0, entropy = 0;
+  double cql_gap = 0, cql_weight = 0;  // CQL only: log-sum-exp minus data Q, and beta
+  double value_loss = 0;               // IQL only: the expectile loss of V
+};
+
+// What the actor's loss asks of the logged action, besides alpha log pi.
+struct ActorObjective {
+  enum class Kind {
+    kCloneData,  // - log pi(a_data): cloning (CQL's warm start)
+    kMaximizeQ,  // - min Q(s, pi(s)) - bc_weight mean|Q| log pi(a_data)
+  };
+  Kind kind = Kind::kMaximizeQ;
+  double bc_weight = 0;  // kMaximizeQ only; 0 = SAC's actor
+};
+
+// The CQL-style penalty on the critics: given Q [E, B, M] of the logged and sampled actions,
+// adds the penalty's gradient to grad_q and returns its value.
+using CriticPenalty = std::function<double(const torch::Tensor& q, torch::Tensor& grad_q)>;
+
+class ActorCritic {
+ public:
+  // The networks of `config`, initialized from torch's generator seeded with `seed`: the first
+  // actor head, the critics, then the other heads (so a one-head model starts as before).
+  // @throws std::invalid_argument when heads < 1.
+  ActorCritic(const SacConfig& config, std::uint64_t seed, int heads = 1);
+  ~ActorCritic();
+  ActorCritic(const ActorCritic&) = delete;
+  ActorCritic& operator=(const ActorCritic&) = delete;
+
+  const SacConfig& config() const { return config_; }
+  ActorHeads& actors() { return actors_; }
+  int heads() const { return actors_.size(); }
+  // What evaluation flies and training ships: the averaged head (SacConfig::policy_average)
+  // or the trained head itself.
+  Actor& policy(int head = 0);
+  EnsembleMlp& critics() { return critics_.online; }
+  EnsembleMlp& target_critics() { return critics_.target; }
+  double alpha() const;
+
+  // The switching policy's greedy actions [N, A] (ActorHeads::switch_greedy) over the online
+  // critics and the shipped heads; the one head's greedy action when there is one.
+  torch::Tensor switch_greedy(const torch::Tensor& obs, std::vector<std::int64_t>* flying = nullptr,
+                              double margin = 0, const AppliedActions& applied = {});
+  // The first head's actions for a batch of observations [N, 30]: a draw (exploration) or its
+  // mean (greedy).
+  torch::Tensor explore(const torch::Tensor& obs, sim::Rng& rng);
+  torch::Tensor greedy(const torch::Tensor& obs);
+
+  // Min over `critics` of Q at each state's proposals [B, K, A]: [B, K].
+  torch::Tensor proposal_values(EnsembleMlpImpl& critics, const torch::Tensor& obs,
+                                const torch::Tensor& proposals);
+  // One step of the online critics towards `target` [B, 1] on the logged action, the first of
+  // `actions` [B, M, A]; with a penalty, over all M (critic_loss and the penalty's stats set).
+  void fit_critics(const Batch& b, const torch::Tensor& actions, const torch::Tensor& target,
+                   const CriticPenalty& penalty, UpdateStats& stats);
+  // One step of head `head` on alpha log pi and the objective, through the online critics;
+  // returns the batch's mean log pi (for the temperature), sets actor_loss and q_mean.
+  double actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
+                    const ActorObjective& objective, UpdateStats& stats, int head = 0);
+  // One step of the first head on -sum_rows w log pi(a_data) (weighted cloning), `grad` [B, 1]
+  // being d loss / d log pi(a_data) of each row; returns the rows' log pi(a_data) [B, 1].
+  torch::Tensor cloning_step(const Batch& b, const torch::Tensor& grad);
+  // The temperature's step from the actor's mean log pi at this update.
+  void temperature_step(double mean_logp);
+  // The target critics, and the averaged policy if there is one, a step towards the online ones.
+  void follow_online_networks();
+  // A learning-rate schedule's step: the actor heads' and the critics' optimizers take these
+  // rates from the next update on (the temperature's keeps alpha_lr).
+  void set_learning_rates(double actor_lr, double critic_lr);
+
+  // Networks, optimizers and temperature into / from a checkpoint folder (files written
+  // atomically). @throws std::runtime_error naming the file when a size or head count differs.
+  void save(const std::string& dir) const;
+  void load(const std::string& dir);
+
+ private:
+  struct Optimized;  // parameters in one buffer with their Adam
+  SacConfig config_;
+  ActorHeads actors_;
+  Critics critics_;
+  torch::Tensor log_alpha_;
+  std::vector<std::unique_ptr<Optimized>> actor_opts_;  // one per head
+  std::unique_ptr<Optimized> critic_opt_, alpha_opt_;
+  std::unique_ptr<Optimized> target_;  // the target critics, for Polyak
+  ActorHeads averaged_;                // policy_average > 0 only
+  std::vector<std::unique_ptr<Optimized>> averaged_params_;
+};
+
+// Standard normal draws [rows, cols] from `rng` (every draw of training is the run's Rng's).
+torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng);
+
+// One network's parameters in one flat buffer with an Adam over it, for an algorithm's own
+// networks beside the model's (CQL's Lagrange weight, IQL's value).
+class OptimizedParameters {
+ public:
+  OptimizedParameters(std::vector<torch::Tensor> params, double lr);
+  ~OptimizedParameters();
+  void zero_grad();
+  void step();
+  void set_learning_rate(double lr);
+  // Again after torch::load replaced the parameters' storage.
+  void rebind();
+  void save_optimizer(const std::string& path) const;
+  void load_optimizer(const std::string& path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// torch::save of a module or tensor into a file, atomically.
+void save_tensor_file(const torch::Tensor& t, const std::string& path);
+// torch::load into a built module, refusing a file of other sizes (`sizes` names the settings
+// that decide them, for the message). @throws std::runtime_error naming the file.
+void load_module_file(torch::nn::Module& module, const std::string& path, const std::string& sizes);
+void save_module_file(const torch::nn::Module& module, const std::string& path);
+
+}  // namespace auvnav::learning

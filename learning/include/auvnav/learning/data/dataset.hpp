@@ -1,0 +1,83 @@
+// Offline datasets: logged transitions in the D4RL layout, in one HDF5 file (docs/datasets.md).
+//
+//   observations (N, 30) f32   actions (N, 3) f32   rewards (N,) f32   next_observations (N, 30)
+//   f32 terminals (N,) bool        timeouts (N,) bool infos/episode_id (N,) i64  infos/source (N,)
+//   i32 (index into the source names) episodes/{id, source, task, status, success, return, first,
+//   steps}   one row per episode metadata/auvnav            the JSON metadata (layout, action
+//   scale, reward, suite, command)
+//
+// Files are written under a temporary name and renamed, so a killed writer never leaves a file
+// that looks complete; reading validates every key, shape and value before anything trains.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <auvnav/learning/mdp/observation.hpp>
+
+namespace auvnav::learning {
+
+struct DatasetEpisode {
+  std::int64_t id = 0;      // unique in a collection: task * controllers + controller
+  std::int32_t source = 0;  // index into Dataset::sources
+  std::int32_t task = 0;    // mission index in the suite
+  std::int32_t status = 0;  // missions::EpisodeStatus
+  bool success = false;
+  double episode_return = 0;
+  std::int64_t first = 0;  // row of its first transition
+  std::int64_t steps = 0;
+};
+
+struct Dataset {
+  std::vector<float> observations, actions, rewards, next_observations;
+  std::vector<std::uint8_t> terminals, timeouts;
+  std::vector<std::int64_t> episode_ids;
+  std::vector<std::int32_t> step_sources;
+  std::vector<std::string> sources;  // controller names
+  std::vector<DatasetEpisode> episodes;
+  nlohmann::json metadata = nlohmann::json::object();
+
+  std::size_t size() const { return rewards.size(); }
+  // Appends episode `e` of `from` (with its transitions), renumbering its source into ours.
+  void append_episode(const Dataset& from, const DatasetEpisode& e);
+};
+
+// Writes atomically; throws std::runtime_error naming the file on failure.
+void write_dataset(const std::string& path, const Dataset& data);
+
+// Reads and validates: every key present, consistent shapes, finite values, the observation
+// layout this build encodes. Throws std::runtime_error naming the file and the key.
+Dataset read_dataset(const std::string& path);
+
+// Episodes of several files in one. Shards of one collection (same suite, seed, controllers and
+// episode count) are merged by episode id, giving exactly the unsharded file; files of
+// different collections are concatenated in order, episode ids renumbered after the previous.
+Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names);
+
+// The same episodes as transitions of `repeat` steps each, for a policy that holds each decision
+// `repeat` steps (SacConfig::action_repeat): the observation where the block starts, the mean of
+// its applied increments (holding the mean gives the same actuator command at the block's end,
+// short of saturation), the sum of its rewards, the next observation, terminal and timeout of its
+// last step. A block is cut short where its episode ends. repeat 1 returns the data unchanged.
+Dataset group_decisions(const Dataset& data, int repeat);
+
+// The same episodes priced as if logged with `collision_penalty` (the reward's constant, before
+// its scale) in place of the metadata's: the last reward of every failed episode (collision or
+// divergence, the episodes the penalty was charged to) and its return move by
+// scale * (new - old), and the metadata records the new constant. Lets offline training weigh a
+// failure against the dense terms differently from the reward the data were logged with. Throws
+// std::runtime_error naming the key when the metadata's `reward` lacks `scale` or
+// `collision_penalty`, or when a failed episode does not end in a terminal.
+Dataset with_collision_penalty(Dataset data, double collision_penalty);
+
+struct SourceSummary {
+  std::string source;
+  long episodes = 0, steps = 0, successes = 0;
+  double mean_return = 0;
+};
+std::vector<SourceSummary> summarize_dataset(const Dataset& data);
+
+}  // namespace auvnav::learning

@@ -1,0 +1,77 @@
+// The paper's MDP over the episode loop that `auvnav run` uses (missions::Episode): not a second
+// simulator. Actions in [-1, 1]^3 are the increments of eq. 23-24 (1 N, 1 deg, 1 deg per step)
+// added to the held actuator command; the vehicle then applies its limits as for any controller.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include <auvnav/learning/mdp/observation.hpp>
+#include <auvnav/learning/mdp/reward.hpp>
+#include <auvnav/missions/episode.hpp>
+
+namespace auvnav::learning {
+
+using Action = std::array<float, kActionWidth>;
+
+struct ActionScale {
+  double thrust = 1.0;                      // N per unit action
+  double stern_plane = sim::deg_to_rad(1);  // rad per unit action
+  double rudder = sim::deg_to_rad(1);       // rad per unit action
+};
+
+// The actuator request an action makes from the held command.
+sim::ActuatorCommand apply_action(const sim::ActuatorCommand& held, const Action& a,
+                                  const ActionScale& scale = {});
+// The action that moves `held` to `applied` (what a dataset records for any controller), in
+// [-1, 1] per channel after the vehicle's limits.
+Action action_between(const sim::ActuatorCommand& held, const sim::ActuatorCommand& applied,
+                      const ActionScale& scale = {});
+
+// How an episode status ends a transition: terminated (success, contact, divergence: no
+// bootstrapping past it), truncated (step limit or leg timeout), and whether it failed.
+struct EndFlags {
+  bool terminated = false, truncated = false, failed = false;
+};
+EndFlags end_flags(missions::EpisodeStatus status);
+
+struct EnvStep {
+  Observation observation{};
+  double reward = 0.0;
+  RewardTerms terms;
+  bool terminated = false;  // success, collision, divergence: no bootstrapping past it
+  bool truncated = false;   // step limit or leg timeout
+  missions::EpisodeStatus status = missions::EpisodeStatus::running;
+};
+
+class Environment {
+ public:
+  explicit Environment(std::shared_ptr<const sim::Remus100> vehicle,
+                       const RewardSettings& reward = {});
+  // The episode points at the mission held here: an environment stays where it was built.
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+
+  // Starts `mission` (copied; the world is built here unless given).
+  Observation reset(const missions::Mission& mission);
+  Observation reset(const missions::Mission& mission, const maps::WorldMap& world);
+  EnvStep step(const Action& action);
+  // The increment `action` would apply from here, after the vehicle's limits: what a dataset
+  // records, and so what the critics learned to value.
+  Action applied_action(const Action& action) const;
+
+  const missions::Episode& episode() const { return *episode_; }
+  const missions::Mission& mission() const { return mission_; }
+
+ private:
+  Observation observe();
+
+  std::shared_ptr<const sim::Remus100> vehicle_;
+  RewardFunction reward_;
+  missions::Mission mission_;
+  std::optional<maps::WorldMap> world_;
+  std::optional<missions::Episode> episode_;
+};
+
+}  // namespace auvnav::learning

@@ -1,0 +1,48 @@
+// Policy folders, as policies ship: actor.pt (a LibTorch archive of the actor), actor.json (the
+// folder's format, observation layout, network sizes, action repeat, provenance) and, beside
+// the actor, the critics (critics.pt) for controllers that choose by value. A switching policy
+// of several heads holds head-K/ policy folders, the critics and select.json.
+//
+// Formats: actor.json's "policy_format" (kPolicyFormat). A folder without it is format 1
+// (written before formats were numbered), read as format 2 with its defaults: 2 critics, action
+// repeat 1. A folder of a newer format is refused by name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <auvnav/learning/agents/settings.hpp>
+#include <auvnav/learning/mdp/observation.hpp>
+#include <auvnav/learning/nn/networks.hpp>
+
+namespace auvnav::learning {
+
+inline constexpr int kPolicyFormat = 2;
+
+// Writes actor.pt and actor.json into `dir` (created), each atomically.
+void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
+                const std::string& dir);
+// @throws std::runtime_error naming the file: no actor.json, another observation layout, a
+// newer format, a switching policy (no single actor), or sizes that differ from actor.pt's.
+Actor load_actor(const std::string& dir);
+// The critics beside a shipped actor (critics.pt; actor.json says how many).
+void save_critics(EnsembleMlp& critics, const std::string& dir);
+// @throws std::runtime_error naming the file when it is absent or of other sizes.
+EnsembleMlp load_critics(const std::string& dir);
+// A switching policy of several heads as `select` flies it: head-K/ policy folders, the critics
+// that choose (critics.pt), actor.json without an actor of its own (its "heads" says how many;
+// load_actor refuses it) and select.json naming the heads as members and the margin a head must
+// be worth to take over. actor.json is written last: the folder is complete once it says so.
+void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
+                           const SacConfig& config, const nlohmann::json& provenance, double margin,
+                           const std::string& dir);
+// actor.json of a policy folder, converted to the current format.
+// @throws std::runtime_error naming the file.
+nlohmann::json load_policy_meta(const std::string& dir);
+// The action repeat a shipped policy was trained with.
+// @throws std::runtime_error naming the file when actor.json is unreadable or the repeat < 1.
+int load_action_repeat(const std::string& dir);
+
+}  // namespace auvnav::learning

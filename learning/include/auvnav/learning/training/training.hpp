@@ -1,0 +1,59 @@
+// What every training command shares: the result it reports, the command line's overrides of a
+// config, the learning-rate schedule, the compute threads.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <auvnav/learning/mdp/reward.hpp>
+
+namespace auvnav::learning {
+
+// How a training run begins: afresh (an earlier run's logs in the folder are removed), or from
+// the newest complete checkpoint in the folder (afresh when there is none).
+enum class Start { kAfresh, kFromCheckpoint };
+
+struct TrainResult {
+  long env_steps = 0, updates = 0, episodes = 0;
+  double wall_seconds = 0;
+  double validation_success = 0, validation_collision = 0;
+  bool interrupted = false;
+};
+
+// The command line's changes to a config file, applied after its `base:` chain: `--seed N`
+// and `--set key.path=value` (value in YAML, e.g. sac.actor_lr=3e-4 or heads=[[a],[b]]).
+struct ConfigOverrides {
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+};
+
+// The actor's and critics' learning rates over a run (the temperature's stays). kSteps: the
+// rates from `at[i]` (updates) on are actor_lr[i] and critic_lr[i]; kCosine: from the config's
+// rates down to final_factor times them at the run's end, along half a cosine.
+struct LearningRateSchedule {
+  enum class Kind { kConstant, kSteps, kCosine };
+  Kind kind = Kind::kConstant;
+  std::vector<long> at;
+  std::vector<double> actor_lr, critic_lr;
+  double final_factor = 0.1;
+  // The rates at update `n` of `total`, from the config's `actor_lr` and `critic_lr`.
+  std::pair<double, double> rates(long n, long total, double actor_lr, double critic_lr) const;
+};
+
+// Keeps freed memory in the process for reuse (glibc's mmap and trim thresholds raised): LibTorch
+// allocates and frees the same few hundred kilobyte tensors thousands of times a second, and
+// glibc by default returns such blocks to the kernel, so every update pays fresh page faults
+// (in a VM, two thirds of a SAC update: 17 ms -> 6 ms, docs/learning.md). Call once, early, in
+// a process that trains or benchmarks; memory is still freed at exit.
+void keep_freed_memory_for_reuse();
+
+// Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too.
+void set_compute_threads(int threads);
+
+// The reward: section of a config file (a training config, or a file with only that section).
+// @throws std::runtime_error naming the file, line and key.
+RewardSettings load_reward_config(const std::string& path);
+
+}  // namespace auvnav::learning

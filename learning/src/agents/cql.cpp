@@ -1,0 +1,172 @@
+#include <cmath>
+#include <filesystem>
+
+#include <auvnav/learning/agents/cql.hpp>
+#include <auvnav/learning/mdp/observation.hpp>
+
+namespace auvnav::learning {
+
+namespace fs = std::filesystem;
+
+Cql::Cql(const SacConfig& config, const CqlConfig& cql, std::uint64_t seed, int heads)
+    : Algorithm(config, seed, heads), cql_(cql) {
+  log_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
+  weight_opt_ = std::make_unique<OptimizedParameters>(std::vector<torch::Tensor>{log_weight_},
+                                                      config.critic_lr);
+}
+
+Cql::~Cql() = default;
+
+UpdateStats Cql::update(const Batch& b, sim::Rng& rng, const std::vector<Batch>& head_batches) {
+  if (model_.heads() > 1 && head_batches.size() != static_cast<std::size_t>(model_.heads()))
+    throw std::invalid_argument("Cql::update: one batch per head expected");
+  const long n = b.obs.size(0);
+  const torch::Tensor noise_next = normal_noise(n, kActionWidth, rng);
+  const torch::Tensor noise_now = normal_noise(n, kActionWidth, rng);
+  const double alpha = model_.alpha();
+  UpdateStats stats;
+  stats.alpha = alpha;
+  const CriticInputs in = critic_inputs(b, noise_next, alpha, rng);
+  model_.fit_critics(
+      b, in.actions, in.target,
+      [&](const torch::Tensor& q, torch::Tensor& grad_q) {
+        return penalty(q, in.log_density, grad_q, stats);
+      },
+      stats);
+  const double mean_logp = model_.heads() == 1
+                               ? model_.actor_step(b, noise_now, alpha, objective(), stats)
+                               : heads_step(head_batches, alpha, rng, stats);
+  ++updates_;
+  model_.temperature_step(mean_logp);
+  model_.follow_online_networks();
+  stats.entropy = -mean_logp;
+  return stats;
+}
+
+ActorObjective Cql::objective() const {
+  if (updates_ < cql_.bc_steps) return {ActorObjective::Kind::kCloneData, 0};  // warm start
+  return {ActorObjective::Kind::kMaximizeQ, cql_.bc_weight};
+}
+
+// Each head from its own rows; the logged figures are the heads' means.
+double Cql::heads_step(const std::vector<Batch>& head_batches, double alpha, sim::Rng& rng,
+                       UpdateStats& stats) {
+  const int heads = model_.heads();
+  double mean_logp = 0;
+  for (int k = 0; k < heads; ++k) {
+    const Batch& own = head_batches[static_cast<std::size_t>(k)];
+    UpdateStats one;
+    mean_logp += model_.actor_step(own, normal_noise(own.obs.size(0), kActionWidth, rng), alpha,
+                                   objective(), one, k) /
+                 heads;
+    stats.actor_loss += one.actor_loss / heads;
+    stats.q_mean += one.q_mean / heads;
+  }
+  return mean_logp;
+}
+
+// The backup from the target critics' minimum (with SAC's entropy term only if backup_entropy),
+// all M = 1 + 3k actions of a state in one pass through every critic.
+Cql::CriticInputs Cql::critic_inputs(const Batch& b, const torch::Tensor& noise_next, double alpha,
+                                     sim::Rng& rng) {
+  torch::NoGradGuard guard;
+  const double gamma = model_.config().gamma;
+  EnsembleMlpImpl& target_critics = *model_.target_critics();
+  const ProposalValues values = [&](const torch::Tensor& obs, const torch::Tensor& proposals) {
+    return model_.proposal_values(target_critics, obs, proposals);
+  };
+  CriticInputs in;
+  torch::Tensor next_value, next_log_prob, head_now, head_next;
+  if (model_.heads() == 1) {
+    const auto [action, log_prob] = model_.actors().draw_of(b.next_obs, noise_next, {});
+    next_value = values(b.next_obs, action.unsqueeze(1));
+    next_log_prob = log_prob;
+  } else {
+    // The switching policy at s': each head's draw, the one the target critics value most.
+    const ActorHeads::Choice next = model_.actors().draw_best(b.next_obs, noise_next, values);
+    next_value = next.value;
+    next_log_prob = next.log_prob;
+    head_next = next.head;
+    head_now = std::get<1>(values(b.obs, model_.actors().greedy(b.obs)).max(1));
+  }
+  in.target =
+      b.reward + gamma * (1.0 - b.done) *
+                     (cql_.backup_entropy ? next_value - alpha * next_log_prob : next_value);
+  std::tie(in.actions, in.log_density) = with_sampled_actions(b, rng, head_now, head_next);
+  return in;
+}
+
+// The logged actions [B, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
+// state [B, 1 + 3k, A], and the sampled ones' log densities [B, 3k]. With several heads,
+// `head_now` and `head_next` [B] say which head is the policy at s and s'.
+std::pair<torch::Tensor, torch::Tensor> Cql::with_sampled_actions(const Batch& b, sim::Rng& rng,
+                                                                  const torch::Tensor& head_now,
+                                                                  const torch::Tensor& head_next) {
+  torch::NoGradGuard guard;
+  const long n = b.obs.size(0), k = cql_.sampled_actions;
+  torch::Tensor uniform = torch::empty({n, k, kActionWidth});
+  float* p = uniform.data_ptr<float>();
+  for (long i = 0; i < n * k * kActionWidth; ++i)
+    p[i] = static_cast<float>(rng.uniform(-1, 1));
+  ActorHeads& actors = model_.actors();
+  const auto [now, now_log_prob] =
+      actors.draw_of(b.obs, normal_noise(n * k, kActionWidth, rng), head_now);
+  const auto [later, later_log_prob] =
+      actors.draw_of(b.next_obs, normal_noise(n * k, kActionWidth, rng), head_next);
+  torch::Tensor actions = torch::cat({b.act.unsqueeze(1), uniform, now.view({n, k, kActionWidth}),
+                                      later.view({n, k, kActionWidth})},
+                                     1);
+  torch::Tensor log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
+                                          now_log_prob.view({n, k}), later_log_prob.view({n, k})},
+                                         1);
+  return {actions, log_density};
+}
+
+// The CQL(H) term for every critic, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
+// Each sampled action enters the log-sum-exp divided by its proposal density (uniform: 0.5^3,
+// policy: pi(a|.)), so the sum estimates log of the integral of exp Q over the action box.
+// `q` [E, B, 1 + 3k] holds Q of the logged action, then of k uniform, k pi(s) and k pi(s')
+// actions at each state; adds the term's gradient to `grad_q` and returns its value.
+double Cql::penalty(const torch::Tensor& q, const torch::Tensor& log_density, torch::Tensor& grad_q,
+                    UpdateStats& stats) {
+  const long n = q.size(1);
+  const torch::Tensor q_data = q.select(2, 0);                               // [E, B]
+  const torch::Tensor logits = q.narrow(2, 1, q.size(2) - 1) - log_density;  // [E, B, 3k]
+  const torch::Tensor lse = logits.logsumexp(2);                             // [E, B]
+  const torch::Tensor gap = (lse - q_data).mean(1);                          // [E]
+  stats.cql_gap = gap.mean().item<double>();
+  double weight = cql_.weight, offset = 0;
+  if (cql_.lagrange) {
+    // The weight grows while the gap exceeds its target and shrinks below it.
+    const torch::Tensor w = log_weight_.exp().clamp(0.0, 1e6);
+    const torch::Tensor weight_loss = -(w * (gap - cql_.target_gap)).sum();
+    weight_opt_->zero_grad();
+    weight_loss.backward();
+    weight_opt_->step();
+    weight = w.item<double>();
+    offset = cql_.target_gap;
+  }
+  stats.cql_weight = weight;
+  // d/dq of weight * mean_B(lse - q_data): the softmax over the samples, minus one on the data.
+  const double scale = weight / static_cast<double>(n);
+  grad_q.narrow(2, 1, q.size(2) - 1).add_(torch::softmax(logits, 2), scale);
+  grad_q.select(2, 0).sub_(scale);
+  return weight * (gap - offset).sum().item<double>();
+}
+
+void Cql::save(const std::string& dir) const {
+  Algorithm::save(dir);
+  save_tensor_file(log_weight_, (fs::path(dir) / "log_cql_weight.pt").string());
+  weight_opt_->save_optimizer((fs::path(dir) / "cql_weight_adam.pt").string());
+}
+
+void Cql::load(const std::string& dir) {
+  Algorithm::load(dir);
+  torch::Tensor w;
+  torch::load(w, (fs::path(dir) / "log_cql_weight.pt").string());
+  torch::NoGradGuard guard;
+  log_weight_.copy_(w);
+  weight_opt_->load_optimizer((fs::path(dir) / "cql_weight_adam.pt").string());
+}
+
+}  // namespace auvnav::learning

@@ -1,0 +1,204 @@
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include <torch/script.h>
+
+#include <auvnav/learning/mdp/environment.hpp>
+#include <auvnav/learning/policies/critic_choice.hpp>
+#include <auvnav/learning/policies/greedy_policy.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/learning/policies/selector_controller.hpp>
+
+namespace auvnav::learning {
+namespace {
+
+// What every learned controller does: encode the observation, ask the policy for an action
+// every `repeat` steps (holding it in between, as in training), add the increments.
+class LearnedController : public controllers::Controller {
+ public:
+  controllers::Capabilities capabilities() const override {
+    controllers::Capabilities c;
+    c.observation = true;
+    c.nearest_obstacles = 2;
+    return c;
+  }
+
+  void reset(const controllers::MissionContext&) override { steps_ = 0; }
+
+  sim::ActuatorCommand act(const controllers::Perception& p) override {
+    // apply_action clips to [-1, 1] and zeroes non-finite actions.
+    if (steps_++ % repeat_ == 0) held_ = decide(encode_observation(p));
+    return apply_action(p.vehicle->actuators, held_);
+  }
+
+ protected:
+  virtual Action decide(const Observation& observation) = 0;
+
+  int repeat_ = 1;
+
+ private:
+  long steps_ = 0;
+  Action held_{};
+};
+
+// `explore`: draw each action from the actor's distribution rather than take its mean, from a
+// generator seeded by the mission's seed and `seed`, so that logged flights vary around the
+// policy's choices (offline data with more than one action per situation) and stay
+// reproducible whatever the thread or order they are flown in.
+// `proposals` > 1 (experimental: it flew worse with every count measured, docs/learning.md):
+// each decision is the best, by the policy folder's critics, of the mean action and
+// proposals - 1 draws from the actor (critic_choice.hpp), drawn from the same generator.
+struct PolicyOptions {
+  bool explore = false;
+  std::uint64_t seed = 0;
+  int proposals = 1;
+};
+
+class PolicyController final : public LearnedController {
+ public:
+  PolicyController(const std::string& dir, const PolicyOptions& options)
+      : policy_([&] {
+          Actor actor = load_actor(dir);
+          return GreedyPolicy(actor);
+        }()),
+        options_(options) {
+    repeat_ = load_action_repeat(dir);
+    if (options_.proposals > 1) choice_.emplace(dir);
+  }
+
+  void reset(const controllers::MissionContext& context) override {
+    LearnedController::reset(context);
+    rng_ =
+        sim::Rng(sim::stream_seed(context.seed, sim::RngStream::kPolicyExploration, options_.seed));
+  }
+
+ protected:
+  Action decide(const Observation& observation) override {
+    if (choice_)
+      return choice_->choose(observation,
+                             policy_.candidates(observation, options_.proposals, rng_));
+    return options_.explore ? policy_.sample(observation, rng_) : policy_.act(observation);
+  }
+
+ private:
+  GreedyPolicy policy_;
+  PolicyOptions options_;
+  std::optional<CriticChoice> choice_;
+  sim::Rng rng_;
+};
+
+// A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
+// a module that says which layout it expects must expect ours; any module must map 30 numbers
+// to 3 (a trial forward pass), so a policy of another width is refused with its sizes.
+class TorchScriptController final : public LearnedController {
+ public:
+  explicit TorchScriptController(const std::string& path) {
+    try {
+      module_ = torch::jit::load(path);
+    } catch (const c10::Error& e) {
+      throw controllers::ConfigError("model " + path + ": not a TorchScript module (" +
+                                     e.what_without_backtrace() + ")");
+    }
+    module_.eval();
+    if (module_.hasattr("observation_layout"))
+      require_layout(module_.attr("observation_layout").toStringRef(),
+                     static_cast<int>(module_.attr("observation_version").toInt()),
+                     static_cast<int>(module_.attr("observation_width").toInt()), path);
+    if (module_.hasattr("action_repeat"))
+      repeat_ = std::max<int>(1, static_cast<int>(module_.attr("action_repeat").toInt()));
+    torch::Tensor out;
+    try {
+      torch::NoGradGuard guard;
+      out = module_.forward({input_}).toTensor();
+    } catch (const std::exception& e) {
+      throw controllers::ConfigError(
+          "model " + path + ": does not map an observation of " +
+          std::to_string(kObservationWidth) + " numbers (" + kPaperLayout.name + " v" +
+          std::to_string(kPaperLayout.version) + ") to an action: " + first_line(e.what()));
+    }
+    if (out.dim() != 2 || out.size(0) != 1 || out.size(1) != kActionWidth)
+      throw controllers::ConfigError(
+          "model " + path + ": maps [1, " + std::to_string(kObservationWidth) + "] to " +
+          c10::str(out.sizes()) + ", expected [1, " + std::to_string(kActionWidth) + "]");
+  }
+
+ protected:
+  Action decide(const Observation& observation) override {
+    torch::NoGradGuard guard;
+    std::copy(observation.begin(), observation.end(), input_.data_ptr<float>());
+    const torch::Tensor a = module_.forward({input_}).toTensor().to(torch::kFloat).contiguous();
+    const float* v = a.data_ptr<float>();
+    return {v[0], v[1], v[2]};
+  }
+
+ private:
+  static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+  torch::jit::Module module_;
+  torch::Tensor input_ = torch::zeros({1, kObservationWidth});
+};
+
+controllers::Factory policy_factory(const std::string& fallback) {
+  return [fallback](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+    const std::string dir = resolve_policy_folder(p, fallback);
+    PolicyOptions options;
+    options.explore = p.flag("explore", false);
+    options.seed = static_cast<std::uint64_t>(p.whole_in("seed", 0, 0, 1e15));
+    options.proposals = static_cast<int>(p.whole_in("proposals", 1, 1, 1024));
+    p.require_all_used();
+    if (options.explore && options.proposals > 1)
+      throw controllers::ConfigError(
+          "parameters 'explore' and 'proposals': choose one (explore draws one action from the "
+          "actor, proposals > 1 lets the critics choose among several)");
+    try {
+      return std::make_unique<PolicyController>(dir, options);
+    } catch (const std::exception& e) {
+      throw controllers::ConfigError(std::string("model ") + dir + ": " + e.what());
+    }
+  };
+}
+
+}  // namespace
+
+std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback) {
+  const std::string dir = p.text("model", fallback);
+  if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) return dir;
+  const std::filesystem::path installed = std::filesystem::path(AUVNAV_DATA_DIR) / dir;
+  if (std::filesystem::exists(installed / "actor.json")) return installed.string();
+  throw controllers::ConfigError("parameter 'model' = \"" + dir +
+                                 "\": no actor.json there (expected a policy folder, e.g. "
+                                 "models/sac, written by auvnav train-sac or auvnav export)");
+}
+
+void register_learning_controllers(controllers::Registry& registry) {
+  registry.add("sac", "the shipped SAC policy (online RL, the paper's sec. 4.1)",
+               policy_factory("models/sac"));
+  registry.add("cql", "the shipped CQL policy (offline RL from logged data, the paper's method)",
+               policy_factory("models/cql"));
+  registry.add("iql",
+               "the shipped IQL policy (offline RL from pid_apf's and sac's flights; its critics "
+               "drive select)",
+               policy_factory("models/iql"));
+  registry.add("policy", "any trained actor folder (parameter model)",
+               policy_factory("models/sac"));
+  registry.add("torchscript",
+               "a TorchScript policy from anywhere, observation -> action in [-1, 1]^3 "
+               "(parameter model: the .pt file)",
+               [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+                 std::string path = p.text("model", "models/cql/policy.ts.pt");
+                 p.require_all_used();
+                 if (!std::filesystem::exists(path) &&
+                     std::filesystem::exists(std::filesystem::path(AUVNAV_DATA_DIR) / path))
+                   path = (std::filesystem::path(AUVNAV_DATA_DIR) / path).string();
+                 if (!std::filesystem::exists(path))
+                   throw controllers::ConfigError("parameter 'model' = \"" + path +
+                                                  "\": no such file (expected a TorchScript "
+                                                  "policy, e.g. written by auvnav export)");
+                 return std::make_unique<TorchScriptController>(path);
+               });
+  register_selector_controller(registry);
+}
+
+}  // namespace auvnav::learning

@@ -1,0 +1,130 @@
+#include <filesystem>
+#include <fstream>
+
+#include <auvnav/learning/agents/actor_critic.hpp>
+#include <auvnav/learning/mdp/observation.hpp>
+#include <auvnav/learning/policies/policy_folder.hpp>
+#include <auvnav/sim/files.hpp>
+
+namespace auvnav::learning {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json policy_meta(const SacConfig& config, const nlohmann::json& provenance) {
+  return {{"policy_format", kPolicyFormat},
+          {"observation_layout", kPaperLayout.name},
+          {"observation_version", kPaperLayout.version},
+          {"observation_width", kPaperLayout.width},
+          {"action_width", kActionWidth},
+          {"hidden", config.hidden},
+          {"layers", config.layers},
+          {"critics", config.critics},
+          {"action_repeat", config.action_repeat},
+          {"provenance", provenance}};
+}
+
+// Format 1 to 2: the fields format 1 could leave out, at the values they then meant.
+void upgrade(nlohmann::json& meta, const std::string& file) {
+  const int format = meta.value("policy_format", 1);
+  if (format > kPolicyFormat || format < 1)
+    throw std::runtime_error(file + ": policy_format " + std::to_string(format) +
+                             ", this auvnav reads formats 1 to " + std::to_string(kPolicyFormat));
+  if (format == 1) {
+    if (!meta.contains("critics")) meta["critics"] = 2;
+    if (!meta.contains("action_repeat")) meta["action_repeat"] = 1;
+    meta["policy_format"] = kPolicyFormat;
+  }
+}
+
+}  // namespace
+
+nlohmann::json load_policy_meta(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "actor.json").string();
+  std::ifstream in(file);
+  if (!in)
+    throw std::runtime_error(file +
+                             ": cannot open (expected a policy folder with actor.json and "
+                             "actor.pt)");
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(in);
+    upgrade(meta, file);
+    require_layout(meta.at("observation_layout").get<std::string>(),
+                   meta.at("observation_version").get<int>(),
+                   meta.at("observation_width").get<int>(), file);
+    // Read here so that a missing or mistyped size is reported with the file's name.
+    for (const char* key : {"hidden", "layers", "critics", "action_repeat"})
+      if (meta.at(key).get<int>() < 1)
+        throw std::runtime_error(file + ": " + key + " " + meta.at(key).dump() +
+                                 ", expected a whole number >= 1");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file + ": " + e.what());
+  }
+  return meta;
+}
+
+void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& provenance,
+                const std::string& dir) {
+  fs::create_directories(dir);
+  save_module_file(*actor, (fs::path(dir) / "actor.pt").string());
+  sim::write_file_atomically(fs::path(dir) / "actor.json",
+                             policy_meta(config, provenance).dump(2) + "\n");
+}
+
+void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
+                           const SacConfig& config, const nlohmann::json& provenance, double margin,
+                           const std::string& dir) {
+  std::string among;
+  for (std::size_t k = 0; k < heads.size(); ++k) {
+    const std::string name = "head-" + std::to_string(k);
+    nlohmann::json own = provenance;
+    own["head"] = k;
+    save_actor(*heads[k], config, own, (fs::path(dir) / name).string());
+    among += (k == 0 ? "" : "+") + name;
+  }
+  save_critics(critics, dir);
+  nlohmann::json meta = policy_meta(config, provenance);
+  meta["heads"] = heads.size();
+  sim::write_file_atomically(fs::path(dir) / "select.json",
+                             nlohmann::json{{"among", among}, {"margin", margin}}.dump() + "\n");
+  sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
+}
+
+void save_critics(EnsembleMlp& critics, const std::string& dir) {
+  fs::create_directories(dir);
+  save_module_file(*critics, (fs::path(dir) / "critics.pt").string());
+}
+
+EnsembleMlp load_critics(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "critics.pt";
+  if (!fs::exists(file))
+    throw std::runtime_error(file.string() +
+                             ": no such file (a policy folder without the critics; train-sac and "
+                             "train-offline write them beside the actor)");
+  const nlohmann::json meta = load_policy_meta(dir);
+  EnsembleMlp critics(meta.at("critics").get<int>(), kObservationWidth + kActionWidth,
+                      meta.at("hidden").get<int>(), meta.at("layers").get<int>(), 1);
+  load_module_file(*critics, file.string(), "actor.json's hidden, layers and critics");
+  freeze(*critics);
+  return critics;
+}
+
+int load_action_repeat(const std::string& dir) {
+  return load_policy_meta(dir).at("action_repeat").get<int>();
+}
+
+Actor load_actor(const std::string& dir) {
+  const nlohmann::json meta = load_policy_meta(dir);
+  if (meta.contains("heads"))
+    throw std::runtime_error(dir + "/actor.json: a switching policy of " + meta["heads"].dump() +
+                             " heads, which has no single actor; fly it with select:model=" + dir);
+  Actor actor(kObservationWidth, kActionWidth, meta.at("hidden").get<int>(),
+              meta.at("layers").get<int>());
+  load_module_file(*actor, (fs::path(dir) / "actor.pt").string(), "actor.json's hidden and layers");
+  actor->eval();
+  return actor;
+}
+
+}  // namespace auvnav::learning

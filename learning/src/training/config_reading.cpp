@@ -1,0 +1,179 @@
+#include "config_reading.hpp"
+
+#include <cmath>
+#include <dlfcn.h>
+
+#include <torch/torch.h>
+
+namespace auvnav::learning {
+
+namespace detail {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+YAML::Node parse_file(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open the training config");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": not valid YAML: " + e.msg);
+  }
+}
+
+// `over` onto `under`: mappings merge key by key, `key: null` removes, anything else replaces.
+// The nodes are shared, not copied, so that messages still name the line a value came from.
+YAML::Node merged(const YAML::Node& under, const YAML::Node& over) {
+  if (!under.IsDefined() || !under.IsMap() || !over.IsMap()) return over;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : under)
+    out[kv.first.as<std::string>()] = kv.second;
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsNull())
+      out.remove(key);
+    else
+      out[key] = merged(under[key], kv.second);
+  }
+  return out;
+}
+
+YAML::Node with_bases(const std::string& path, int depth) {
+  YAML::Node root = parse_file(path);
+  if (!root.IsMap()) throw std::runtime_error(path + ": expected a mapping of settings");
+  const YAML::Node base = root["base"];
+  if (!base.IsDefined()) return root;
+  const std::string where = path + ":" + std::to_string(base.Mark().line + 1) + ": base: ";
+  if (!base.IsScalar() || base.Scalar().empty())
+    throw std::runtime_error(where + "expected the file name of another config");
+  if (depth >= 8) throw std::runtime_error(where + "a chain of more than 8 bases (a cycle?)");
+  root.remove("base");
+  const std::string file = (fs::path(path).parent_path() / base.Scalar()).string();
+  return merged(with_bases(file, depth + 1), root);
+}
+
+// `key.path=value` into root, the value read as YAML.
+void apply_set(YAML::Node& root, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::runtime_error("--set '" + assignment + "': expected key.path=value");
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("--set '" + assignment + "': the value is not valid YAML: " + e.msg);
+  }
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node node = root;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (key.empty()) throw std::runtime_error("--set '" + assignment + "': an empty key");
+    if (dot == std::string::npos) {
+      if (value.IsNull())
+        node.remove(key);  // key=null removes it
+      else
+        node[key] = value;
+      return;
+    }
+    if (node[key].IsDefined() && !node[key].IsMap())
+      throw std::runtime_error("--set '" + assignment + "': " + path.substr(0, dot) +
+                               " is not a section");
+    YAML::Node child = node[key];
+    node.reset(child);
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+YAML::Node load_config_file(const std::string& path, const ConfigOverrides& overrides) {
+  YAML::Node root = merged(YAML::Node(YAML::NodeType::Map), with_bases(path, 0));
+  for (const std::string& s : overrides.sets)
+    apply_set(root, s);
+  if (overrides.seed) root["seed"] = *overrides.seed;
+  return root;
+}
+
+nlohmann::json read_section(const YAML::Node& root, const char* name, const std::string& path,
+                            const std::set<std::string>& word_keys) {
+  nlohmann::json j = nlohmann::json::object();
+  const YAML::Node section = root[name];
+  if (!section.IsDefined()) return j;
+  if (!section.IsMap()) throw std::runtime_error(path + ": " + name + ": expected a mapping");
+  for (const auto& kv : section) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string where =
+        path + ":" + std::to_string(kv.second.Mark().line + 1) + ": " + name + "." + key + ": ";
+    if (!kv.second.IsScalar()) throw std::runtime_error(where + "expected a number");
+    const std::string text = kv.second.Scalar();
+    if (word_keys.count(key))
+      j[key] = text;
+    else if (text == "true" || text == "false")
+      j[key] = text == "true";
+    else
+      try {
+        j[key] = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+        throw std::runtime_error(where + "'" + text + "' is not a number");
+      }
+  }
+  return j;
+}
+
+RewardSettings read_reward(const YAML::Node& r, const std::string& path) {
+  check_keys(
+      r,
+      {"scale", "goal_bonus", "k1", "k21", "k22", "k3", "rho_o", "obstacle_floor", "k41", "k42",
+       "k_turn", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty", "k_progress"},
+      path, "reward");
+  RewardSettings w;
+  read(r, "scale", w.scale, path), read(r, "goal_bonus", w.goal_bonus, path),
+      read(r, "k1", w.k1, path);
+  read(r, "k21", w.k21, path), read(r, "k22", w.k22, path), read(r, "k3", w.k3, path);
+  read(r, "rho_o", w.rho_o, path), read(r, "obstacle_floor", w.obstacle_floor, path);
+  read(r, "k41", w.k41, path), read(r, "k42", w.k42, path),
+      read(r, "turn_error", w.turn_error, path);
+  read(r, "k_turn", w.k_turn, path), read(r, "k_progress", w.k_progress, path);
+  read(r, "k51", w.k51, path), read(r, "k52", w.k52, path), read(r, "k53", w.k53, path);
+  read(r, "tau1", w.tau1, path), read(r, "collision_penalty", w.collision_penalty, path);
+  return w;
+}
+
+}  // namespace detail
+
+void set_compute_threads(int threads) {
+  torch::set_num_threads(threads);
+  // LibTorch links the system BLAS; OpenBLAS keeps its own thread pool, which
+  // torch::set_num_threads does not reach and which spins against a busy second core.
+  using SetThreads = void (*)(int);
+  if (auto f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    f(threads);
+}
+
+RewardSettings load_reward_config(const std::string& path) {
+  const YAML::Node root = detail::load_config_file(path);
+  if (!root["reward"].IsDefined())
+    throw std::runtime_error(path + ": no reward: section (expected the reward constants)");
+  return detail::read_reward(root["reward"], path);
+}
+
+std::pair<double, double> LearningRateSchedule::rates(long n, long total, double actor,
+                                                      double critic) const {
+  if (kind == Kind::kSteps) {
+    for (std::size_t i = at.size(); i-- > 0;)
+      if (n >= at[i]) return {actor_lr[i], critic_lr[i]};
+    return {actor, critic};
+  }
+  if (kind == Kind::kCosine) {
+    const double progress = std::min(1.0, static_cast<double>(n) / static_cast<double>(total));
+    const double factor = final_factor + (1 - final_factor) * 0.5 * (1 + std::cos(M_PI * progress));
+    return {actor * factor, critic * factor};
+  }
+  return {actor, critic};
+}
+
+}  // namespace auvnav::learning

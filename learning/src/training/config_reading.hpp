@@ -1,0 +1,69 @@
+// Reading training configs with messages that name the file, line and key (private to
+// learning): what the online and offline configs share.
+#pragma once
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <auvnav/learning/mdp/reward.hpp>
+#include <auvnav/learning/training/training.hpp>
+
+namespace auvnav::learning::detail {
+
+// Reads `key` into `out` if present; throws naming the file, line and key on a bad value.
+template <class T>
+inline void read(const YAML::Node& n, const char* key, T& out, const std::string& where) {
+  const YAML::Node v = n[key];
+  if (!v.IsDefined()) return;
+  try {
+    out = v.as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(where + ":" + std::to_string(v.Mark().line + 1) + ": " + key + ": '" +
+                             (v.IsScalar() ? v.Scalar() : "") + "' has the wrong type");
+  }
+}
+
+inline void check_keys(const YAML::Node& n, const std::set<std::string>& known,
+                       const std::string& where, const std::string& section) {
+  if (!n.IsMap()) throw std::runtime_error(where + ": " + section + ": expected a mapping");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.count(k)) {
+      throw std::runtime_error(where + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
+                               (section.empty() ? "" : section + ".") + k + ": unknown key");
+    }
+  }
+}
+
+RewardSettings read_reward(const YAML::Node& r, const std::string& path);
+
+// The config file as YAML, with its `base:` chain merged under it (a key of the file replaces the
+// base's, a mapping merges into the base's, `key: null` removes the base's) and then the
+// overrides applied (`--set key=null` removes a key). Paths in every file
+// of the chain are relative to the folder of the file named here. @throws std::runtime_error
+// naming the file (and line) when it cannot be read or parsed, or an override is malformed.
+YAML::Node load_config_file(const std::string& path, const ConfigOverrides& overrides = {});
+
+// A section of numbers and booleans (and words for the keys that name a choice) as JSON, for
+// the settings' from_json. @throws std::runtime_error naming the file, line and key.
+nlohmann::json read_section(const YAML::Node& root, const char* name, const std::string& path,
+                            const std::set<std::string>& word_keys = {});
+
+// validation: {suite, episodes}, the suite relative to the config's folder.
+inline void read_validation(const YAML::Node& root, const std::string& path, std::string& suite,
+                            int& episodes) {
+  const YAML::Node v = root["validation"];
+  if (!v.IsDefined()) return;
+  check_keys(v, {"suite", "episodes"}, path, "validation");
+  std::string file;
+  read(v, "suite", file, path);
+  if (!file.empty()) suite = (std::filesystem::path(path).parent_path() / file).string();
+  read(v, "episodes", episodes, path);
+}
+
+}  // namespace auvnav::learning::detail

@@ -1,0 +1,70 @@
+#include <auvnav/learning/training/online.hpp>
+#include <auvnav/missions/scenario.hpp>
+
+#include "config_reading.hpp"
+
+namespace auvnav::learning {
+
+using namespace detail;
+namespace fs = std::filesystem;
+
+TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverrides& overrides) {
+  const YAML::Node root = load_config_file(path, overrides);
+  TrainSacConfig c;
+  c.source = path;
+  check_keys(root,
+             {"suite", "validation", "seed", "total_env_steps", "parallel_envs", "start_steps",
+              "warmup_hold", "updates_per_step", "eval_every", "checkpoint_every",
+              "replay_capacity", "threads", "sac", "reward", "curriculum"},
+             path, "");
+  const fs::path base = fs::path(path).parent_path();
+  std::string suite;
+  read(root, "suite", suite, path);
+  if (suite.empty())
+    throw std::runtime_error(path + ": suite: missing (the training scenario family)");
+  c.suite = (base / suite).string();
+  read_validation(root, path, c.validation_suite, c.validation_episodes);
+  if (c.validation_suite.empty()) c.validation_suite = c.suite;
+  if (const YAML::Node cur = root["curriculum"]; cur.IsDefined()) {
+    if (!cur.IsSequence())
+      throw std::runtime_error(path + ": curriculum: expected a list of {suite, episodes}");
+    for (std::size_t i = 0; i < cur.size(); ++i) {
+      const std::string where = "curriculum[" + std::to_string(i) + "]";
+      check_keys(cur[i], {"suite", "episodes"}, path, where);
+      CurriculumStage stage;
+      std::string file;
+      read(cur[i], "suite", file, path);
+      read(cur[i], "episodes", stage.episodes, path);
+      if (file.empty() || stage.episodes < 1)
+        throw std::runtime_error(path + ": " + where + ": needs a suite and episodes >= 1");
+      stage.suite = (base / file).string();
+      missions::load_suite(stage.suite);
+      c.curriculum.push_back(stage);
+    }
+  }
+  read(root, "seed", c.seed, path);
+  read(root, "total_env_steps", c.total_env_steps, path);
+  read(root, "parallel_envs", c.parallel_envs, path);
+  read(root, "start_steps", c.start_steps, path);
+  read(root, "warmup_hold", c.warmup_hold, path);
+  read(root, "updates_per_step", c.updates_per_step, path);
+  read(root, "eval_every", c.eval_every, path);
+  read(root, "checkpoint_every", c.checkpoint_every, path);
+  read(root, "replay_capacity", c.replay_capacity, path);
+  read(root, "threads", c.threads, path);
+  if (c.parallel_envs < 1 || c.total_env_steps < 1 || c.eval_every < 1 || c.checkpoint_every < 1 ||
+      c.replay_capacity < 1 || c.threads < 1 || c.warmup_hold < 1 || c.updates_per_step < 0) {
+    throw std::runtime_error(path + ": counts must be >= 1 and updates_per_step >= 0");
+  }
+  try {
+    if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(read_section(root, "sac", path));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);
+  missions::load_suite(c.suite);  // fail now, not an hour in
+  missions::load_suite(c.validation_suite);
+  return c;
+}
+
+}  // namespace auvnav::learning
