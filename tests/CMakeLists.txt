@@ -77,8 +77,9 @@ set_tests_properties(cli_run_mission cli_run_reports_bad_mission
 
 add_test(NAME cli_plan_benchmark_log_parses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan_benchmark.sh $<TARGET_FILE:auvnav_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/plan_benchmark
                  ${PROJECT_SOURCE_DIR}/examples/missions/fig14_single_disturbance.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/plan_benchmark)
+                 ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml)
 add_test(NAME cli_plan_mission
          COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/plan)

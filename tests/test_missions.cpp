@@ -1,6 +1,8 @@
 // Mission files (schema, errors with line and column), controller parameters and the registry,
 // scenario suites, and the episode loop's statuses.
+#include <iterator>
 #include <memory>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -154,6 +156,12 @@ TEST(Registry, ControllerSpecsCarryTypedParameters) {
   EXPECT_EQ(s.parameters.text("name", ""), "x1");
   EXPECT_FALSE(s.parameters.flag("debug", true));
   EXPECT_TRUE(controllers::parse_controller_spec("los_pid").parameters.values().empty());
+  // Formatted back in key order, every value as it was written: what results record.
+  EXPECT_EQ(controllers::format_controller_spec(s), "pid_apf:debug=false:influence=8:name=x1");
+  EXPECT_EQ(controllers::format_controller_spec(
+                controllers::parse_controller_spec("select:model=models/cql_heads:margin=0.3")),
+            "select:margin=0.3:model=models/cql_heads");
+  EXPECT_EQ(controllers::format_controller_spec({"los_pid", {}}), "los_pid");
   const auto message = [](const std::string& spec) {
     try {
       controllers::parse_controller_spec(spec);
@@ -383,6 +391,49 @@ namespace {
 bool same_outcome(const EpisodeSummary& a, const EpisodeSummary& b) {
   return a.status == b.status && a.steps == b.steps && a.path_length == b.path_length &&
          a.min_clearance == b.min_clearance && a.targets_reached == b.targets_reached;
+}
+
+// Ten controllers with long specs (scripts/main.sh's) still fit a 120-column terminal in the
+// paired view: columns by number, each row's number beside its name.
+TEST(Compare, ThePairedViewOfTenLongNamesFits120Columns) {
+  std::vector<std::string> names = {"pid_apf",
+                                    "sac",
+                                    "cql",
+                                    "select:model=models/cql_heads",
+                                    "select:model=models/cql_heads_seed2",
+                                    "iql",
+                                    "select",
+                                    "select:model=models/offline_select",
+                                    "ompl_los",
+                                    "los_pid"};
+  std::vector<ControllerStats> stats(names.size());
+  std::vector<std::vector<int>> paired(names.size(), std::vector<int>(names.size(), 0));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    stats[k].controller = names[k];
+    paired[k][(k + 1) % names.size()] = static_cast<int>(10 * k + 7);
+  }
+  const std::string table = comparison_table(stats, paired, names);
+  const std::string view = table.substr(table.find("paired:"));
+  std::istringstream lines(view);
+  std::string line;
+  int rows = 0;
+  std::getline(lines, line);  // the caption
+  std::getline(lines, line);  // the column numbers
+  EXPECT_NE(line.find(" 10"), std::string::npos) << line;
+  while (std::getline(lines, line)) {
+    EXPECT_LE(line.size(), 120u) << line;
+    std::istringstream cells(line);
+    int number = 0;
+    std::string name;
+    cells >> number >> name;
+    EXPECT_EQ(number, rows + 1);
+    EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
+    std::vector<int> values{std::istream_iterator<int>(cells), std::istream_iterator<int>()};
+    ASSERT_EQ(values.size(), names.size()) << line;
+    EXPECT_EQ(values[(static_cast<std::size_t>(rows) + 1) % names.size()], 10 * rows + 7);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 10);
 }
 
 TEST(Compare, ParallelAndShardedRunsEqualTheSerialRun) {

@@ -56,7 +56,7 @@ int run_plan_command(const PlanOptions& o) {
       worlds.push_back(std::make_unique<maps::WorldMap>(m.world));
       Vec3 a = m.start.position;
       for (std::size_t i = 0; i < m.targets.size(); ++i) {
-        experiments.push_back({m.name + " leg " + std::to_string(i), worlds.back().get(), a,
+        experiments.push_back({planners::benchmark_experiment_name(m.name, i), worlds.back().get(), a,
                                m.targets[i].target.position});
         a = m.targets[i].target.position;
       }

@@ -45,6 +45,7 @@ int run_mission_command(const RunOptions& o) {
     for (const auto& [key, value] : spec.parameters.values())
       params.set(key, value);
   }
+  const std::string spec = controllers::format_controller_spec({name, params});
   std::unique_ptr<controllers::Controller> controller = registry.create(name, params);
 
   auto vehicle = std::make_shared<const sim::Remus100>();
@@ -54,10 +55,10 @@ int run_mission_command(const RunOptions& o) {
       missions::run_episode(mission, *controller, vehicle, world);
 
   const std::string out = o.out.empty() ? "out/run/" + mission.name : o.out;
-  missions::write_episode(out, result, mission, name);
+  missions::write_episode(out, result, mission, spec);
   const missions::EpisodeSummary& s = result.summary;
   if (!o.quiet) {
-    std::printf("%s with %s: %s (%s)\n", mission.name.c_str(), name.c_str(),
+    std::printf("%s with %s: %s (%s)\n", mission.name.c_str(), spec.c_str(),
                 missions::to_string(s.status), s.detail.c_str());
     std::printf(
         "  targets %d/%d, min clearance %.2f m, path %.1f m (%.2f x straight), %d steps, "

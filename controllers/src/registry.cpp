@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <dlfcn.h>
+#include <sstream>
 #include <stdexcept>
 
 #include <auvnav/controllers/action_noise.hpp>
@@ -56,6 +57,38 @@ std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters
   std::unique_ptr<Controller> controller = it->second.factory(params);
   params.require_all_used();
   return with_action_noise(std::move(controller), noise);
+}
+
+namespace {
+
+// The shortest text that reads back as `x` ("0.3", not "0.29999999999999999").
+std::string shortest(double x) {
+  for (int digits = 6;; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << x;
+    if (digits >= 17 || std::strtod(s.str().c_str(), nullptr) == x) return s.str();
+  }
+}
+
+}  // namespace
+
+std::string format_controller_spec(const ControllerSpec& spec) {
+  std::ostringstream out;
+  out << spec.name;
+  for (const auto& [key, value] : spec.parameters.values()) {
+    out << ':' << key << '=';
+    if (const auto* b = std::get_if<bool>(&value)) out << (*b ? "true" : "false");
+    if (const auto* d = std::get_if<double>(&value)) out << shortest(*d);
+    if (const auto* t = std::get_if<std::string>(&value)) out << *t;
+    if (const auto* l = std::get_if<std::vector<double>>(&value)) {
+      out << '[';
+      for (std::size_t i = 0; i < l->size(); ++i)
+        out << (i ? "," : "") << shortest((*l)[i]);
+      out << ']';
+    }
+  }
+  return out.str();
 }
 
 ControllerSpec parse_controller_spec(const std::string& spec) {

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <unistd.h>
@@ -364,12 +365,10 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
 std::string comparison_table(const std::vector<ControllerStats>& stats,
                              const std::vector<std::vector<int>>& paired,
                              const std::vector<std::string>& controllers) {
-  // Columns as wide as the longest name: controllers with parameters ("sac:explore=true").
-  int name_w = 10, column_w = 9;
-  for (const std::string& c : controllers) {
+  // The name column as wide as the longest name: controllers with parameters ("sac:explore=true").
+  int name_w = 10;
+  for (const std::string& c : controllers)
     name_w = std::max(name_w, static_cast<int>(c.size()));
-    column_w = std::max(column_w, static_cast<int>(c.size()) + 1);
-  }
   std::ostringstream t;
   char line[512];
   std::snprintf(line, sizeof line, "%-*s %4s %17s %8s %8s %9s %10s %8s %8s\n", name_w, "controller",
@@ -386,20 +385,19 @@ std::string comparison_table(const std::vector<ControllerStats>& stats,
                   s.path_ratio.median, s.us_per_step.median);
     t << line;
   }
-  t << "paired: row succeeded where column did not\n"
-    << std::string(static_cast<std::size_t>(name_w + 1), ' ');
-  for (const std::string& c : controllers) {
-    std::snprintf(line, sizeof line, "%*s", column_w, c.c_str());
-    t << line;
-  }
+  // The paired view by number, so that ten controllers with parameters fit 120 columns.
+  const int number_w = static_cast<int>(std::to_string(controllers.size()).size()) + 1;
+  const int cell_w = std::max(number_w + 1, 5);
+  t << "paired: row succeeded where column did not (columns: the rows' numbers)\n"
+    << std::string(static_cast<std::size_t>(number_w + name_w + 2), ' ');
+  for (std::size_t b = 0; b < controllers.size(); ++b)
+    t << std::setw(cell_w) << b + 1;
   t << '\n';
   for (std::size_t a = 0; a < controllers.size(); ++a) {
-    std::snprintf(line, sizeof line, "%-*s", name_w + 1, controllers[a].c_str());
-    t << line;
-    for (std::size_t b = 0; b < controllers.size(); ++b) {
-      std::snprintf(line, sizeof line, "%*d", column_w, paired[a][b]);
-      t << line;
-    }
+    t << std::setw(number_w) << a + 1 << ' ' << std::left << std::setw(name_w) << controllers[a]
+      << std::right << ' ';
+    for (std::size_t b = 0; b < controllers.size(); ++b)
+      t << std::setw(cell_w) << paired[a][b];
     t << '\n';
   }
   return t.str();

@@ -1,5 +1,9 @@
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
+#include <unistd.h>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -8,10 +12,41 @@
 
 #include <auvnav/planners/benchmark.hpp>
 #include <auvnav/planners/planner.hpp>
+#include <auvnav/sim/files.hpp>
 
 #include "ompl_setup.hpp"
 
 namespace auvnav::planners {
+
+namespace {
+
+// OMPL writes its version into the log from a macro Debian's build leaves empty, and
+// ompl_benchmark_statistics keeps an experiment name's last word: the log is written with the
+// library's version and a name without spaces.
+void write_log(ompl::tools::Benchmark& bench, const std::string& path) {
+  const std::string draft = path + ".draft";
+  if (!bench.saveResultsToFile(draft.c_str()))
+    throw std::runtime_error(path + ": cannot write the benchmark log");
+  std::ifstream in(draft);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::filesystem::remove(draft);
+  const std::string first = "OMPL version ";
+  if (text.rfind(first, 0) == 0) {
+    const std::size_t end = text.find('\n');
+    text.replace(0, end, first + ompl_version());
+  }
+  sim::write_file_atomically(path, text);
+}
+
+}  // namespace
+
+std::string benchmark_experiment_name(const std::string& mission, std::size_t leg) {
+  std::string name = mission;
+  for (char& c : name)
+    if (c == ' ' || c == '\t') c = '-';
+  return name + "_leg" + std::to_string(leg);
+}
 
 std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperiment>& experiments,
                                             const BenchmarkSettings& s,
@@ -47,13 +82,16 @@ std::vector<std::string> run_ompl_benchmark(const std::vector<BenchmarkExperimen
     ompl::tools::Benchmark::Request req(s.time_budget, 4096.0, static_cast<unsigned>(s.runs));
     req.displayProgress = false;
     req.saveConsoleOutput = false;  // else OMPL writes ompl_HOST_TIME.console into the cwd
+    if (::isatty(STDERR_FILENO))
+      std::fprintf(stderr, "\r[plan --benchmark] experiment %zu/%zu: %s   ", e + 1,
+                   experiments.size(), x.name.c_str());
     bench.benchmark(req);
     const std::string path =
         (std::filesystem::path(out_dir) / ("experiment-" + std::to_string(e) + ".log")).string();
-    if (!bench.saveResultsToFile(path.c_str()))
-      throw std::runtime_error(path + ": cannot write the benchmark log");
+    write_log(bench, path);
     logs.push_back(path);
   }
+  if (::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   return logs;
 }
 

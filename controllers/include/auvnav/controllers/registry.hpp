@@ -28,6 +28,9 @@ struct ControllerSpec {
 };
 // Throws ConfigError naming the spec and the part that is not key=value.
 ControllerSpec parse_controller_spec(const std::string& spec);
+// The spec as one word again, its parameters in key order ("select:model=models/cql_heads"):
+// what results print and record, so that two controllers of one name are told apart.
+std::string format_controller_spec(const ControllerSpec& spec);
 
 class Registry {
  public:

@@ -10,10 +10,14 @@
 namespace auvnav::planners {
 
 struct BenchmarkExperiment {
-  std::string name;  // e.g. "fig08-six-static leg 0"
+  std::string name;  // without spaces (benchmark_experiment_name), e.g. "fig08-six-static_leg0"
   const maps::WorldMap* world = nullptr;
   sim::Vec3 start = sim::Vec3::Zero(), goal = sim::Vec3::Zero();
 };
+
+// The experiment name of leg `leg` of a mission: the mission's name with spaces as hyphens, then
+// "_legK" (ompl_benchmark_statistics keeps a name's last word: two scenes' "leg 0" became one).
+std::string benchmark_experiment_name(const std::string& mission, std::size_t leg);
 
 struct BenchmarkSettings {
   std::vector<std::string> planners;
