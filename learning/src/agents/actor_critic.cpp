@@ -15,20 +15,8 @@ namespace auvnav::learning {
 
 namespace fs = std::filesystem;
 
-struct ActorCritic::Optimized {
-  FlatParameters params;
-  FlatAdam adam;
-  Optimized(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
-};
-
-struct OptimizedParameters::Impl {
-  FlatParameters params;
-  FlatAdam adam;
-  Impl(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
-};
-
 OptimizedParameters::OptimizedParameters(std::vector<torch::Tensor> params, double lr)
-    : impl_(std::make_unique<Impl>(std::move(params), lr)) {}
+    : impl_(std::make_unique<FlatOptimizer>(std::move(params), lr)) {}
 OptimizedParameters::~OptimizedParameters() = default;
 void OptimizedParameters::zero_grad() {
   impl_->params.zero_grad();
@@ -135,16 +123,16 @@ ActorCritic::ActorCritic(const SacConfig& c, std::uint64_t seed, int heads)
     actors_.add(Actor(kObservationWidth, kActionWidth, c.hidden, c.layers));
   log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
   for (Actor& a : actors_)
-    actor_opts_.push_back(std::make_unique<Optimized>(a->parameters(), c.actor_lr));
-  critic_opt_ = std::make_unique<Optimized>(critics_.online->parameters(), c.critic_lr);
-  alpha_opt_ = std::make_unique<Optimized>(std::vector<torch::Tensor>{log_alpha_}, c.alpha_lr);
-  target_ = std::make_unique<Optimized>(critics_.target->parameters(), c.critic_lr);
+    actor_opts_.push_back(std::make_unique<FlatOptimizer>(a->parameters(), c.actor_lr));
+  critic_opt_ = std::make_unique<FlatOptimizer>(critics_.online->parameters(), c.critic_lr);
+  alpha_opt_ = std::make_unique<FlatOptimizer>(std::vector<torch::Tensor>{log_alpha_}, c.alpha_lr);
+  target_ = std::make_unique<FlatParameters>(critics_.target->parameters());
   if (c.policy_average > 0) {
     averaged_ = frozen_copies(actors_, c);
     for (int k = 0; k < heads; ++k) {
-      averaged_params_.push_back(std::make_unique<Optimized>(averaged_[k]->parameters(), 1.0));
+      averaged_params_.push_back(std::make_unique<FlatParameters>(averaged_[k]->parameters()));
       torch::NoGradGuard guard;
-      averaged_params_.back()->params.values().copy_(
+      averaged_params_.back()->values().copy_(
           actor_opts_[static_cast<std::size_t>(k)]->params.values());
     }
   }
@@ -169,7 +157,7 @@ torch::Tensor ActorCritic::switch_greedy(const torch::Tensor& obs,
                                          std::vector<std::int64_t>* flying, double margin,
                                          const AppliedActions& applied) {
   torch::NoGradGuard guard;
-  ActorHeads shipped = config_.policy_average > 0 ? averaged_ : actors_;
+  ActorHeads& shipped = config_.policy_average > 0 ? averaged_ : actors_;
   return shipped.switch_greedy(
       obs,
       [&](const torch::Tensor& o, const torch::Tensor& p) {
@@ -218,7 +206,7 @@ void ActorCritic::temperature_step(double mean_logp) {
 double ActorCritic::actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
                                const ActorObjective& objective, UpdateStats& stats, int head) {
   Actor& actor = actors_[head];
-  Optimized& opt = *actor_opts_.at(static_cast<std::size_t>(head));
+  FlatOptimizer& opt = *actor_opts_.at(static_cast<std::size_t>(head));
   const long n = b.obs.size(0);
   const bool cloning = objective.kind == ActorObjective::Kind::kCloneData;
   const bool clone_term = cloning || objective.bc_weight > 0;
@@ -277,9 +265,9 @@ torch::Tensor ActorCritic::cloning_step(const Batch& b, const torch::Tensor& gra
 }
 
 void ActorCritic::follow_online_networks() {
-  polyak_update(target_->params, critic_opt_->params, config_.tau);
+  polyak_update(*target_, critic_opt_->params, config_.tau);
   for (std::size_t k = 0; k < averaged_params_.size(); ++k)
-    polyak_update(averaged_params_[k]->params, actor_opts_[k]->params, config_.policy_average);
+    polyak_update(*averaged_params_[k], actor_opts_[k]->params, config_.policy_average);
 }
 
 void ActorCritic::set_learning_rates(double actor_lr, double critic_lr) {
@@ -327,7 +315,7 @@ void ActorCritic::load(const std::string& dir) {
   for (auto& opt : actor_opts_)
     opt->params.rebind();
   critic_opt_->params.rebind();
-  target_->params.rebind();
+  target_->rebind();
   for (int k = 0; k < averaged_.size(); ++k) {
     const std::string file = head_file(dir, "actor_average", k);
     if (!fs::exists(file))
@@ -336,7 +324,7 @@ void ActorCritic::load(const std::string& dir) {
                                "continue with it)");
     load_module_file(*averaged_[k], file, sizes);
     freeze(*averaged_[k]);
-    averaged_params_[static_cast<std::size_t>(k)]->params.rebind();
+    averaged_params_[static_cast<std::size_t>(k)]->rebind();
   }
   for (int k = 0; k < heads(); ++k)
     actor_opts_[static_cast<std::size_t>(k)]->adam.load(head_file(dir, "actor_adam", k));

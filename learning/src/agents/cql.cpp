@@ -13,6 +13,7 @@ Cql::Cql(const SacConfig& config, const CqlConfig& cql, std::uint64_t seed, int 
   log_weight_ = torch::full({1}, std::log(cql.weight), torch::requires_grad());
   weight_opt_ = std::make_unique<OptimizedParameters>(std::vector<torch::Tensor>{log_weight_},
                                                       config.critic_lr);
+  at_critic_rate(*weight_opt_);
 }
 
 Cql::~Cql() = default;

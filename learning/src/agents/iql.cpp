@@ -13,7 +13,9 @@ Iql::Iql(const SacConfig& config, const IqlConfig& iql, std::uint64_t seed)
     : Algorithm(config, seed, 1),
       iql_(iql),
       value_(1, kObservationWidth, config.hidden, config.layers, 1),
-      value_opt_(std::make_unique<OptimizedParameters>(value_->parameters(), config.critic_lr)) {}
+      value_opt_(std::make_unique<OptimizedParameters>(value_->parameters(), config.critic_lr)) {
+  at_critic_rate(*value_opt_);
+}
 
 Iql::~Iql() = default;
 

@@ -57,6 +57,13 @@ class FlatAdam {
   torch::Tensor first_, second_;
 };
 
+// Parameters in one buffer with their Adam, boxed so that Adam's pointer to them stays valid.
+struct FlatOptimizer {
+  FlatParameters params;
+  FlatAdam adam;
+  FlatOptimizer(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
+};
+
 // target <- (1 - tau) target + tau online, over two buffers of the same layout.
 void polyak_update(FlatParameters& target, const FlatParameters& online, double tau);
 

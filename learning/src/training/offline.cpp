@@ -21,11 +21,12 @@ namespace {
 // An offline run as the trainer drives it: one update a step, from the dataset's rows.
 class OfflineTask : public TrainingTask {
  public:
-  OfflineTask(const TrainOfflineConfig& c, const std::string& dataset_path,
+  OfflineTask(const TrainOfflineConfig& c, const std::string& dataset_path, const std::string& out,
               const std::string& command_line)
       : c_(c),
         dataset_path_(dataset_path),
         command_line_(command_line),
+        out_(out),
         data_(load_offline_data(c, dataset_path)),
         algorithm_(make_offline_algorithm(c.algorithm, c.sac, c.settings, c.seed,
                                           std::max<int>(1, static_cast<int>(c.heads.size())))),
@@ -126,8 +127,6 @@ class OfflineTask : public TrainingTask {
     rng_.set_state(state.at("rng"));
   }
 
-  void set_out(const std::string& out) { out_ = out; }
-
  private:
   static void require_same(const nlohmann::json& state, const char* key, const nlohmann::json& ours,
                            const std::string& why) {
@@ -175,8 +174,7 @@ TrainResult train_offline(const TrainOfflineConfig& c, const std::string& datase
                           const std::string& out_dir, Start start,
                           const std::string& command_line) {
   set_compute_threads(c.threads);
-  OfflineTask task(c, dataset_path, command_line);
-  task.set_out(out_dir);
+  OfflineTask task(c, dataset_path, out_dir, command_line);
   TrainResult r = run_training(task, {1000, c.eval_every, c.checkpoint_every}, out_dir, start);
   r.updates = task.progress();
   return r;

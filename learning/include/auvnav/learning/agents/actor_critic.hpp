@@ -20,6 +20,9 @@
 
 namespace auvnav::learning {
 
+class FlatParameters;  // nn/flat_adam.hpp, private
+struct FlatOptimizer;
+
 // What one update reports (the trainer's train.csv columns).
 struct UpdateStats {
   double critic_loss = 0, actor_loss = 0, alpha = 0, q_mean = 0, entropy = 0;
@@ -98,16 +101,15 @@ class ActorCritic {
   void load(const std::string& dir);
 
  private:
-  struct Optimized;  // parameters in one buffer with their Adam
   SacConfig config_;
   ActorHeads actors_;
   Critics critics_;
   torch::Tensor log_alpha_;
-  std::vector<std::unique_ptr<Optimized>> actor_opts_;  // one per head
-  std::unique_ptr<Optimized> critic_opt_, alpha_opt_;
-  std::unique_ptr<Optimized> target_;  // the target critics, for Polyak
-  ActorHeads averaged_;                // policy_average > 0 only
-  std::vector<std::unique_ptr<Optimized>> averaged_params_;
+  std::vector<std::unique_ptr<FlatOptimizer>> actor_opts_;  // one per head
+  std::unique_ptr<FlatOptimizer> critic_opt_, alpha_opt_;
+  std::unique_ptr<FlatParameters> target_;  // the target critics, for Polyak
+  ActorHeads averaged_;                     // policy_average > 0 only
+  std::vector<std::unique_ptr<FlatParameters>> averaged_params_;
 };
 
 // Standard normal draws [rows, cols] from `rng` (every draw of training is the run's Rng's).
@@ -128,8 +130,7 @@ class OptimizedParameters {
   void load_optimizer(const std::string& path);
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<FlatOptimizer> impl_;
 };
 
 // torch::save of a module or tensor into a file, atomically.

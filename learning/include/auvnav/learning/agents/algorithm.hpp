@@ -38,8 +38,10 @@ class Algorithm {
 
   // A learning-rate schedule's step: the model's actor and critic rates, and the algorithm's
   // own networks' (CQL's Lagrange weight, IQL's value), which learn at the critics' rate.
-  virtual void set_learning_rates(double actor_lr, double critic_lr) {
+  void set_learning_rates(double actor_lr, double critic_lr) {
     model_.set_learning_rates(actor_lr, critic_lr);
+    for (OptimizedParameters* own : at_critic_rate_)
+      own->set_learning_rate(critic_lr);
   }
 
   // The model and the algorithm's own networks into / from a checkpoint folder.
@@ -48,8 +50,16 @@ class Algorithm {
 
  protected:
   Algorithm(const SacConfig& config, std::uint64_t seed, int heads) : model_(config, seed, heads) {}
+  // An optimizer of the algorithm's own that follows the critics' rate (set_learning_rates).
+  OptimizedParameters& at_critic_rate(OptimizedParameters& own) {
+    at_critic_rate_.push_back(&own);
+    return own;
+  }
   ActorCritic model_;
   long updates_ = 0;
+
+ private:
+  std::vector<OptimizedParameters*> at_critic_rate_;
 };
 
 // The offline algorithms by name ("cql", "iql", "bc"), with the settings each reads.

@@ -19,10 +19,6 @@ class Cql : public Algorithm {
                      const std::vector<Batch>& head_batches = {}) override;
   void save(const std::string& dir) const override;
   void load(const std::string& dir) override;
-  void set_learning_rates(double actor_lr, double critic_lr) override {
-    Algorithm::set_learning_rates(actor_lr, critic_lr);
-    weight_opt_->set_learning_rate(critic_lr);
-  }
 
  private:
   // The Bellman target [B, 1] and, after the logged action, the sampled actions [B, 1 + 3k, A]

@@ -18,10 +18,6 @@ class Iql : public Algorithm {
                      const std::vector<Batch>& head_batches = {}) override;
   void save(const std::string& dir) const override;
   void load(const std::string& dir) override;
-  void set_learning_rates(double actor_lr, double critic_lr) override {
-    Algorithm::set_learning_rates(actor_lr, critic_lr);
-    value_opt_->set_learning_rate(critic_lr);
-  }
   EnsembleMlp& value() { return value_; }
 
  private:
