@@ -40,15 +40,18 @@ learning::Batch random_batch(sim::Rng& rng) {
   return replay.sample(256, rng);
 }
 
+// Args: threads, bf16, batch shards (SacConfig::batch_shards: with 2, each thread takes half
+// the batch's rows; with 1, LibTorch's own threads share each operation).
 void BM_SacUpdate(benchmark::State& state) {
-  learning::set_compute_threads(static_cast<int>(state.range(0)));
   learning::SacConfig sac;
   sac.bfloat16 = state.range(1) != 0;
+  sac.batch_shards = static_cast<int>(state.range(2));
   if (sac.bfloat16 && !learning::cpu_has_bf16_matmul()) {
     state.SkipWithError("no bfloat16 matrix instructions on this CPU");
     return;
   }
   learning::Sac agent(sac, 1);
+  learning::use_threads(agent.model(), static_cast<int>(state.range(0)));
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -66,10 +69,13 @@ void BM_SacUpdate(benchmark::State& state) {
       flop * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SacUpdate)
-    ->Args({1, 0})
-    ->Args({2, 0})
-    ->Args({1, 1})
-    ->ArgNames({"threads", "bf16"})
+    ->Args({1, 0, 1})
+    ->Args({2, 0, 1})
+    ->Args({1, 0, 2})
+    ->Args({2, 0, 2})
+    ->Args({1, 1, 1})
+    ->ArgNames({"threads", "bf16", "shards"})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
@@ -79,16 +85,17 @@ BENCHMARK(BM_SacUpdate)
 // implementation does it (forward and backward of both twins over B (1 + 3k) rows), which is
 // nearly all of it; sharing the state half of the first layer saves a little of that.
 void BM_CqlUpdate(benchmark::State& state) {
-  learning::set_compute_threads(static_cast<int>(state.range(0)));
   learning::CqlConfig cql;
   cql.sampled_actions = static_cast<int>(state.range(1));
   learning::SacConfig sac;
   sac.bfloat16 = state.range(2) != 0;
+  sac.batch_shards = static_cast<int>(state.range(3));
   if (sac.bfloat16 && !learning::cpu_has_bf16_matmul()) {
     state.SkipWithError("no bfloat16 matrix instructions on this CPU");
     return;
   }
   learning::Cql agent(sac, cql, 1);
+  learning::use_threads(agent.model(), static_cast<int>(state.range(0)));
   sim::Rng rng(1);
   const learning::Batch batch = random_batch(rng);
   for (auto _ : state)
@@ -101,12 +108,15 @@ void BM_CqlUpdate(benchmark::State& state) {
       flop * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CqlUpdate)
-    ->Args({1, 10, 0})
-    ->Args({2, 10, 0})
-    ->Args({1, 10, 1})
-    ->Args({1, 5, 0})
-    ->Args({1, 5, 1})
-    ->ArgNames({"threads", "sampled", "bf16"})
+    ->Args({1, 10, 0, 1})
+    ->Args({2, 10, 0, 1})
+    ->Args({1, 10, 0, 2})
+    ->Args({2, 10, 0, 2})
+    ->Args({1, 10, 1, 1})
+    ->Args({1, 5, 0, 1})
+    ->Args({1, 5, 1, 1})
+    ->ArgNames({"threads", "sampled", "bf16", "shards"})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 
@@ -130,6 +140,7 @@ BENCHMARK(BM_PeakMatmul)
     ->Args({2, 0})
     ->Args({1, 1})
     ->ArgNames({"threads", "bf16"})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ActorInferenceBatch1(benchmark::State& state) {
@@ -230,9 +241,32 @@ class SharesReporter : public benchmark::ConsoleReporter {
   SharesReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs)
+    for (const Run& r : runs) {
       if (const auto it = r.counters.find("GFLOP_per_s"); it != r.counters.end())
         rates_[r.benchmark_name()] = it->second.value;
+      if (!r.error_occurred) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
+    }
+  }
+  // Both cores on one update: two threads over two batch shards against the one-thread update
+  // (one shard, as every shipped model trained), and LibTorch's own two threads beside them.
+  void print_two_thread_speedups() const {
+    for (const auto& [name, one, two, torch_two, split_one] :
+         {std::tuple{"SAC", "BM_SacUpdate/threads:1/bf16:0/shards:1",
+                     "BM_SacUpdate/threads:2/bf16:0/shards:2",
+                     "BM_SacUpdate/threads:2/bf16:0/shards:1",
+                     "BM_SacUpdate/threads:1/bf16:0/shards:2"},
+          std::tuple{"CQL(H), 10 sampled", "BM_CqlUpdate/threads:1/sampled:10/bf16:0/shards:1",
+                     "BM_CqlUpdate/threads:2/sampled:10/bf16:0/shards:2",
+                     "BM_CqlUpdate/threads:2/sampled:10/bf16:0/shards:1",
+                     "BM_CqlUpdate/threads:1/sampled:10/bf16:0/shards:2"}}) {
+      const double t1 = time_of(one), t2 = time_of(two);
+      if (t1 <= 0 || t2 <= 0) continue;
+      std::printf(
+          "%s update: one thread %.2f ms, two threads over two shards %.2f ms: %.2fx faster "
+          "(goal >= 1.5x); LibTorch's own two threads %.2f ms; two shards on one thread %.2f "
+          "ms\n",
+          name, t1, t2, t1 / t2, time_of(torch_two), time_of(split_one));
+    }
   }
   // Each float32 update's arithmetic rate as a share of the float32 matmul peak at its thread
   // count, measured in this run.
@@ -252,7 +286,11 @@ class SharesReporter : public benchmark::ConsoleReporter {
   }
 
  private:
-  std::map<std::string, double> rates_;
+  double time_of(const std::string& name) const {
+    const auto it = times_.lower_bound(name);
+    return it != times_.end() && it->first.rfind(name, 0) == 0 ? it->second : 0.0;
+  }
+  std::map<std::string, double> rates_, times_;
 };
 
 int main(int argc, char** argv) {
@@ -261,6 +299,7 @@ int main(int argc, char** argv) {
   SharesReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_shares();
+  reporter.print_two_thread_speedups();
   benchmark::Shutdown();
   report_pytorch_reference();
   return 0;

@@ -1,14 +1,15 @@
 # Learning: the paper's MDP, the networks, the actor-critic algorithms, datasets, the trainer and
 # the policy controllers; the only folder that uses LibTorch. Arranged by concern (docs/learning.md):
 #   mdp/       observation layouts, reward, environment
-#   nn/        networks; the hand-written passes, flat Adam, allocator (src/nn: private)
+#   nn/        networks; the hand-written passes, flat Adam, batch shards, allocator (src/nn:
+#              private)
 #   agents/    the actor-critic core and one class per algorithm (SAC, CQL, IQL, BC)
 #   data/      datasets, collection, replay
 #   training/  the one trainer and its online and offline tasks
 #   policies/  policy folders, the greedy policy, critic choice and the learned controllers
 set(mdp src/mdp/observation.cpp src/mdp/reward.cpp src/mdp/environment.cpp)
 set(nn src/nn/allocator.cpp src/nn/networks.cpp src/nn/actor_pass.cpp src/nn/critic_pass.cpp
-       src/nn/flat_adam.cpp)
+       src/nn/flat_adam.cpp src/nn/batch_shards.cpp)
 set(agents src/agents/settings.cpp src/agents/actor_heads.cpp src/agents/actor_critic.cpp
            src/agents/algorithm.cpp src/agents/sac.cpp src/agents/cql.cpp src/agents/iql.cpp
            src/agents/behaviour_cloning.cpp)

@@ -57,6 +57,98 @@ TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
   EXPECT_TRUE(std::isfinite(last.critic_loss));
 }
 
+ReplayBuffer replay_of(const Dataset& d) {
+  ReplayBuffer replay(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i)
+    replay.add(&d.observations[i * kObservationWidth], &d.actions[i * kActionWidth], d.rewards[i],
+               &d.next_observations[i * kObservationWidth], d.terminals[i] != 0);
+  return replay;
+}
+
+std::vector<torch::Tensor> all_parameters(ActorCritic& m) {
+  std::vector<torch::Tensor> all;
+  for (Actor& a : m.actors())
+    for (const torch::Tensor& p : a->parameters())
+      all.push_back(p);
+  for (const torch::Tensor& p : m.critics()->parameters())
+    all.push_back(p);
+  for (const torch::Tensor& p : m.target_critics()->parameters())
+    all.push_back(p);
+  return all;
+}
+
+// The largest difference between two models' parameters (0: the same bits).
+double parameter_difference(ActorCritic& a, ActorCritic& b) {
+  const auto pa = all_parameters(a), pb = all_parameters(b);
+  double worst = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    worst = std::max(worst, (pa[i] - pb[i]).abs().max().item<double>());
+  return worst;
+}
+
+using MakeAlgorithm = std::function<std::unique_ptr<Algorithm>(const SacConfig&)>;
+
+// Three updates of the algorithm `make` builds with `c`, on its own draws, with the update
+// threads given.
+std::unique_ptr<Algorithm> three_updates(const MakeAlgorithm& make, const SacConfig& c, int threads,
+                                         int heads) {
+  static const ReplayBuffer replay = replay_of(read_dataset(small_dataset()));
+  std::unique_ptr<Algorithm> agent = make(c);
+  agent->model().set_update_threads(threads);
+  sim::Rng rng(3);
+  for (int i = 0; i < 3; ++i) {
+    const Batch b = replay.sample(64, rng);
+    std::vector<Batch> per_head;
+    for (int k = 0; k < heads && heads > 1; ++k)
+      per_head.push_back(replay.sample(32, rng));
+    agent->update(b, rng, per_head);
+  }
+  return agent;
+}
+
+// Batch shards decide the arithmetic, threads only who does it: two shards give the same bits on
+// one thread as on two, for SAC and for CQL in the forms that pause the shards for a batch-wide
+// weight (Lagrange, TD3+BC's term) and with two heads; and they follow one shard to rounding.
+TEST(BatchShards, TwoThreadsGiveTheBitsOfOneAndOneShardWithinRounding) {
+  CqlConfig paused;
+  paused.sampled_actions = 3;
+  paused.lagrange = true;
+  paused.bc_weight = 0.5;
+  CqlConfig plain;
+  plain.sampled_actions = 3;
+  plain.bc_steps = 1;
+  struct Case {
+    std::string name;
+    MakeAlgorithm make;
+    int heads;
+  };
+  const std::vector<Case> cases{
+      {"sac", [](const SacConfig& c) { return std::make_unique<Sac>(c, 5); }, 1},
+      {"cql, lagrange and bc_weight",
+       [&](const SacConfig& c) { return std::make_unique<Cql>(c, paused, 5); }, 1},
+      {"cql, two heads", [&](const SacConfig& c) { return std::make_unique<Cql>(c, plain, 5, 2); },
+       2}};
+  SacConfig sharded = tiny();
+  sharded.batch_shards = 2;
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.name);
+    auto one_thread = three_updates(k.make, sharded, 1, k.heads);
+    auto two_threads = three_updates(k.make, sharded, 2, k.heads);
+    auto unsharded = three_updates(k.make, tiny(), 1, k.heads);
+    EXPECT_EQ(parameter_difference(one_thread->model(), two_threads->model()), 0.0);
+    const double rounding = parameter_difference(one_thread->model(), unsharded->model());
+    EXPECT_GT(rounding, 0.0);  // the shards' sums are not the whole batch's
+    EXPECT_LT(rounding, 1e-5);
+  }
+}
+
+TEST(BatchShards, ASettingOfMoreShardsThanRowsIsRefusedByName) {
+  nlohmann::json j = tiny().to_json();
+  j["batch_shards"] = j["batch"].get<int>() + 1;
+  EXPECT_NE(message_of([&] { SacConfig::from_json(j); }).find("sac.batch_shards"),
+            std::string::npos);
+}
+
 // The hand-written passes against LibTorch's autograd on the same ensemble: Q of B states with
 // M actions each, and the gradients of a random linear function of Q.
 TEST(CriticPass, ForwardAndBackwardEqualAutograd) {

@@ -8,6 +8,7 @@
 #include <auvnav/sim/files.hpp>
 
 #include "nn/actor_pass.hpp"
+#include "nn/batch_shards.hpp"
 #include "nn/critic_pass.hpp"
 #include "nn/flat_adam.hpp"
 
@@ -60,6 +61,30 @@ ActorHeads frozen_copies(ActorHeads& heads, const SacConfig& c) {
   for (Actor& a : copies)
     freeze(*a);
   return copies;
+}
+
+// Rows [first, first + size) of every tensor of the batch (views).
+Batch batch_rows(const Batch& b, const BatchShards::Rows& r) {
+  const auto part = [&](const torch::Tensor& t) {
+    return t.defined() ? t.narrow(0, r.first, r.size) : t;
+  };
+  return {part(b.obs), part(b.act), part(b.reward), part(b.next_obs), part(b.done), part(b.clone)};
+}
+
+// The shards' `field` side by side along `dim`: the whole batch's, for the reductions that
+// need every row (with one shard, the tensor itself).
+template <class Part>
+torch::Tensor joined(const std::vector<Part>& parts, torch::Tensor Part::*field, long dim) {
+  if (parts.size() == 1 || !(parts[0].*field).defined()) return parts[0].*field;
+  std::vector<torch::Tensor> all;
+  for (const Part& p : parts)
+    all.push_back(p.*field);
+  return torch::cat(all, dim);
+}
+
+// Shard k's gradient sink: none for shard 0, which adds into the parameters' grads.
+const GradientSink* sink_of(const std::vector<std::unique_ptr<GradientSink>>& sinks, int k) {
+  return k == 0 ? nullptr : sinks[static_cast<std::size_t>(k - 1)].get();
 }
 
 }  // namespace
@@ -127,6 +152,13 @@ ActorCritic::ActorCritic(const SacConfig& c, std::uint64_t seed, int heads)
   critic_opt_ = std::make_unique<FlatOptimizer>(critics_.online->parameters(), c.critic_lr);
   alpha_opt_ = std::make_unique<FlatOptimizer>(std::vector<torch::Tensor>{log_alpha_}, c.alpha_lr);
   target_ = std::make_unique<FlatParameters>(critics_.target->parameters());
+  shards_ = std::make_unique<BatchShards>(c.batch_shards);
+  actor_sinks_.resize(actor_opts_.size());
+  for (int k = 1; k < c.batch_shards; ++k) {
+    critic_sinks_.push_back(std::make_unique<GradientSink>(critic_opt_->params));
+    for (std::size_t h = 0; h < actor_opts_.size(); ++h)
+      actor_sinks_[h].push_back(std::make_unique<GradientSink>(actor_opts_[h]->params));
+  }
   if (c.policy_average > 0) {
     averaged_ = frozen_copies(actors_, c);
     for (int k = 0; k < heads; ++k) {
@@ -176,21 +208,88 @@ torch::Tensor ActorCritic::greedy(const torch::Tensor& obs) {
   return actors_[0]->greedy(obs);
 }
 
-void ActorCritic::fit_critics(const Batch& b, const torch::Tensor& actions,
-                              const torch::Tensor& target, const CriticPenalty& penalty,
-                              UpdateStats& stats) {
-  const long n = b.obs.size(0);
+void ActorCritic::set_update_threads(int threads) {
+  shards_->set_threads(threads);
+}
+
+namespace {
+
+// A shard's share of the critics' step.
+struct CriticShard {
+  CriticTargets in;
   CriticTape tape;
-  const torch::Tensor q =
-      critic_forward(*critics_.online, b.obs, actions, &tape, config_.bfloat16);  // [E, B, M]
-  const torch::Tensor diff = q.select(2, 0) - target.view({1, n});                // [E, B]
+  torch::Tensor q, diff, penalty_values, kept;
+};
+
+}  // namespace
+
+void ActorCritic::fit_critics(const Batch& b, const CriticTargetsAt& targets_at,
+                              CriticPenalty* penalty, UpdateStats& stats) {
+  const long n = b.obs.size(0);
+  std::vector<CriticShard> parts(static_cast<std::size_t>(shards_->count()));
+  const std::optional<double> fixed_weight =
+      penalty ? penalty->fixed_weight() : std::optional<double>(0.0);
+  double weight = fixed_weight.value_or(0.0);
+  const auto forward = [&](int k) {
+    const BatchShards::Rows r = shards_->rows(k, n);
+    const Batch rows = batch_rows(b, r);
+    CriticShard& p = parts[static_cast<std::size_t>(k)];
+    p.in = targets_at(rows, r.first);
+    p.q = critic_forward(*critics_.online, rows.obs, p.in.actions, &p.tape,
+                         config_.bfloat16);  // [E, R, M]
+    p.diff = p.q.select(2, 0) - p.in.target.view({1, r.size});
+    if (penalty) p.penalty_values = penalty->row_values(p.q, p.in, p.kept);
+  };
+  const auto backward = [&](int k) {
+    CriticShard& p = parts[static_cast<std::size_t>(k)];
+    torch::Tensor grad_q = torch::zeros_like(p.q);
+    grad_q.select(2, 0).copy_(p.diff / static_cast<double>(n));
+    if (penalty) penalty->add_gradient(p.kept, weight, n, grad_q);
+    // Each shard clears what it adds into, shard 0 the parameters' own grads.
+    if (k > 0)
+      critic_sinks_[static_cast<std::size_t>(k - 1)]->zero();
+    else
+      critic_opt_->params.zero_grad();
+    critic_backward(*critics_.online, p.tape, grad_q, CriticGradients::kParameters,
+                    sink_of(critic_sinks_, k));
+  };
+  if (fixed_weight) {
+    shards_->run([&](int k) {
+      forward(k);
+      backward(k);
+    });
+  } else {
+    shards_->run(forward);
+  }
+  const torch::Tensor diff = joined(parts, &CriticShard::diff, 1);  // [E, B]
   stats.critic_loss = 0.5 * diff.pow(2).mean(1).sum().item<double>();
-  torch::Tensor grad_q = torch::zeros_like(q);
-  grad_q.select(2, 0).copy_(diff / static_cast<double>(n));
-  if (penalty) stats.critic_loss += penalty(q, grad_q);
-  critic_opt_->params.zero_grad();
-  critic_backward(*critics_.online, tape, grad_q, CriticGradients::kParameters);
-  critic_opt_->adam.step();
+  if (penalty)
+    stats.critic_loss +=
+        penalty->weigh(joined(parts, &CriticShard::penalty_values, 1), weight, stats);
+  if (!fixed_weight) shards_->run(backward);
+  step_with_shard_gradients(*critic_opt_, critic_sinks_);
+}
+
+// Adam on the sum of the shards' gradients (shard order), each shard's thread taking a slice of
+// the parameters: elementwise, so the slices give the bits of one pass.
+void ActorCritic::step_with_shard_gradients(FlatOptimizer& opt, const ShardSinks& sinks) {
+  opt.adam.begin_step();
+  const long size = opt.params.size();
+  shards_->run([&](int k) {
+    const BatchShards::Rows r = shards_->elements(k, size);
+    for (const auto& sink : sinks)
+      sink->add_to_owner(r.first, r.size);
+    opt.adam.step_elements(r.first, r.size);
+  });
+}
+
+void ActorCritic::fit_critics(const Batch& b, const torch::Tensor& target, UpdateStats& stats) {
+  fit_critics(
+      b,
+      [&](const Batch& rows, long first) {
+        return CriticTargets{rows.act.unsqueeze(1), target.narrow(0, first, rows.obs.size(0)), {}};
+      },
+      nullptr, stats);
 }
 
 void ActorCritic::temperature_step(double mean_logp) {
@@ -201,42 +300,82 @@ void ActorCritic::temperature_step(double mean_logp) {
   alpha_opt_->adam.step();
 }
 
+namespace {
+
+// A shard's share of the actor's step.
+struct ActorShard {
+  Batch rows;
+  ActorTape tape;
+  CriticTape pi_tape;
+  torch::Tensor log_prob, data_log_prob, q_min, which;
+};
+
+}  // namespace
+
 // By the hand-written passes of both networks: dQ/da from the critics' backward pass enters the
 // actor's.
 double ActorCritic::actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
                                const ActorObjective& objective, UpdateStats& stats, int head) {
   Actor& actor = actors_[head];
   FlatOptimizer& opt = *actor_opts_.at(static_cast<std::size_t>(head));
+  const auto& sinks = actor_sinks_[static_cast<std::size_t>(head)];
   const long n = b.obs.size(0);
   const bool cloning = objective.kind == ActorObjective::Kind::kCloneData;
   const bool clone_term = cloning || objective.bc_weight > 0;
-  ActorTape actor_tape;
-  const ActorSample pi =
-      actor_forward(*actor, b.obs, noise, clone_term ? b.act : torch::Tensor(), &actor_tape);
-  CriticTape pi_tape;
-  const torch::Tensor q_pi =
-      critic_forward(*critics_.online, b.obs, pi.action.unsqueeze(1), &pi_tape, config_.bfloat16);
-  const auto [q_min, which] = q_pi.min(0);  // [B, 1]
-  const double per_row = 1.0 / static_cast<double>(n),
-               mean_logp = pi.log_prob.mean().item<double>();
-  // The cloning terms' log pi(a_data), rows that may not be cloned counting 0.
-  const torch::Tensor data_log_prob =
-      b.clone.defined() && clone_term ? pi.data_log_prob * b.clone : pi.data_log_prob;
+  const double per_row = 1.0 / static_cast<double>(n);
+  std::vector<ActorShard> parts(static_cast<std::size_t>(shards_->count()));
+  const auto forward = [&](int k) {
+    const BatchShards::Rows r = shards_->rows(k, n);
+    ActorShard& p = parts[static_cast<std::size_t>(k)];
+    p.rows = batch_rows(b, r);
+    const ActorSample pi = actor_forward(*actor, p.rows.obs, noise.narrow(0, r.first, r.size),
+                                         clone_term ? p.rows.act : torch::Tensor(), &p.tape);
+    const torch::Tensor q_pi = critic_forward(*critics_.online, p.rows.obs, pi.action.unsqueeze(1),
+                                              &p.pi_tape, config_.bfloat16);
+    std::tie(p.q_min, p.which) = q_pi.min(0);  // [R, 1]
+    p.log_prob = pi.log_prob;
+    // The cloning terms' log pi(a_data), rows that may not be cloned counting 0.
+    p.data_log_prob =
+        p.rows.clone.defined() && clone_term ? pi.data_log_prob * p.rows.clone : pi.data_log_prob;
+  };
+  double grad_data = cloning ? -per_row : 0;  // dL/dlog pi(a_data) of a row
+  const auto backward = [&](int k) {
+    ActorShard& p = parts[static_cast<std::size_t>(k)];
+    torch::Tensor da;  // dL/daction
+    if (!cloning) {
+      // d(-mean_B min_E Q)/dQ: -1/B on the smallest critic of each state.
+      const long rows = p.rows.obs.size(0), members = critics_.online->members();
+      const torch::Tensor grad_pi =
+          -torch::one_hot(p.which.view({rows}), members).t().to(torch::kFloat).view({-1, rows, 1}) *
+          per_row;
+      da = critic_backward(*critics_.online, p.pi_tape, grad_pi, CriticGradients::kActions)
+               .sum(0)
+               .view({rows, -1});
+    }
+    if (k > 0)
+      sinks[static_cast<std::size_t>(k - 1)]->zero();
+    else
+      opt.params.zero_grad();
+    actor_backward(*actor, p.tape, da, alpha * per_row, grad_data, p.rows.clone, sink_of(sinks, k));
+  };
+  // TD3+BC's weight depends on every row's Q: the shards pause for it.
+  const bool q_weighted = clone_term && !cloning;
+  if (q_weighted) {
+    shards_->run(forward);
+  } else {
+    shards_->run([&](int k) {
+      forward(k);
+      backward(k);
+    });
+  }
+  const torch::Tensor q_min = joined(parts, &ActorShard::q_min, 0);
+  const torch::Tensor data_log_prob = joined(parts, &ActorShard::data_log_prob, 0);
+  const double mean_logp = joined(parts, &ActorShard::log_prob, 0).mean().item<double>();
   double loss = alpha * mean_logp;
-  torch::Tensor da;  // dL/daction
-  double grad_data = 0;
   if (cloning) {
     // alpha log pi - log pi(a_data), before trusting the critics (CQL authors' code).
     loss -= data_log_prob.mean().item<double>();
-    grad_data = -per_row;
   } else {
-    // d(-mean_B min_E Q)/dQ: -1/B on the smallest critic of each state.
-    const torch::Tensor grad_pi =
-        -torch::one_hot(which.view({n}), q_pi.size(0)).t().to(torch::kFloat).view({-1, n, 1}) *
-        per_row;
-    da = critic_backward(*critics_.online, pi_tape, grad_pi, CriticGradients::kActions)
-             .sum(0)
-             .view({n, -1});
     loss -= q_min.mean().item<double>();
     if (clone_term) {
       // TD3+BC's term: - bc_weight mean|Q| log pi(a_data), |Q| held constant.
@@ -245,9 +384,8 @@ double ActorCritic::actor_step(const Batch& b, const torch::Tensor& noise, doubl
       grad_data = -weight * per_row;
     }
   }
-  opt.params.zero_grad();
-  actor_backward(*actor, actor_tape, da, alpha * per_row, grad_data, b.clone);
-  opt.adam.step();
+  if (q_weighted) shards_->run(backward);
+  step_with_shard_gradients(opt, sinks);
   stats.actor_loss = loss;
   stats.q_mean = q_min.mean().item<double>();
   return mean_logp;
@@ -265,7 +403,10 @@ torch::Tensor ActorCritic::cloning_step(const Batch& b, const torch::Tensor& gra
 }
 
 void ActorCritic::follow_online_networks() {
-  polyak_update(*target_, critic_opt_->params, config_.tau);
+  shards_->run([&](int k) {
+    const BatchShards::Rows r = shards_->elements(k, target_->size());
+    polyak_update(*target_, critic_opt_->params, config_.tau, r.first, r.size);
+  });
   for (std::size_t k = 0; k < averaged_params_.size(); ++k)
     polyak_update(*averaged_params_[k], actor_opts_[k]->params, config_.policy_average);
 }

@@ -27,13 +27,13 @@ UpdateStats Cql::update(const Batch& b, sim::Rng& rng, const std::vector<Batch>&
   const double alpha = model_.alpha();
   UpdateStats stats;
   stats.alpha = alpha;
-  const CriticInputs in = critic_inputs(b, noise_next, alpha, rng);
+  const SampledNoise sampled = draw_sampled_noise(n, rng);
   model_.fit_critics(
-      b, in.actions, in.target,
-      [&](const torch::Tensor& q, torch::Tensor& grad_q) {
-        return penalty(q, in.log_density, grad_q, stats);
+      b,
+      [&](const Batch& rows, long first) {
+        return critic_targets(rows, first, noise_next, sampled, alpha);
       },
-      stats);
+      this, stats);
   const double mean_logp = model_.heads() == 1
                                ? model_.actor_step(b, noise_now, alpha, objective(), stats)
                                : heads_step(head_batches, alpha, rng, stats);
@@ -66,57 +66,68 @@ double Cql::heads_step(const std::vector<Batch>& head_batches, double alpha, sim
   return mean_logp;
 }
 
+Cql::SampledNoise Cql::draw_sampled_noise(long n, sim::Rng& rng) const {
+  const long k = cql_.sampled_actions;
+  SampledNoise noise;
+  noise.uniform = torch::empty({n, k, kActionWidth});
+  float* p = noise.uniform.data_ptr<float>();
+  for (long i = 0; i < n * k * kActionWidth; ++i)
+    p[i] = static_cast<float>(rng.uniform(-1, 1));
+  noise.now = normal_noise(n * k, kActionWidth, rng);
+  noise.later = normal_noise(n * k, kActionWidth, rng);
+  return noise;
+}
+
 // The backup from the target critics' minimum (with SAC's entropy term only if backup_entropy),
 // all M = 1 + 3k actions of a state in one pass through every critic.
-Cql::CriticInputs Cql::critic_inputs(const Batch& b, const torch::Tensor& noise_next, double alpha,
-                                     sim::Rng& rng) {
-  torch::NoGradGuard guard;
+CriticTargets Cql::critic_targets(const Batch& rows, long first, const torch::Tensor& noise_next,
+                                  const SampledNoise& noise, double alpha) {
   const double gamma = model_.config().gamma;
+  const long n = rows.obs.size(0);
   EnsembleMlpImpl& target_critics = *model_.target_critics();
   const ProposalValues values = [&](const torch::Tensor& obs, const torch::Tensor& proposals) {
     return model_.proposal_values(target_critics, obs, proposals);
   };
-  CriticInputs in;
+  const torch::Tensor next_noise = noise_next.narrow(0, first, n);
   torch::Tensor next_value, next_log_prob, head_now, head_next;
   if (model_.heads() == 1) {
-    const auto [action, log_prob] = model_.actors().draw_of(b.next_obs, noise_next, {});
-    next_value = values(b.next_obs, action.unsqueeze(1));
+    const auto [action, log_prob] = model_.actors().draw_of(rows.next_obs, next_noise, {});
+    next_value = values(rows.next_obs, action.unsqueeze(1));
     next_log_prob = log_prob;
   } else {
     // The switching policy at s': each head's draw, the one the target critics value most.
-    const ActorHeads::Choice next = model_.actors().draw_best(b.next_obs, noise_next, values);
+    const ActorHeads::Choice next = model_.actors().draw_best(rows.next_obs, next_noise, values);
     next_value = next.value;
     next_log_prob = next.log_prob;
     head_next = next.head;
-    head_now = std::get<1>(values(b.obs, model_.actors().greedy(b.obs)).max(1));
+    head_now = std::get<1>(values(rows.obs, model_.actors().greedy(rows.obs)).max(1));
   }
+  CriticTargets in;
   in.target =
-      b.reward + gamma * (1.0 - b.done) *
-                     (cql_.backup_entropy ? next_value - alpha * next_log_prob : next_value);
-  std::tie(in.actions, in.log_density) = with_sampled_actions(b, rng, head_now, head_next);
+      rows.reward + gamma * (1.0 - rows.done) *
+                        (cql_.backup_entropy ? next_value - alpha * next_log_prob : next_value);
+  std::tie(in.actions, in.log_density) =
+      with_sampled_actions(rows, first, noise, head_now, head_next);
   return in;
 }
 
-// The logged actions [B, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
-// state [B, 1 + 3k, A], and the sampled ones' log densities [B, 3k]. With several heads,
-// `head_now` and `head_next` [B] say which head is the policy at s and s'.
-std::pair<torch::Tensor, torch::Tensor> Cql::with_sampled_actions(const Batch& b, sim::Rng& rng,
+// The logged actions [R, 1, A] followed by k uniform, k pi(s) and k pi(s') actions at each
+// state [R, 1 + 3k, A], and the sampled ones' log densities [R, 3k]. With several heads,
+// `head_now` and `head_next` [R] say which head is the policy at s and s'.
+std::pair<torch::Tensor, torch::Tensor> Cql::with_sampled_actions(const Batch& rows, long first,
+                                                                  const SampledNoise& noise,
                                                                   const torch::Tensor& head_now,
                                                                   const torch::Tensor& head_next) {
-  torch::NoGradGuard guard;
-  const long n = b.obs.size(0), k = cql_.sampled_actions;
-  torch::Tensor uniform = torch::empty({n, k, kActionWidth});
-  float* p = uniform.data_ptr<float>();
-  for (long i = 0; i < n * k * kActionWidth; ++i)
-    p[i] = static_cast<float>(rng.uniform(-1, 1));
+  const long n = rows.obs.size(0), k = cql_.sampled_actions;
   ActorHeads& actors = model_.actors();
   const auto [now, now_log_prob] =
-      actors.draw_of(b.obs, normal_noise(n * k, kActionWidth, rng), head_now);
+      actors.draw_of(rows.obs, noise.now.narrow(0, first * k, n * k), head_now);
   const auto [later, later_log_prob] =
-      actors.draw_of(b.next_obs, normal_noise(n * k, kActionWidth, rng), head_next);
-  torch::Tensor actions = torch::cat({b.act.unsqueeze(1), uniform, now.view({n, k, kActionWidth}),
-                                      later.view({n, k, kActionWidth})},
-                                     1);
+      actors.draw_of(rows.next_obs, noise.later.narrow(0, first * k, n * k), head_next);
+  torch::Tensor actions =
+      torch::cat({rows.act.unsqueeze(1), noise.uniform.narrow(0, first, n),
+                  now.view({n, k, kActionWidth}), later.view({n, k, kActionWidth})},
+                 1);
   torch::Tensor log_density = torch::cat({torch::full({n, k}, kActionWidth * std::log(0.5)),
                                           now_log_prob.view({n, k}), later_log_prob.view({n, k})},
                                          1);
@@ -126,17 +137,24 @@ std::pair<torch::Tensor, torch::Tensor> Cql::with_sampled_actions(const Batch& b
 // The CQL(H) term for every critic, summed: weight * (logsumexp_a Q(s, a) - Q(s, a_data)).
 // Each sampled action enters the log-sum-exp divided by its proposal density (uniform: 0.5^3,
 // policy: pi(a|.)), so the sum estimates log of the integral of exp Q over the action box.
-// `q` [E, B, 1 + 3k] holds Q of the logged action, then of k uniform, k pi(s) and k pi(s')
-// actions at each state; adds the term's gradient to `grad_q` and returns its value.
-double Cql::penalty(const torch::Tensor& q, const torch::Tensor& log_density, torch::Tensor& grad_q,
-                    UpdateStats& stats) {
-  const long n = q.size(1);
-  const torch::Tensor q_data = q.select(2, 0);                               // [E, B]
-  const torch::Tensor logits = q.narrow(2, 1, q.size(2) - 1) - log_density;  // [E, B, 3k]
-  const torch::Tensor lse = logits.logsumexp(2);                             // [E, B]
-  const torch::Tensor gap = (lse - q_data).mean(1);                          // [E]
+// `q` [E, R, 1 + 3k] holds Q of the logged action, then of k uniform, k pi(s) and k pi(s')
+// actions at each state.
+torch::Tensor Cql::row_values(const torch::Tensor& q, const CriticTargets& in,
+                              torch::Tensor& kept) {
+  kept = q.narrow(2, 1, q.size(2) - 1) - in.log_density;  // the logits [E, R, 3k]
+  return kept.logsumexp(2) - q.select(2, 0);              // [E, R]
+}
+
+std::optional<double> Cql::fixed_weight() const {
+  if (cql_.lagrange) return std::nullopt;
+  return cql_.weight;
+}
+
+double Cql::weigh(const torch::Tensor& values, double& weight, UpdateStats& stats) {
+  const torch::Tensor gap = values.mean(1);  // [E]
   stats.cql_gap = gap.mean().item<double>();
-  double weight = cql_.weight, offset = 0;
+  weight = cql_.weight;
+  double offset = 0;
   if (cql_.lagrange) {
     // The weight grows while the gap exceeds its target and shrinks below it.
     const torch::Tensor w = log_weight_.exp().clamp(0.0, 1e6);
@@ -148,11 +166,15 @@ double Cql::penalty(const torch::Tensor& q, const torch::Tensor& log_density, to
     offset = cql_.target_gap;
   }
   stats.cql_weight = weight;
-  // d/dq of weight * mean_B(lse - q_data): the softmax over the samples, minus one on the data.
-  const double scale = weight / static_cast<double>(n);
-  grad_q.narrow(2, 1, q.size(2) - 1).add_(torch::softmax(logits, 2), scale);
-  grad_q.select(2, 0).sub_(scale);
   return weight * (gap - offset).sum().item<double>();
+}
+
+// d/dq of weight * mean_B(lse - q_data): the softmax over the samples, minus one on the data.
+void Cql::add_gradient(const torch::Tensor& kept, double weight, long batch_rows,
+                       torch::Tensor& grad_q) const {
+  const double scale = weight / static_cast<double>(batch_rows);
+  grad_q.narrow(2, 1, grad_q.size(2) - 1).add_(torch::softmax(kept, 2), scale);
+  grad_q.select(2, 0).sub_(scale);
 }
 
 void Cql::save(const std::string& dir) const {

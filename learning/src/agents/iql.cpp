@@ -40,7 +40,7 @@ UpdateStats Iql::update(const Batch& b, sim::Rng& rng, const std::vector<Batch>&
   }
   actor_step(b, q_data - v_now, rng, stats);
   const torch::Tensor target = b.reward + model_.config().gamma * (1.0 - b.done) * v_next;
-  model_.fit_critics(b, b.act.unsqueeze(1), target, {}, stats);
+  model_.fit_critics(b, target, stats);
   ++updates_;
   model_.follow_online_networks();
   stats.q_mean = q_data.mean().item<double>();

@@ -12,15 +12,18 @@ UpdateStats Sac::update(const Batch& b, sim::Rng& rng, const std::vector<Batch>&
   const double alpha = model_.alpha();
   UpdateStats stats;
   stats.alpha = alpha;
-  torch::Tensor target;
-  {
-    torch::NoGradGuard guard;
-    const auto [next_action, next_log_prob] = model_.actors().draw_of(b.next_obs, noise_next, {});
+  // The backup from the target critics at a draw of the policy at s', per batch shard.
+  const auto targets_at = [&](const Batch& rows, long first) {
+    const auto [next_action, next_log_prob] =
+        model_.actors().draw_of(rows.next_obs, noise_next.narrow(0, first, rows.obs.size(0)), {});
     const torch::Tensor next_q =
-        model_.proposal_values(*model_.target_critics(), b.next_obs, next_action.unsqueeze(1));
-    target = b.reward + c.gamma * (1.0 - b.done) * (next_q - alpha * next_log_prob);  // [B, 1]
-  }
-  model_.fit_critics(b, b.act.unsqueeze(1), target, {}, stats);
+        model_.proposal_values(*model_.target_critics(), rows.next_obs, next_action.unsqueeze(1));
+    return CriticTargets{
+        rows.act.unsqueeze(1),
+        rows.reward + c.gamma * (1.0 - rows.done) * (next_q - alpha * next_log_prob),
+        {}};
+  };
+  model_.fit_critics(b, targets_at, nullptr, stats);
   const double mean_logp = model_.actor_step(b, noise_now, alpha, {}, stats);
   ++updates_;
   model_.temperature_step(mean_logp);

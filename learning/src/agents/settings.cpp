@@ -21,7 +21,8 @@ nlohmann::json SacConfig::to_json() const {
           {"critics", critics},
           {"action_repeat", action_repeat},
           {"bfloat16", bfloat16},
-          {"policy_average", policy_average}};
+          {"policy_average", policy_average},
+          {"batch_shards", batch_shards}};
 }
 
 SacConfig SacConfig::from_json(const nlohmann::json& j) {
@@ -59,6 +60,8 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
       c.action_repeat = value.get<int>();
     else if (key == "policy_average")
       c.policy_average = value.get<double>();
+    else if (key == "batch_shards")
+      c.batch_shards = value.get<int>();
     else
       throw std::runtime_error("sac." + key + ": unknown key");
   }
@@ -70,6 +73,8 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
         "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0, "
         "0 <= policy_average <= 1");
   }
+  if (c.batch_shards < 1 || c.batch_shards > 16 || c.batch_shards > c.batch)
+    throw std::runtime_error("sac.batch_shards: expected 1 to 16, and at most sac.batch");
   if (c.bfloat16 && !cpu_has_bf16_matmul())
     throw std::runtime_error(
         "sac.bfloat16: this CPU has no bfloat16 matrix instructions (AMX-BF16 or "

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "nn/flat_adam.hpp"
+
 namespace auvnav::learning {
 namespace {
 
@@ -19,14 +21,14 @@ std::vector<torch::nn::LinearImpl*> linear_layers(ActorImpl& actor) {
 
 // From the gradients with respect to the head's mean and (clamped) log std to the parameters.
 void head_and_body_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& g_mean,
-                            torch::Tensor g_log_std) {
+                            torch::Tensor g_log_std, const GradientSink* sink = nullptr) {
   g_log_std.mul_((tape.log_std_raw >= kMinLogStd).logical_and_(tape.log_std_raw <= kMaxLogStd));
   torch::Tensor g = torch::cat({g_mean, g_log_std}, 1);
   const auto layers = linear_layers(actor);
   for (std::size_t l = layers.size(); l-- > 0;) {
     const torch::Tensor& input = l == 0 ? tape.input : tape.hidden[l - 1];
-    add_to_grad(layers[l]->weight, g.t().mm(input));
-    add_to_grad(layers[l]->bias, g.sum(0));
+    add_to_grad(layers[l]->weight, g.t().mm(input), sink);
+    add_to_grad(layers[l]->bias, g.sum(0), sink);
     // Through the layer, then the ReLU that made its input (zero where it cut).
     if (l > 0) g = torch::threshold_backward(g.mm(layers[l]->weight), input, 0);
   }
@@ -87,8 +89,8 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
 }
 
 void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
-                    double grad_log_prob, double grad_data_log_prob,
-                    const torch::Tensor& data_rows) {
+                    double grad_log_prob, double grad_data_log_prob, const torch::Tensor& data_rows,
+                    const GradientSink* sink) {
   torch::NoGradGuard guard;
   const torch::Tensor& a = tape.action;
   // d log_prob / d pre = 2 tanh(pre) (the change of variables' derivative; the Gaussian term
@@ -110,7 +112,7 @@ void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor
       g_log_std.add_(z * z - 1.0, grad_data_log_prob);
     }
   }
-  head_and_body_backward(actor, tape, g_mean, g_log_std);
+  head_and_body_backward(actor, tape, g_mean, g_log_std, sink);
 }
 
 void actor_backward_weighted(ActorImpl& actor, const ActorTape& tape,

@@ -14,6 +14,8 @@
 
 namespace auvnav::learning {
 
+class GradientSink;  // nn/flat_adam.hpp
+
 struct ActorTape {
   torch::Tensor input;                // [B, S]
   std::vector<torch::Tensor> hidden;  // post-ReLU activations of each hidden layer [B, H]
@@ -37,10 +39,11 @@ ActorSample actor_forward(ActorImpl& actor, const torch::Tensor& obs, const torc
 // Adds dL/dparameters to the actor's grads for a loss L with dL/daction = `grad_action` [B, A]
 // (undefined: none), and the same dL/dlog_prob = `grad_log_prob` and dL/ddata_log_prob =
 // `grad_data_log_prob` for every row, or only for the rows where `data_rows` [B, 1] is 1 (0
-// elsewhere: cloning only some rows, Batch::clone; undefined: every row).
+// elsewhere: cloning only some rows, Batch::clone; undefined: every row). With a sink, the
+// gradients go there instead of into the parameters' grads (a batch shard's own).
 void actor_backward(ActorImpl& actor, const ActorTape& tape, const torch::Tensor& grad_action,
                     double grad_log_prob, double grad_data_log_prob,
-                    const torch::Tensor& data_rows = {});
+                    const torch::Tensor& data_rows = {}, const GradientSink* sink = nullptr);
 // The same for a loss of the logged actions' log probabilities alone, with its own
 // dL/ddata_log_prob for each row, `grad_data_log_prob` [B, 1] (weighted regression: IQL's actor).
 void actor_backward_weighted(ActorImpl& actor, const ActorTape& tape,

@@ -2,6 +2,8 @@
 
 #include <cpuid.h>
 
+#include "nn/flat_adam.hpp"
+
 namespace auvnav::learning {
 namespace {
 
@@ -62,7 +64,8 @@ torch::Tensor critic_forward(EnsembleMlpImpl& net, const torch::Tensor& states,
 }
 
 torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
-                              const torch::Tensor& grad_q, CriticGradients wanted) {
+                              const torch::Tensor& grad_q, CriticGradients wanted,
+                              const GradientSink* sink) {
   const bool params = wanted != CriticGradients::kActions;
   const bool action_grad = wanted != CriticGradients::kParameters;
   torch::NoGradGuard guard;
@@ -76,8 +79,8 @@ torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
   for (std::size_t l = w.size() - 1; l >= 1; --l) {
     const torch::Tensor& input = tape.hidden[l - 1];
     if (params) {
-      add_to_grad(params_w[l], torch::bmm(input.transpose(1, 2), g).to(torch::kFloat));
-      add_to_grad(params_b[l], g.sum(1, true, torch::kFloat));
+      add_to_grad(params_w[l], torch::bmm(input.transpose(1, 2), g).to(torch::kFloat), sink);
+      add_to_grad(params_b[l], g.sum(1, true, torch::kFloat), sink);
     }
     // Through the layer, then through the ReLU that made its input (zero where it was cut).
     g = torch::threshold_backward(torch::bmm(g, w[l].transpose(1, 2)), input, 0);
@@ -85,11 +88,13 @@ torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
   if (params) {
     const long h = g.size(2);
     const torch::Tensor per_state = g.view({e, n, m, h}).sum(2);  // the shared state half
-    add_to_grad(params_w[0], torch::cat({torch::bmm(tape.states.transpose(1, 2), per_state),
-                                         torch::bmm(tape.actions.transpose(1, 2), g)},
-                                        1)
-                                 .to(torch::kFloat));
-    add_to_grad(params_b[0], per_state.sum(1, true, torch::kFloat));
+    add_to_grad(params_w[0],
+                torch::cat({torch::bmm(tape.states.transpose(1, 2), per_state),
+                            torch::bmm(tape.actions.transpose(1, 2), g)},
+                           1)
+                    .to(torch::kFloat),
+                sink);
+    add_to_grad(params_b[0], per_state.sum(1, true, torch::kFloat), sink);
   }
   if (!action_grad) return {};
   return torch::bmm(g, w[0].narrow(1, s_dim, a_dim).transpose(1, 2))

@@ -14,6 +14,8 @@
 
 namespace auvnav::learning {
 
+class GradientSink;  // nn/flat_adam.hpp
+
 // Whether this CPU multiplies bfloat16 matrices in hardware (AMX-BF16 or AVX512-BF16), read
 // from CPUID at run time: the bfloat16 passes are only worth it (and only offered) there.
 bool cpu_has_bf16_matmul();
@@ -37,8 +39,10 @@ torch::Tensor critic_forward(EnsembleMlpImpl& net, const torch::Tensor& states,
 // step), dL/dactions returned (the actor's step), or both.
 enum class CriticGradients { kParameters, kActions, kBoth };
 // Back-propagates dL/dQ [E, B, M] through the pass recorded in `tape`. Returns dL/dactions
-// [E, B, M, A] when asked for them, otherwise an undefined tensor.
+// [E, B, M, A] when asked for them, otherwise an undefined tensor. With a sink, the parameters'
+// gradients go there instead of into their grads (a batch shard's own).
 torch::Tensor critic_backward(EnsembleMlpImpl& net, const CriticTape& tape,
-                              const torch::Tensor& grad_q, CriticGradients wanted);
+                              const torch::Tensor& grad_q, CriticGradients wanted,
+                              const GradientSink* sink = nullptr);
 
 }  // namespace auvnav::learning

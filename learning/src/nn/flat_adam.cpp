@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <auvnav/learning/nn/networks.hpp>
 #include <auvnav/sim/files.hpp>
 
 namespace auvnav::learning {
@@ -33,6 +34,28 @@ void FlatParameters::rebind() {
   }
 }
 
+GradientSink::GradientSink(const FlatParameters& owner)
+    : owner_(&owner), grads_(torch::zeros({owner.size()})) {}
+
+torch::Tensor GradientSink::slot(const torch::Tensor& param) const {
+  const float* base = owner_->grads().data_ptr<float>();
+  const long offset = param.grad().data_ptr<float>() - base;
+  if (offset < 0 || offset + param.numel() > owner_->size())
+    throw std::logic_error("GradientSink: a parameter of another network");
+  return grads_.narrow(0, offset, param.numel()).view(param.sizes());
+}
+
+void GradientSink::add_to_owner(long first, long count) const {
+  owner_->grads().narrow(0, first, count).add_(grads_.narrow(0, first, count));
+}
+
+void add_to_grad(const torch::Tensor& param, const torch::Tensor& grad, const GradientSink* sink) {
+  if (sink)
+    sink->slot(param).add_(grad);
+  else
+    add_to_grad(param, grad);
+}
+
 FlatAdam::FlatAdam(FlatParameters& params, double lr, double beta1, double beta2, double eps)
     : params_(&params),
       lr_(lr),
@@ -43,7 +66,11 @@ FlatAdam::FlatAdam(FlatParameters& params, double lr, double beta1, double beta2
       second_(torch::zeros({params.size()})) {}
 
 void FlatAdam::step() {
-  ++steps_;
+  begin_step();
+  step_elements(0, params_->size());
+}
+
+void FlatAdam::step_elements(long first, long count) {
   const double t = static_cast<double>(steps_);
   const float step_size = static_cast<float>(lr_ / (1.0 - std::pow(beta1_, t)));
   const float root_correction = static_cast<float>(std::sqrt(1.0 - std::pow(beta2_, t)));
@@ -53,8 +80,7 @@ void FlatAdam::step() {
   const float* g = params_->grads().data_ptr<float>();
   float* m = first_.data_ptr<float>();
   float* v = second_.data_ptr<float>();
-  const long n = params_->size();
-  for (long i = 0; i < n; ++i) {
+  for (long i = first; i < first + count; ++i) {
     m[i] = b1 * m[i] + (1.0f - b1) * g[i];
     v[i] = b2 * v[i] + (1.0f - b2) * g[i] * g[i];
     w[i] -= step_size * m[i] / (std::sqrt(v[i]) / root_correction + eps);
@@ -80,11 +106,16 @@ void FlatAdam::load(const std::string& path) {
   steps_ = state[2].item<std::int64_t>();
 }
 
-void polyak_update(FlatParameters& target, const FlatParameters& online, double tau) {
+void polyak_update(FlatParameters& target, const FlatParameters& online, double tau, long first,
+                   long count) {
   if (target.size() != online.size())
     throw std::invalid_argument("polyak_update: networks of different sizes");
   torch::NoGradGuard guard;
-  target.values().lerp_(online.values(), tau);
+  if (count < 0) {
+    target.values().lerp_(online.values(), tau);
+    return;
+  }
+  target.values().narrow(0, first, count).lerp_(online.values().narrow(0, first, count), tau);
 }
 
 }  // namespace auvnav::learning

@@ -35,6 +35,26 @@ class FlatParameters {
   torch::Tensor values_, grads_;
 };
 
+// A batch shard's private gradients (nn/batch_shards.hpp): a buffer of `owner`'s layout that the
+// hand-written backward passes add into instead of the parameters' own grads, summed into
+// those afterwards.
+class GradientSink {
+ public:
+  explicit GradientSink(const FlatParameters& owner);
+  // Where the gradient of `param`, one of the owner's parameters, goes.
+  torch::Tensor slot(const torch::Tensor& param) const;
+  void zero() { grads_.zero_(); }
+  // The owner's grads += this buffer, at elements [first, first + count).
+  void add_to_owner(long first, long count) const;
+
+ private:
+  const FlatParameters* owner_;
+  torch::Tensor grads_;
+};
+
+// param.grad += grad, or into the sink's slot of param when there is a sink.
+void add_to_grad(const torch::Tensor& param, const torch::Tensor& grad, const GradientSink* sink);
+
 // Adam (Kingma & Ba 2015, torch.optim.Adam's form: no weight decay, bias-corrected steps, eps
 // added to the corrected root of the second moment) over one FlatParameters.
 class FlatAdam {
@@ -42,6 +62,11 @@ class FlatAdam {
   FlatAdam(FlatParameters& params, double lr, double beta1 = 0.9, double beta2 = 0.999,
            double eps = 1e-8);
   void step();
+  // The same step in parts, which may run on different threads: begin_step() once, then
+  // step_elements over ranges that cover every element once (elementwise: any split gives the
+  // bits of step()).
+  void begin_step() { ++steps_; }
+  void step_elements(long first, long count);
   std::int64_t steps() const { return steps_; }
   // A learning-rate schedule's step: the next steps use `lr`.
   void set_learning_rate(double lr) { lr_ = lr; }
@@ -64,7 +89,9 @@ struct FlatOptimizer {
   FlatOptimizer(std::vector<torch::Tensor> p, double lr) : params(std::move(p)), adam(params, lr) {}
 };
 
-// target <- (1 - tau) target + tau online, over two buffers of the same layout.
-void polyak_update(FlatParameters& target, const FlatParameters& online, double tau);
+// target <- (1 - tau) target + tau online, over two buffers of the same layout (elements
+// [first, first + count) only when count >= 0).
+void polyak_update(FlatParameters& target, const FlatParameters& online, double tau, long first = 0,
+                   long count = -1);
 
 }  // namespace auvnav::learning

@@ -5,6 +5,8 @@
 
 #include <torch/torch.h>
 
+#include <auvnav/learning/agents/actor_critic.hpp>
+
 namespace auvnav::learning {
 
 namespace detail {
@@ -152,6 +154,12 @@ void set_compute_threads(int threads) {
   using SetThreads = void (*)(int);
   if (auto f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
     f(threads);
+}
+
+void use_threads(ActorCritic& model, int threads) {
+  const bool sharded = model.config().batch_shards > 1;
+  set_compute_threads(sharded ? 1 : threads);
+  model.set_update_threads(sharded ? threads : 1);
 }
 
 RewardSettings load_reward_config(const std::string& path) {

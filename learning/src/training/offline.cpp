@@ -30,7 +30,9 @@ class OfflineTask : public TrainingTask {
         data_(load_offline_data(c, dataset_path)),
         algorithm_(make_offline_algorithm(c.algorithm, c.sac, c.settings, c.seed,
                                           std::max<int>(1, static_cast<int>(c.heads.size())))),
-        rng_(sim::stream_seed(c.seed, sim::RngStream::kOfflineTraining)) {}
+        rng_(sim::stream_seed(c.seed, sim::RngStream::kOfflineTraining)) {
+    use_threads(algorithm_->model(), c.threads);
+  }
 
   std::string command() const override { return "train-" + c_.algorithm; }
   std::string unit() const override { return "updates"; }
@@ -173,7 +175,6 @@ class OfflineTask : public TrainingTask {
 TrainResult train_offline(const TrainOfflineConfig& c, const std::string& dataset_path,
                           const std::string& out_dir, Start start,
                           const std::string& command_line) {
-  set_compute_threads(c.threads);
   OfflineTask task(c, dataset_path, out_dir, command_line);
   TrainResult r = run_training(task, {1000, c.eval_every, c.checkpoint_every}, out_dir, start);
   r.updates = task.progress();

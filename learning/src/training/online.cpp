@@ -49,6 +49,7 @@ class SacTask : public TrainingTask {
         replay_(c.replay_capacity),
         rng_(sim::stream_seed(c.seed, sim::RngStream::kOnlineTraining)),
         slots_(static_cast<std::size_t>(c.parallel_envs)) {
+    use_threads(sac_.model(), c.threads);
     // Mission index -> family: the curriculum's stages first, then the training suite. The
     // index alone decides, so a resumed episode is regenerated from the same family.
     long stage_end = 0;
@@ -301,7 +302,6 @@ class SacTask : public TrainingTask {
 
 TrainResult train_sac(const TrainSacConfig& c, const std::string& out_dir, Start start,
                       const std::string& command_line) {
-  set_compute_threads(c.threads);
   SacTask task(c, out_dir, command_line);
   TrainResult r = run_training(task, {5000, c.eval_every, c.checkpoint_every}, out_dir, start);
   r.env_steps = task.progress();

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ namespace auvnav::learning {
 
 class FlatParameters;  // nn/flat_adam.hpp, private
 struct FlatOptimizer;
+class GradientSink;
+class BatchShards;  // nn/batch_shards.hpp, private
 
 // What one update reports (the trainer's train.csv columns).
 struct UpdateStats {
@@ -40,9 +43,35 @@ struct ActorObjective {
   double bc_weight = 0;  // kMaximizeQ only; 0 = SAC's actor
 };
 
-// The CQL-style penalty on the critics: given Q [E, B, M] of the logged and sampled actions,
-// adds the penalty's gradient to grad_q and returns its value.
-using CriticPenalty = std::function<double(const torch::Tensor& q, torch::Tensor& grad_q)>;
+// What the critics learn from at some rows of the update's batch (one batch shard): the actions
+// [R, M, A], the logged action first, and the Bellman target of the logged one [R, 1].
+struct CriticTargets {
+  torch::Tensor actions, target;
+  torch::Tensor log_density;  // CQL: the sampled actions' proposal log densities [R, M - 1]
+};
+// The targets at `rows`, the batch's rows from `first` on: the update's draws for those rows are
+// the ones from `first` on.
+using CriticTargetsAt = std::function<CriticTargets(const Batch& rows, long first)>;
+
+// A CQL-style penalty on the critics, computed a batch shard at a time: a value per row, one
+// weight for the whole batch, then each shard's gradient.
+class CriticPenalty {
+ public:
+  virtual ~CriticPenalty() = default;
+  // The penalty's value at each row of a shard for each critic [E, R], from Q [E, R, M] at the
+  // shard's targets' actions; `kept` receives what add_gradient needs of the shard.
+  virtual torch::Tensor row_values(const torch::Tensor& q, const CriticTargets& in,
+                                   torch::Tensor& kept) = 0;
+  // The weight, when it does not depend on the batch (the shards then need no pause for it).
+  virtual std::optional<double> fixed_weight() const = 0;
+  // Once per update, from every row's value [E, B]: sets `weight` (and takes its own step when it
+  // learns it), the penalty's stats, and returns the penalty's value.
+  virtual double weigh(const torch::Tensor& values, double& weight, UpdateStats& stats) = 0;
+  // Adds the gradient of weight * (the mean of the values over the B rows of the batch) to a
+  // shard's grad_q [E, R, M].
+  virtual void add_gradient(const torch::Tensor& kept, double weight, long batch_rows,
+                            torch::Tensor& grad_q) const = 0;
+};
 
 class ActorCritic {
  public:
@@ -76,10 +105,12 @@ class ActorCritic {
   // Min over `critics` of Q at each state's proposals [B, K, A]: [B, K].
   torch::Tensor proposal_values(EnsembleMlpImpl& critics, const torch::Tensor& obs,
                                 const torch::Tensor& proposals);
-  // One step of the online critics towards `target` [B, 1] on the logged action, the first of
-  // `actions` [B, M, A]; with a penalty, over all M (critic_loss and the penalty's stats set).
-  void fit_critics(const Batch& b, const torch::Tensor& actions, const torch::Tensor& target,
-                   const CriticPenalty& penalty, UpdateStats& stats);
+  // One step of the online critics towards each shard's target on its logged action, the first
+  // of its actions; with a penalty, over all of them (critic_loss and the penalty's stats set).
+  void fit_critics(const Batch& b, const CriticTargetsAt& targets, CriticPenalty* penalty,
+                   UpdateStats& stats);
+  // The same towards `target` [B, 1] on the logged actions, both given for the whole batch.
+  void fit_critics(const Batch& b, const torch::Tensor& target, UpdateStats& stats);
   // One step of head `head` on alpha log pi and the objective, through the online critics;
   // returns the batch's mean log pi (for the temperature), sets actor_loss and q_mean.
   double actor_step(const Batch& b, const torch::Tensor& noise, double alpha,
@@ -95,12 +126,18 @@ class ActorCritic {
   // rates from the next update on (the temperature's keeps alpha_lr).
   void set_learning_rates(double actor_lr, double critic_lr);
 
+  // The threads that run the update's batch shards (SacConfig::batch_shards), up to one a shard.
+  void set_update_threads(int threads);
+
   // Networks, optimizers and temperature into / from a checkpoint folder (files written
   // atomically). @throws std::runtime_error naming the file when a size or head count differs.
   void save(const std::string& dir) const;
   void load(const std::string& dir);
 
  private:
+  using ShardSinks = std::vector<std::unique_ptr<GradientSink>>;
+  void step_with_shard_gradients(FlatOptimizer& opt, const ShardSinks& sinks);
+
   SacConfig config_;
   ActorHeads actors_;
   Critics critics_;
@@ -110,6 +147,11 @@ class ActorCritic {
   std::unique_ptr<FlatParameters> target_;  // the target critics, for Polyak
   ActorHeads averaged_;                     // policy_average > 0 only
   std::vector<std::unique_ptr<FlatParameters>> averaged_params_;
+  std::unique_ptr<BatchShards> shards_;
+  // Shards 1.. add their gradients here (shard 0 into the parameters' grads): the critics', and
+  // each head's [head][shard - 1].
+  ShardSinks critic_sinks_;
+  std::vector<ShardSinks> actor_sinks_;
 };
 
 // Standard normal draws [rows, cols] from `rng` (every draw of training is the run's Rng's).

@@ -8,7 +8,7 @@
 
 namespace auvnav::learning {
 
-class Cql : public Algorithm {
+class Cql : public Algorithm, private CriticPenalty {
  public:
   // @throws std::invalid_argument when heads < 1.
   Cql(const SacConfig& config, const CqlConfig& cql, std::uint64_t seed, int heads = 1);
@@ -21,18 +21,28 @@ class Cql : public Algorithm {
   void load(const std::string& dir) override;
 
  private:
-  // The Bellman target [B, 1] and, after the logged action, the sampled actions [B, 1 + 3k, A]
-  // with their log densities [B, 3k].
-  struct CriticInputs {
-    torch::Tensor target, actions, log_density;
+  // The draws of the sampled actions, all made before the batch's shards run (in the order the
+  // generator gives them): k uniform actions [B, k, A], then the noise of k draws of pi at s and
+  // k at s' [B k, A] each.
+  struct SampledNoise {
+    torch::Tensor uniform, now, later;
   };
-  CriticInputs critic_inputs(const Batch& b, const torch::Tensor& noise_next, double alpha,
-                             sim::Rng& rng);
-  std::pair<torch::Tensor, torch::Tensor> with_sampled_actions(const Batch& b, sim::Rng& rng,
+  SampledNoise draw_sampled_noise(long n, sim::Rng& rng) const;
+  // At the rows of a batch shard from `first` on: the Bellman target, and after the logged action
+  // the sampled actions [R, 1 + 3k, A] with their log densities [R, 3k].
+  CriticTargets critic_targets(const Batch& rows, long first, const torch::Tensor& noise_next,
+                               const SampledNoise& noise, double alpha);
+  std::pair<torch::Tensor, torch::Tensor> with_sampled_actions(const Batch& rows, long first,
+                                                               const SampledNoise& noise,
                                                                const torch::Tensor& head_now,
                                                                const torch::Tensor& head_next);
-  double penalty(const torch::Tensor& q, const torch::Tensor& log_density, torch::Tensor& grad_q,
-                 UpdateStats& stats);
+  // The CQL(H) term, as a CriticPenalty.
+  torch::Tensor row_values(const torch::Tensor& q, const CriticTargets& in,
+                           torch::Tensor& kept) override;
+  std::optional<double> fixed_weight() const override;
+  double weigh(const torch::Tensor& values, double& weight, UpdateStats& stats) override;
+  void add_gradient(const torch::Tensor& kept, double weight, long batch_rows,
+                    torch::Tensor& grad_q) const override;
   // What the actor's loss asks: cloning during the warm start, then min Q with bc_weight.
   ActorObjective objective() const;
   // Each head's step on its own rows; returns the heads' mean log pi.

@@ -33,6 +33,11 @@ struct SacConfig {
   // itself). Offline, the actor keeps changing as much at the end as in the middle; the average
   // over the last ~1/rate updates changes less between evaluations.
   double policy_average = 0.0;
+  // The update's passes run over this many contiguous shards of the batch's rows, each with its
+  // own gradients, summed in shard order: the shards run in parallel on the training's threads
+  // (up to one thread a shard), and one thread gives the same bits as several. 1 = the batch
+  // in one pass (every shipped model); 2 lets both cores of a two-core machine share an update.
+  int batch_shards = 1;
 
   nlohmann::json to_json() const;
   // @throws std::runtime_error naming the key ("sac.KEY: ...") on an unknown key or a bad value.

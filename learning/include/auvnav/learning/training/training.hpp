@@ -11,6 +11,8 @@
 
 namespace auvnav::learning {
 
+class ActorCritic;  // agents/actor_critic.hpp
+
 // How a training run begins: afresh (an earlier run's logs in the folder are removed), or from
 // the newest complete checkpoint in the folder (afresh when there is none).
 enum class Start { kAfresh, kFromCheckpoint };
@@ -51,6 +53,10 @@ void keep_freed_memory_for_reuse();
 
 // Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too.
 void set_compute_threads(int threads);
+// A training's `threads` for a model: with one batch shard (SacConfig::batch_shards), LibTorch's
+// own threads; with several, up to one thread a shard, each LibTorch operation single-threaded
+// on its shard's thread (LibTorch's and OpenBLAS's pools would only wait on each other).
+void use_threads(ActorCritic& model, int threads);
 
 // The reward: section of a config file (a training config, or a file with only that section).
 // @throws std::runtime_error naming the file, line and key.
