@@ -10,6 +10,12 @@ target_compile_options(bench_maps PRIVATE -Wno-old-style-cast)
 auvnav_set_warnings(bench_maps)
 set_target_properties(bench_maps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# The sonar's scan through the ray grid beside OctoMap's castRay, and the harbour's build time.
+add_executable(bench_sonar bench_sonar.cpp)
+target_link_libraries(bench_sonar PRIVATE auvnav::maps benchmark::benchmark)
+auvnav_set_warnings(bench_sonar)
+set_target_properties(bench_sonar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 add_executable(bench_controllers bench_controllers.cpp)
 target_link_libraries(bench_controllers PRIVATE auvnav::missions benchmark::benchmark)
 target_compile_definitions(bench_controllers PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

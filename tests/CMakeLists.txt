@@ -17,6 +17,7 @@ auvnav_test(test_ocean_determinism test_ocean_determinism.cpp LIBS auvnav::sim)
 auvnav_test(test_maps_geometry test_maps_geometry.cpp LIBS auvnav::maps)
 auvnav_test(test_maps_octree_io test_maps_octree_io.cpp LIBS auvnav::maps)
 auvnav_test(test_world_map test_world_map.cpp LIBS auvnav::maps fcl)
+auvnav_test(test_sonar test_sonar.cpp LIBS auvnav::maps)
 auvnav_test(test_guidance test_guidance.cpp LIBS auvnav::controllers)
 auvnav_test(test_action_noise test_action_noise.cpp LIBS auvnav::controllers)
 add_library(test_bad_version_plugin MODULE plugin/bad_version_plugin.cpp)
@@ -25,6 +26,9 @@ add_dependencies(test_missions test_bad_version_plugin)
 target_compile_definitions(test_missions PRIVATE
   AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>"
   AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# The sonar in mission files, the episode loop and trajectory.csv.
+auvnav_test(test_sonar_missions test_sonar_missions.cpp LIBS auvnav::missions)
+target_compile_definitions(test_sonar_missions PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 auvnav_test(test_controller_contract test_controller_contract.cpp LIBS auvnav::learning)
 target_compile_options(test_controller_contract PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 auvnav_test(test_paper_scenes test_paper_scenes.cpp LIBS auvnav::missions)

@@ -11,6 +11,8 @@
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "mission_problems.hpp"
+
 namespace auvnav::missions {
 namespace {
 
@@ -53,21 +55,8 @@ TEST(MissionFile, ReadsEveryField) {
   EXPECT_EQ(m.limits.max_steps, 1500);
 }
 
-std::vector<std::string> problems_of(const std::string& yaml) {
-  try {
-    parse_mission(yaml, "bad.yaml");
-  } catch (const MissionError& e) {
-    return e.problems();
-  }
-  return {};
-}
-
-bool mentions(const std::vector<std::string>& problems, const std::string& text) {
-  for (const std::string& p : problems) {
-    if (p.find(text) != std::string::npos) return true;
-  }
-  return false;
-}
+using test_support::mentions;
+using test_support::problems_of;
 
 TEST(MissionFile, ReportsEveryProblemWithFileLineAndColumn) {
   const auto p = problems_of(R"(name: bad

@@ -12,6 +12,8 @@
 
 #include <auvnav/maps/world_map.hpp>
 
+#include "error_of.hpp"
+
 namespace auvnav::maps {
 namespace {
 
@@ -87,6 +89,49 @@ TEST(WorldMap, RasterizedSphereKeepsItsVolumeWithinTheResolution) {
   EXPECT_GT(v, 4.0 / 3.0 * kPi * std::pow(r - h, 3));
   EXPECT_LT(v, 4.0 / 3.0 * kPi * std::pow(r + h, 3));
   EXPECT_NEAR(v, exact, 0.02 * exact);
+}
+
+// The static tree holds exactly the cells whose centre (OcTree::keyToCoord) lies inside a shape
+// or on its surface, however it is built.
+TEST(WorldMap, OccupiedCellsAreThoseWhoseCentreIsInAShape) {
+  WorldSpec spec = cube_world();
+  spec.shapes.push_back(Sphere{Vec3(-6, 4, 1), 2.2});
+  spec.shapes.push_back(Box{Vec3(5, -5, 2), Vec3(1.5, 2.5, 1), 0.7});
+  spec.shapes.push_back(
+      Box{Vec3(0.125, 0.125, 0.125), Vec3(1, 1.5, 0.5), 0.0});  // faces on centres
+  spec.shapes.push_back(Cylinder{Vec3(4, 6, -3), Vec3(1, 2, 2).normalized(), 1.2, 3});
+  spec.shapes.push_back(Cylinder{Vec3(-5, -6, 0), Vec3::UnitZ(), 0.75, 4});
+  // Its lowest point just below a cell face, which its float-rounded box puts on the face.
+  spec.shapes.push_back(Sphere{Vec3(8.125, 8.125, 3.2499999999), 2.0});
+  const WorldMap map(spec);
+  const octomap::OcTree& tree = map.octree();
+  std::size_t checked = 0, occupied = 0;
+  for (const Shape& shape : spec.shapes) {
+    const Bounds box = bounding_box(shape);
+    const octomap::OcTreeKey k0 =
+        tree.coordToKey(box.min.x() - 1, box.min.y() - 1, box.min.z() - 1);
+    const octomap::OcTreeKey k1 =
+        tree.coordToKey(box.max.x() + 1, box.max.y() + 1, box.max.z() + 1);
+    for (unsigned i = k0[0]; i <= k1[0]; ++i)
+      for (unsigned j = k0[1]; j <= k1[1]; ++j)
+        for (unsigned k = k0[2]; k <= k1[2]; ++k) {
+          const octomap::OcTreeKey key(static_cast<octomap::key_type>(i),
+                                       static_cast<octomap::key_type>(j),
+                                       static_cast<octomap::key_type>(k));
+          const octomap::point3d c = tree.keyToCoord(key);
+          const Vec3 centre(c.x(), c.y(), c.z());
+          bool inside = false;
+          for (const Shape& s : spec.shapes)
+            inside = inside || signed_distance(s, centre) <= 0;
+          const octomap::OcTreeNode* node = tree.search(key);
+          ASSERT_EQ(node != nullptr && tree.isNodeOccupied(node), inside)
+              << "cell at (" << c.x() << ", " << c.y() << ", " << c.z() << ")";
+          ++checked;
+          occupied += inside ? 1 : 0;
+        }
+  }
+  EXPECT_GT(occupied, 5000u);
+  EXPECT_GT(checked, 3 * occupied);
 }
 
 TEST(WorldMap, SavedMapRoundTripsThroughBtAndOtFiles) {
@@ -200,15 +245,7 @@ TEST(WorldMap, EmptyWorldHasInfiniteClearanceAndNoNeighbours) {
   EXPECT_TRUE(map.nearest(Vec3::Zero(), 2).empty());
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::error_of;
 
 TEST(WorldMap, BadInputNamesTheObstacleOrFileAndTheValue) {
   WorldSpec spec = cube_world();

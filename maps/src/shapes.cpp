@@ -7,6 +7,8 @@
 
 #include <auvnav/maps/shapes.hpp>
 
+#include "checks.hpp"
+
 namespace auvnav::maps {
 namespace {
 
@@ -17,13 +19,7 @@ struct Overloaded : Fs... {
 template <class... Fs>
 Overloaded(Fs...) -> Overloaded<Fs...>;
 
-void require(bool ok, const std::string& what, const char* field, double value,
-             const char* expected) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << what << ": " << field << " = " << value << ", expected " << expected;
-  throw std::invalid_argument(msg.str());
-}
+using detail::require;
 
 void require_finite(const Vec3& v, const std::string& what, const char* field) {
   for (int i = 0; i < 3; ++i) {

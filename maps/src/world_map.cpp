@@ -18,6 +18,8 @@
 #include <auvnav/maps/octree_io.hpp>
 #include <auvnav/maps/world_map.hpp>
 
+#include "occupancy_grid.hpp"
+
 namespace auvnav::maps {
 namespace {
 
@@ -88,12 +90,16 @@ struct WorldMap::Static {
   std::vector<Shape> shapes;
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_shapes;  // null for spheres
   std::vector<fcl::Transform3d> fcl_poses;
-  std::shared_ptr<octomap::OcTree> all;        // shapes rasterized + map files
-  std::shared_ptr<octomap::OcTree> map_only;   // map files; null without them
-  std::shared_ptr<fcl::OcTreed> fcl_map_only;  // FCL's view of map_only
-  std::unique_ptr<DynamicEDTOctomap> field;    // distances to map_only; null if too large
+  std::shared_ptr<octomap::OcTree> all;         // shapes rasterized + map files
+  std::shared_ptr<octomap::OcTree> map_only;    // map files; null without them
+  std::shared_ptr<fcl::OcTreed> fcl_map_only;   // FCL's view of map_only
+  std::unique_ptr<DynamicEDTOctomap> field;     // distances to map_only; null if too large
+  std::unique_ptr<detail::OccupancyGrid> grid;  // `all` for rays; null if too large
 
   double map_only_distance(const Vec3& p) const;  // to the nearest map cell surface, >= 0
+  // Entry distance into the first occupied cell of `all` along the unit `dir`, +inf if none
+  // within max_range; 0 from an occupied start cell.
+  double static_ray(const Vec3& origin, const Vec3& dir, double max_range) const;
 };
 
 double WorldMap::Static::map_only_distance(const Vec3& p) const {
@@ -163,19 +169,58 @@ void validate_spec(const WorldSpec& spec) {
   }
 }
 
-// Marks every cell whose centre lies inside the shape (clipped to the workspace).
-void rasterize(const Shape& shape, const Bounds& world, octomap::OcTree& tree) {
+// The keys of the cells that rasterize() may mark: the shape's bounding box clipped to the
+// workspace (empty when they do not meet).
+detail::KeyBox shape_keys(const Shape& shape, const Bounds& world, const octomap::OcTree& tree) {
   const Bounds box = bounding_box(shape);
   const Vec3 lo = box.min.cwiseMax(world.min), hi = box.max.cwiseMin(world.max);
-  if (!(hi.array() >= lo.array()).all()) return;
+  detail::KeyBox keys;
+  if (!(hi.array() >= lo.array()).all()) return keys;
   const octomap::OcTreeKey k0 = tree.coordToKey(to_point(lo)), k1 = tree.coordToKey(to_point(hi));
-  const float occupied = tree.getClampingThresMaxLog();
-  const auto* sphere = std::get_if<Sphere>(&shape);
-  for (unsigned i = k0[0]; i <= k1[0]; ++i) {
-    const double x = tree.keyToCoord(static_cast<octomap::key_type>(i));
-    for (unsigned j = k0[1]; j <= k1[1]; ++j) {
-      const double y = tree.keyToCoord(static_cast<octomap::key_type>(j));
-      if (sphere) {  // the column's z range in closed form
+  for (int a = 0; a < 3; ++a) {
+    keys.lo[a] = k0[static_cast<unsigned>(a)];
+    keys.hi[a] = k1[static_cast<unsigned>(a)];
+  }
+  return keys;
+}
+
+// Decides a cell centre against a box or cylinder by a margin test in the shape's own frame, and
+// leaves to signed_distance() only the centres within kMargin of the surface: the same cells as
+// signed_distance() <= 0 everywhere (the margin is far above the rounding of either), in a
+// fraction of the time.
+constexpr double kMargin = 1e-7;  // m
+enum class Side { inside, outside, near };
+Side classify(double gap) {  // gap: the largest excess over the shape's extent, m
+  return gap < -kMargin ? Side::inside : (gap > kMargin ? Side::outside : Side::near);
+}
+
+// Marks (mark(key)) every cell whose centre lies inside the shape or on its surface, clipped to
+// the workspace.
+template <class Mark>
+void rasterize(const Shape& shape, const Bounds& world, const octomap::OcTree& tree, Mark&& mark) {
+  const detail::KeyBox keys = shape_keys(shape, world, tree);
+  if (keys.empty()) return;
+  const Vec3 lo = bounding_box(shape).min.cwiseMax(world.min),
+             hi = bounding_box(shape).max.cwiseMin(world.max);
+  auto key = [](int i, int j, int k) {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(i), static_cast<octomap::key_type>(j),
+                              static_cast<octomap::key_type>(k));
+  };
+  // Box and cylinder centres are taken as OcTree::keyToCoord(key) gives them (floats).
+  auto centre = [&](int i) {
+    return static_cast<double>(
+        static_cast<float>(tree.keyToCoord(static_cast<octomap::key_type>(i))));
+  };
+  auto exact = [&](int i, int j, int k) {
+    const octomap::OcTreeKey cell = key(i, j, k);
+    if (signed_distance(shape, to_vec(tree.keyToCoord(cell))) <= 0) mark(cell);
+  };
+  if (const auto* sphere = std::get_if<Sphere>(&shape)) {
+    for (int i = keys.lo[0]; i <= keys.hi[0]; ++i) {
+      const double x = tree.keyToCoord(static_cast<octomap::key_type>(i));
+      for (int j = keys.lo[1]; j <= keys.hi[1]; ++j) {
+        const double y = tree.keyToCoord(static_cast<octomap::key_type>(j));
+        // The column's z range in closed form.
         const double dx = x - sphere->center.x(), dy = y - sphere->center.y();
         const double h2 = sphere->radius * sphere->radius - dx * dx - dy * dy;
         if (h2 < 0) continue;
@@ -183,36 +228,62 @@ void rasterize(const Shape& shape, const Bounds& world, octomap::OcTree& tree) {
         const double z_lo = std::max(sphere->center.z() - h, lo.z()),
                      z_hi = std::min(sphere->center.z() + h, hi.z());
         if (z_hi < z_lo) continue;
-        const octomap::key_type kz0 = tree.coordToKey(z_lo), kz1 = tree.coordToKey(z_hi);
-        for (unsigned k = kz0; k <= kz1; ++k) {
+        const int kz0 = tree.coordToKey(z_lo), kz1 = tree.coordToKey(z_hi);
+        for (int k = kz0; k <= kz1; ++k) {
           const double z = tree.keyToCoord(static_cast<octomap::key_type>(k));
           if (dx * dx + dy * dy + (z - sphere->center.z()) * (z - sphere->center.z()) <=
               sphere->radius * sphere->radius) {
-            tree.setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(i),
-                                                 static_cast<octomap::key_type>(j),
-                                                 static_cast<octomap::key_type>(k)),
-                              occupied, true);
+            mark(key(i, j, k));
           }
         }
-        continue;
       }
-      for (unsigned k = k0[2]; k <= k1[2]; ++k) {
-        const octomap::OcTreeKey key(static_cast<octomap::key_type>(i),
-                                     static_cast<octomap::key_type>(j),
-                                     static_cast<octomap::key_type>(k));
-        if (signed_distance(shape, to_vec(tree.keyToCoord(key))) <= 0) {
-          tree.setNodeValue(key, occupied, true);
+    }
+  } else if (const auto* box = std::get_if<Box>(&shape)) {
+    const double c = std::cos(box->yaw), s = std::sin(box->yaw);
+    const Vec3& h = box->half_extents;
+    for (int i = keys.lo[0]; i <= keys.hi[0]; ++i) {
+      const double dx = centre(i) - box->center.x();
+      for (int j = keys.lo[1]; j <= keys.hi[1]; ++j) {
+        const double dy = centre(j) - box->center.y();
+        const Side column = classify(
+            std::max(std::abs(c * dx + s * dy) - h.x(), std::abs(-s * dx + c * dy) - h.y()));
+        if (column == Side::outside) continue;
+        for (int k = keys.lo[2]; k <= keys.hi[2]; ++k) {
+          const Side cell = classify(std::abs(centre(k) - box->center.z()) - h.z());
+          if (cell == Side::outside) continue;
+          if (column == Side::inside && cell == Side::inside) {
+            mark(key(i, j, k));
+          } else {
+            exact(i, j, k);
+          }
+        }
+      }
+    }
+  } else {
+    const auto& cyl = std::get<Cylinder>(shape);
+    for (int i = keys.lo[0]; i <= keys.hi[0]; ++i) {
+      for (int j = keys.lo[1]; j <= keys.hi[1]; ++j) {
+        for (int k = keys.lo[2]; k <= keys.hi[2]; ++k) {
+          const Vec3 d = Vec3(centre(i), centre(j), centre(k)) - cyl.center;
+          const double along = d.dot(cyl.axis);
+          const Side side = classify(std::max(std::abs(along) - cyl.half_length,
+                                              (d - along * cyl.axis).norm() - cyl.radius));
+          if (side == Side::inside) {
+            mark(key(i, j, k));
+          } else if (side == Side::near) {
+            exact(i, j, k);
+          }
         }
       }
     }
   }
 }
 
-// Copies the occupied cells of a loaded file into `into` (same resolution), expanding pruned
-// leaves into cells.
-void merge_occupied(const octomap::OcTree& from, octomap::OcTree& into) {
+// Calls cell(key of `into`) for every occupied cell of a loaded file (same resolution), pruned
+// leaves expanded into cells.
+template <class Cell>
+void for_each_occupied_cell(const octomap::OcTree& from, const octomap::OcTree& into, Cell&& cell) {
   const double res = into.getResolution();
-  const float occupied = into.getClampingThresMaxLog();
   for (auto it = from.begin_leafs(); it != from.end_leafs(); ++it) {
     if (!from.isNodeOccupied(*it)) continue;
     const double size = it.getSize();
@@ -221,9 +292,37 @@ void merge_occupied(const octomap::OcTree& from, octomap::OcTree& into) {
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b)
         for (int c = 0; c < n; ++c) {
-          into.setNodeValue(to_point(corner + res * Vec3(a, b, c)), occupied, true);
+          cell(into.coordToKey(to_point(corner + res * Vec3(a, b, c))));
         }
   }
+}
+
+// The keys for_each_occupied_cell() visits (the map is monotonic: the extreme cells bound it).
+detail::KeyBox file_keys(const octomap::OcTree& from, const octomap::OcTree& into) {
+  const double res = into.getResolution();
+  detail::KeyBox keys;
+  for (auto it = from.begin_leafs(); it != from.end_leafs(); ++it) {
+    if (!from.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    const Vec3 corner = to_vec(it.getCoordinate()) - Vec3::Constant(0.5 * size - 0.5 * res);
+    const octomap::OcTreeKey k0 = into.coordToKey(to_point(corner)),
+                             k1 = into.coordToKey(to_point(corner + res * Vec3::Constant(n - 1)));
+    detail::KeyBox leaf;
+    for (int a = 0; a < 3; ++a) {
+      leaf.lo[a] = k0[static_cast<unsigned>(a)];
+      leaf.hi[a] = k1[static_cast<unsigned>(a)];
+    }
+    keys.extend(leaf);
+  }
+  return keys;
+}
+
+// Copies the occupied cells of a loaded file into `into` (same resolution).
+void merge_occupied(const octomap::OcTree& from, octomap::OcTree& into) {
+  const float occupied = into.getClampingThresMaxLog();
+  for_each_occupied_cell(
+      from, into, [&](const octomap::OcTreeKey& k) { into.setNodeValue(k, occupied, true); });
 }
 
 }  // namespace
@@ -237,7 +336,6 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
   s->shapes = spec.shapes;
   s->all = std::make_shared<octomap::OcTree>(spec.resolution);
   for (const Shape& shape : spec.shapes) {
-    rasterize(shape, spec.bounds, *s->all);
     if (const auto* b = std::get_if<Box>(&shape)) {
       s->fcl_shapes.push_back(std::make_shared<fcl::Boxd>(2.0 * b->half_extents));
       fcl::Transform3d tf = fcl::Transform3d::Identity();
@@ -252,10 +350,11 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
       s->fcl_poses.push_back(fcl::Transform3d::Identity());
     }
   }
+  std::vector<std::unique_ptr<octomap::OcTree>> files;
   if (!spec.map_files.empty()) {
     s->map_only = std::make_shared<octomap::OcTree>(spec.resolution);
     for (const auto& file : spec.map_files) {
-      const std::unique_ptr<octomap::OcTree> loaded = load_octree(file);
+      std::unique_ptr<octomap::OcTree> loaded = load_octree(file);
       if (std::abs(loaded->getResolution() - spec.resolution) > 1e-9) {
         throw std::runtime_error(file.string() + ": resolution " +
                                  std::to_string(loaded->getResolution()) +
@@ -263,7 +362,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
                                  " m: expected equal (set the world resolution to the file's)");
       }
       merge_occupied(*loaded, *s->map_only);
-      merge_occupied(*loaded, *s->all);
+      files.push_back(std::move(loaded));
     }
     s->map_only->updateInnerOccupancy();
     s->map_only->prune();
@@ -278,8 +377,40 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
       s->field->update();
     }
   }
-  s->all->updateInnerOccupancy();
-  s->all->prune();
+  // The static tree: through the occupancy grid (which then serves the rays) when its box is
+  // small enough, else cell by cell into the tree (castRay serves the rays).
+  detail::KeyBox keys;
+  for (const Shape& shape : spec.shapes)
+    keys.extend(shape_keys(shape, spec.bounds, *s->all));
+  for (const auto& file : files)
+    keys.extend(file_keys(*file, *s->all));
+  if (!keys.empty()) {  // slack: the boxes' keys come from float corners, spheres' columns not
+    for (int a = 0; a < 3; ++a) {
+      keys.lo[a] = std::max(0, keys.lo[a] - 1);
+      keys.hi[a] = std::min(65535, keys.hi[a] + 1);
+    }
+  }
+  if (detail::OccupancyGrid::fits(keys)) {
+    auto grid = std::make_unique<detail::OccupancyGrid>(keys, spec.resolution);
+    auto mark = [&](const octomap::OcTreeKey& k) { grid->set(k[0], k[1], k[2]); };
+    for (const Shape& shape : spec.shapes)
+      rasterize(shape, spec.bounds, *s->all, mark);
+    for (const auto& file : files)
+      for_each_occupied_cell(*file, *s->all, mark);
+    grid->finish();
+    grid->write_to(*s->all);
+    s->grid = std::move(grid);
+  } else {
+    octomap::OcTree& all = *s->all;
+    const float occupied = all.getClampingThresMaxLog();
+    auto mark = [&](const octomap::OcTreeKey& k) { all.setNodeValue(k, occupied, true); };
+    for (const Shape& shape : spec.shapes)
+      rasterize(shape, spec.bounds, all, mark);
+    for (const auto& file : files)
+      merge_occupied(*file, all);
+    all.updateInnerOccupancy();
+    all.prune();
+  }
   static_ = std::move(s);
   set_time(0.0);
 }
@@ -423,21 +554,12 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
   return out;
 }
 
-std::optional<double> WorldMap::cast_ray(const Vec3& origin, const Vec3& direction,
-                                         double max_range) const {
-  const octomap::OcTree& tree = *static_->all;
-  const Vec3 dir = direction.normalized();
+namespace {
+
+// Distance along the unit `dir` to the first of `spheres` ahead, +infinity if none; 0 inside one.
+double first_sphere(const std::vector<Sphere>& spheres, const Vec3& origin, const Vec3& dir) {
   double best = kInf;
-  // castRay() returns at once from an occupied start cell: answer that case first.
-  const octomap::OcTreeNode* start = tree.search(to_point(origin));
-  if (start && tree.isNodeOccupied(start)) return 0.0;
-  octomap::point3d end;
-  if (tree.castRay(to_point(origin), to_point(dir), end, /*ignoreUnknownCells=*/true, max_range)) {
-    octomap::point3d hit;
-    const bool surface = tree.getRayIntersection(to_point(origin), to_point(dir), end, hit);
-    best = ((surface ? to_vec(hit) : to_vec(end)) - origin).norm();
-  }
-  for (const Sphere& m : moving_now_) {  // ray-sphere in closed form
+  for (const Sphere& m : spheres) {  // ray-sphere in closed form
     const Vec3 oc = origin - m.center;
     const double b = oc.dot(dir), c = oc.squaredNorm() - m.radius * m.radius;
     if (c <= 0) return 0.0;  // inside
@@ -446,8 +568,84 @@ std::optional<double> WorldMap::cast_ray(const Vec3& origin, const Vec3& directi
     const double t = -b - std::sqrt(disc);
     if (t >= 0) best = std::min(best, t);
   }
+  return best;
+}
+
+void check_ray(const Vec3& origin, double max_range, const char* what) {
+  if (!origin.allFinite()) {
+    throw std::invalid_argument(std::string(what) + ": origin " + describe(origin) +
+                                ", expected finite coordinates");
+  }
+  if (!(max_range >= 0) || std::isinf(max_range)) {
+    throw std::invalid_argument(std::string(what) + ": max_range = " + std::to_string(max_range) +
+                                ", expected a finite range >= 0 m");
+  }
+}
+
+}  // namespace
+
+double WorldMap::Static::static_ray(const Vec3& origin, const Vec3& dir, double max_range) const {
+  if (grid) return grid->cast(origin, dir, max_range);
+  // A world too large for the grid: OctoMap's castRay, which answers from the start cell at
+  // once (so that case is asked first) and takes max_range <= 0 for no limit.
+  const octomap::OcTree& tree = *all;
+  const octomap::OcTreeNode* start = tree.search(to_point(origin));
+  if (start && tree.isNodeOccupied(start)) return 0.0;
+  octomap::point3d end;
+  if (max_range > 0 &&
+      tree.castRay(to_point(origin), to_point(dir), end, /*ignoreUnknownCells=*/true, max_range)) {
+    octomap::point3d hit;
+    const bool surface = tree.getRayIntersection(to_point(origin), to_point(dir), end, hit);
+    return ((surface ? to_vec(hit) : to_vec(end)) - origin).norm();
+  }
+  return kInf;
+}
+
+std::optional<double> WorldMap::cast_ray(const Vec3& origin, const Vec3& direction,
+                                         double max_range) const {
+  check_ray(origin, max_range, "cast_ray");
+  if (!direction.allFinite() || !(direction.norm() > 0)) {
+    throw std::invalid_argument("cast_ray: direction " + describe(direction) +
+                                ", expected a finite non-zero vector");
+  }
+  const Vec3 dir = direction.normalized();
+  const double best =
+      std::min(static_->static_ray(origin, dir, max_range), first_sphere(moving_now_, origin, dir));
   if (best <= max_range) return best;
   return std::nullopt;
+}
+
+void WorldMap::cast_rays(const Vec3& origin, const Vec3* directions, std::size_t count,
+                         double max_range, double* ranges) const {
+  check_ray(origin, max_range, "cast_rays");
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!(std::abs(directions[i].squaredNorm() - 1.0) < 1e-9)) {
+      throw std::invalid_argument("cast_rays: direction " + std::to_string(i) + " " +
+                                  describe(directions[i]) + ", expected a unit vector");
+    }
+  }
+  const Static& s = *static_;
+  if (s.grid) {
+    s.grid->cast(origin, directions, count, max_range, ranges);
+  } else {
+    for (std::size_t i = 0; i < count; ++i)
+      ranges[i] = s.static_ray(origin, directions[i], max_range);
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!moving_now_.empty())
+      ranges[i] = std::min(ranges[i], first_sphere(moving_now_, origin, directions[i]));
+    if (!(ranges[i] <= max_range)) ranges[i] = kInf;
+  }
+}
+
+void WorldMap::cast_rays(const Vec3& origin, const std::vector<Vec3>& directions, double max_range,
+                         std::vector<double>& ranges) const {
+  ranges.resize(directions.size());
+  cast_rays(origin, directions.data(), directions.size(), max_range, ranges.data());
+}
+
+std::size_t WorldMap::ray_grid_bytes() const {
+  return static_->grid ? static_->grid->memory_bytes() : 0;
 }
 
 double WorldMap::static_clearance(const Vec3& point) const {

@@ -49,8 +49,13 @@ Episode::Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> ve
            sim::mix_seed(mission.seed, 0)),
       world_(world),
       targets_(mission.target_list()),
-      nearest_k_(nearest_obstacles) {
+      nearest_k_(nearest_obstacles),
+      sonar_noise_(sim::stream_seed(mission.seed, sim::RngStream::kSonarNoise)) {
   world_.set_time(0.0);
+  if (mission.sonar) {
+    sonar_.emplace(*mission.sonar);
+    update_sonar();  // the first scan is due at once, before the first act()
+  }
   summary_.target_count = static_cast<int>(targets_.size());
   Vec3 from = mission.start.position;
   for (const controllers::Target& t : targets_) {
@@ -73,7 +78,14 @@ const controllers::Perception& Episode::perceive(MapView view) {
   perception_.map = view == MapView::kWithMap ? &world_ : nullptr;
   perception_.time = s.time;
   perception_.step = summary_.steps;
+  perception_.sonar = sonar_scan();
   return perception_;
+}
+
+void Episode::update_sonar() {
+  const sim::VehicleState& s = sim_.state();
+  const double roll = 0.0;  // the 5-DOF vehicle does not roll
+  sonar_->update(sonar_state_, s.time, world_, s.position, roll, s.pitch, s.yaw, &sonar_noise_);
 }
 
 const StepRecord& Episode::step(const sim::ActuatorCommand& requested) {
@@ -93,6 +105,7 @@ const StepRecord& Episode::step(const sim::ActuatorCommand& requested) {
   }
   summary_.path_length += (s.position - before).norm();
   world_.set_time(s.time);
+  if (sonar_) update_sonar();
   last_.clearance = world_.clearance(hull_of(s, sim_.model()));
   summary_.min_clearance = std::min(summary_.min_clearance, last_.clearance);
   if (last_.clearance <= 0 || world_.in_collision(hull_of(s, sim_.model()))) {
@@ -137,6 +150,8 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
   Episode episode(mission, std::move(vehicle), world,
                   std::max(caps.nearest_obstacles, options.min_nearest_obstacles));
   EpisodeResult result;
+  if (const maps::SonarScan* scan = episode.sonar_scan())
+    result.sonar_beams = static_cast<int>(scan->ranges.size());
   controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world(),
                                       mission.seed};
   try {
@@ -161,7 +176,13 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
     result.summary.controller_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     if (options.observer) options.observer->before_step(p);
     const StepRecord& rec = episode.step(command);
-    if (options.record) result.trajectory.push_back(rec);
+    if (options.record) {
+      result.trajectory.push_back(rec);
+      if (const maps::SonarScan* scan = episode.sonar_scan()) {
+        for (const double range : scan->ranges)
+          result.sonar_ranges.push_back(static_cast<float>(range));
+      }
+    }
     if (options.observer) options.observer->after_step(episode, rec);
     if (!episode.done() && episode.target_index() != target) {
       target = episode.target_index();

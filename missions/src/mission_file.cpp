@@ -1,7 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include <auvnav/missions/mission.hpp>
 
@@ -217,6 +220,74 @@ void read_controller(YamlReader& r, const YAML::Node& n, const std::string& base
 
 }  // namespace
 
+namespace detail {
+
+void read_sonar(YamlReader& r, const YAML::Node& n, const std::string& path,
+                std::optional<maps::SonarSpec>& sonar) {
+  using maps::SonarSpec;
+  if (!n.IsDefined()) return;
+  SonarSpec spec;
+  if (n.IsScalar() && n.Scalar() == "default") {
+    sonar = spec;
+    return;
+  }
+  if (!n.IsMap()) {
+    r.problem(n, path, "expected default or a mapping of sonar settings");
+    return;
+  }
+  const std::pair<const char*, int SonarSpec::*> counts[] = {
+      {"horizontal_beams", &SonarSpec::horizontal_beams},
+      {"vertical_beams", &SonarSpec::vertical_beams}};
+  const std::pair<const char*, double SonarSpec::*> values[] = {
+      {"horizontal_fov_deg", &SonarSpec::horizontal_fov_deg},
+      {"vertical_fov_deg", &SonarSpec::vertical_fov_deg},
+      {"max_range", &SonarSpec::max_range},
+      {"range_noise", &SonarSpec::range_noise},
+      {"update_rate", &SonarSpec::update_rate}};
+  std::set<std::string> known;
+  for (const auto& c : counts)
+    known.insert(c.first);
+  for (const auto& v : values)
+    known.insert(v.first);
+  r.expect_map(n, path, known);
+  // A field is checked with the others at their defaults and one beam a side, so that each bad
+  // one is reported at its own line; the good ones go into the spec, whose beams' product is
+  // checked below.
+  const auto set_and_check = [&](const char* key, const auto& set) {
+    SonarSpec alone;
+    alone.horizontal_beams = alone.vertical_beams = 1;
+    set(alone);
+    try {
+      maps::validate_sonar(alone, path);
+      set(spec);
+    } catch (const std::invalid_argument& e) {
+      r.problem_naming_key(n[key], e.what());
+    }
+  };
+  for (const auto& [key, field] : counts) {
+    const auto v = r.number(n, key, path, false);
+    if (!v) continue;
+    if (*v != std::floor(*v)) {
+      r.problem(n[key], join(path, key), "expected a whole number of beams");
+      continue;
+    }
+    const int count = static_cast<int>(std::clamp(*v, -1e9, 1e9));  // refused alike beyond
+    set_and_check(key, [&, f = field](SonarSpec& s) { s.*f = count; });
+  }
+  for (const auto& [key, field] : values) {
+    if (const auto v = r.number(n, key, path, false))
+      set_and_check(key, [&, f = field](SonarSpec& s) { s.*f = *v; });
+  }
+  try {
+    maps::validate_sonar(spec, path);
+  } catch (const std::invalid_argument& e) {
+    r.problem_naming_key(n, e.what());
+  }
+  sonar = spec;
+}
+
+}  // namespace detail
+
 MissionError::MissionError(std::vector<std::string> problems)
     : std::runtime_error([&] {
         std::string msg =
@@ -240,9 +311,9 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
   const YAML::Node root = detail::parse_yaml(yaml_text, source_name);
   Mission m;
   m.source = source_name;
-  if (!r.expect_map(
-          root, "",
-          {"name", "seed", "start", "targets", "world", "ocean", "controller", "limits"})) {
+  if (!r.expect_map(root, "",
+                    {"name", "seed", "start", "targets", "world", "ocean", "controller", "sonar",
+                     "limits"})) {
     throw MissionError(r.problems());
   }
   m.name =
@@ -254,6 +325,7 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
   read_world(r, root["world"], base_dir, m.world);
   read_ocean(r, root["ocean"], m.ocean);
   read_controller(r, root["controller"], base_dir, m.controller);
+  detail::read_sonar(r, root["sonar"], "sonar", m.sonar);
   if (const YAML::Node l = root["limits"];
       l.IsDefined() && r.expect_map(l, "limits", {"max_steps"})) {
     if (auto s = r.number(l, "max_steps", "limits", false, 1, 1e8))

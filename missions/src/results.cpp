@@ -1,4 +1,7 @@
+#include <charconv>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <auvnav/missions/results.hpp>
 #include <auvnav/sim/files.hpp>
@@ -10,7 +13,15 @@ std::string trajectory_csv(const EpisodeResult& result) {
   out.precision(9);
   out << "time_s,x_m,y_m,z_m,pitch_rad,yaw_rad,u_m_s,v_m_s,w_m_s,q_rad_s,r_rad_s,thrust_N,"
          "stern_plane_rad,rudder_rad,requested_thrust_N,requested_stern_plane_rad,"
-         "requested_rudder_rad,clearance_m,target\n";
+         "requested_rudder_rad,clearance_m,target";
+  const std::size_t beams = static_cast<std::size_t>(result.sonar_beams);
+  if (result.sonar_ranges.size() != beams * result.trajectory.size())
+    throw std::invalid_argument("trajectory_csv: " + std::to_string(result.sonar_ranges.size()) +
+                                " sonar ranges for " + std::to_string(result.trajectory.size()) +
+                                " steps of " + std::to_string(beams) + " beams");
+  for (std::size_t i = 0; i < beams; ++i)
+    out << ",sonar_" << i;
+  out << '\n';
   auto row = [&](const sim::VehicleState& v, const sim::ActuatorCommand& req, double clearance,
                  int target) {
     out << v.time << ',' << v.position.x() << ',' << v.position.y() << ',' << v.position.z() << ','
@@ -19,10 +30,20 @@ std::string trajectory_csv(const EpisodeResult& result) {
       out << ',' << v.velocity[i];
     out << ',' << v.actuators.thrust << ',' << v.actuators.stern_plane << ',' << v.actuators.rudder
         << ',' << req.thrust << ',' << req.stern_plane << ',' << req.rudder << ',' << clearance
-        << ',' << target << '\n';
+        << ',' << target;
   };
-  for (const StepRecord& r : result.trajectory)
+  char text[32];
+  for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
+    const StepRecord& r = result.trajectory[k];
     row(r.state, r.requested, r.clearance, r.target);
+    // The shortest text that reads back as the same float.
+    for (std::size_t i = 0; i < beams; ++i) {
+      const auto end = std::to_chars(text, text + sizeof text, result.sonar_ranges[k * beams + i]);
+      out << ',';
+      out.write(text, end.ptr - text);
+    }
+    out << '\n';
+  }
   return out.str();
 }
 

@@ -205,6 +205,12 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
       if (tmpl[k].IsDefined())
         r.problem(tmpl[k], std::string("template.") + k, "set by the generator: remove it");
     }
+    // The sonar is read from the file's own nodes, so that its problems name the file's lines
+    // (the re-emitted template has lines of its own); it goes to every task with the template.
+    std::optional<maps::SonarSpec> sonar;
+    if (root["template"].IsDefined())
+      detail::read_sonar(r, root["template"]["sonar"], "template.sonar", sonar);
+    tmpl.remove("sonar");
     YAML::Node placeholder;
     placeholder["position"] = std::vector<double>{0, 0, 0};
     tmpl["targets"].push_back(placeholder);
@@ -212,6 +218,7 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
       YAML::Emitter e;
       e << tmpl;
       f.base = parse_mission(e.c_str(), source_name + " (template)", base_dir);
+      f.base.sonar = sonar;
     } catch (const MissionError& e) {
       for (const std::string& p : e.problems())
         r.problems().push_back(p);

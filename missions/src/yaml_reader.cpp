@@ -42,6 +42,10 @@ void YamlReader::problem(const YAML::Node& at, const std::string& path,
   problems_.push_back(where(at) + ": " + (path.empty() ? "(document)" : path) + ": " + message);
 }
 
+void YamlReader::problem_naming_key(const YAML::Node& at, const std::string& message) {
+  problems_.push_back(where(at) + ": " + message);
+}
+
 bool YamlReader::expect_map(const YAML::Node& node, const std::string& path,
                             const std::set<std::string>& known) {
   if (!node.IsMap()) {

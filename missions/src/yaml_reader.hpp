@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <auvnav/maps/sonar.hpp>
 #include <auvnav/sim/types.hpp>
 
 namespace auvnav::missions::detail {
@@ -20,6 +21,8 @@ class YamlReader {
 
   std::vector<std::string>& problems() { return problems_; }
   void problem(const YAML::Node& at, const std::string& path, const std::string& message);
+  // A message that names its key itself, as a validator's "sonar: max_range = -1, expected ...".
+  void problem_naming_key(const YAML::Node& at, const std::string& message);
 
   // Reports keys of `map` not in `known` (and a non-map node).
   bool expect_map(const YAML::Node& node, const std::string& path,
@@ -44,6 +47,12 @@ class YamlReader {
 };
 
 std::string join(const std::string& path, const std::string& key);
+
+// A mission's sonar block at `path` (a mission's "sonar", a suite's "template.sonar"): `default`
+// or a mapping of SonarSpec's fields, the others left at their defaults. Each field is checked
+// with maps::validate_sonar and a bad one reported at its own line.
+void read_sonar(YamlReader& r, const YAML::Node& n, const std::string& path,
+                std::optional<maps::SonarSpec>& sonar);
 
 // Parses YAML text; a syntax error is a MissionError at its file, line and column.
 YAML::Node parse_yaml(const std::string& text, const std::string& source);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <auvnav/maps/sonar.hpp>
 #include <auvnav/maps/world_map.hpp>
 #include <auvnav/sim/remus100.hpp>
 
@@ -36,9 +37,10 @@ struct Perception {
   int target_index = 0;                 // into MissionContext::targets
   const Target* target = nullptr;
   const std::vector<maps::NearbyObstacle>* nearest = nullptr;  // nearest first
-  const maps::WorldMap* map = nullptr;  // set when the controller asks for map access
-  double time = 0.0;                    // s since the start of the mission
-  int step = 0;                         // control steps since the start of the mission
+  const maps::WorldMap* map = nullptr;     // set when the controller asks for map access
+  double time = 0.0;                       // s since the start of the mission
+  int step = 0;                            // control steps since the start of the mission
+  const maps::SonarScan* sonar = nullptr;  // the latest scan, when the mission has a sonar
 };
 
 // What a controller asks of the episode loop.

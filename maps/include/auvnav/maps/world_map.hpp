@@ -72,9 +72,24 @@ class WorldMap {
   double clearance(const Capsule& hull) const;
   // The k obstacles nearest to `point`, nearest first.
   std::vector<NearbyObstacle> nearest(const Vec3& point, std::size_t k) const;
-  // Distance along the unit `direction` to the first static cell or moving sphere, if within
-  // max_range. A ray starting inside an obstacle hits at 0.
+  // Distance along `direction` (normalized here) to the first static cell or moving sphere, if
+  // within max_range. A ray starting inside an obstacle hits at 0. Static cells are the
+  // OcTree's (octree()) at its resolution, the ones OcTree::castRay meets first, and the
+  // distance is where the ray enters the cell's box. Throws std::invalid_argument for a
+  // non-finite origin, a zero direction or a max_range that is negative or infinite.
   std::optional<double> cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const;
+  // cast_ray for `count` unit `directions` from one origin (a sonar's fan), written to
+  // ranges[i]: the distance, or +infinity for no obstacle within max_range ("no return").
+  // Through a bitmap of the occupied cells built with the map: a 128-beam fan to 40 m takes
+  // 10-13 us in bench_sonar's harbour at 0.25 m, OctoMap's castRay about 40 times as long.
+  // Throws std::invalid_argument as cast_ray does, and for a direction that is not a unit vector.
+  void cast_rays(const Vec3& origin, const Vec3* directions, std::size_t count, double max_range,
+                 double* ranges) const;
+  void cast_rays(const Vec3& origin, const std::vector<Vec3>& directions, double max_range,
+                 std::vector<double>& ranges) const;
+  // Bytes of the bitmap the rays go through (0 for a world whose occupied cells span more than
+  // about 2e9 cells: there the rays take OctoMap's castRay).
+  std::size_t ray_grid_bytes() const;
   // For planners: `point` is inside the workspace by at least `inflation` and at least
   // `inflation` away from every static obstacle (moving ones are not part of a static plan).
   bool is_valid(const Vec3& point, double inflation) const;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,8 @@ class Episode {
   const sim::Remus100& model() const { return sim_.model(); }
   int target_index() const { return target_; }
   const std::vector<controllers::Target>& targets() const { return targets_; }
+  // The sonar's latest scan (the one Perception::sonar points to), if the mission has a sonar.
+  const maps::SonarScan* sonar_scan() const { return sonar_ ? &sonar_state_.last : nullptr; }
 
   // Whether a controller's perception holds the world map (controllers ask for it by
   // Capabilities::map_access) or only the nearest obstacles.
@@ -68,6 +71,8 @@ class Episode {
 
  private:
   void end(EpisodeStatus status, std::string detail);
+  // Scans when the sonar is due, from the vehicle's pose in the world at the vehicle's time.
+  void update_sonar();
 
   const Mission* mission_;
   sim::Simulator sim_;
@@ -77,6 +82,9 @@ class Episode {
   int target_ = 0;
   double leg_start_time_ = 0.0;
   std::vector<maps::NearbyObstacle> nearest_;
+  std::optional<maps::Sonar> sonar_;
+  maps::SonarState sonar_state_;
+  sim::Rng sonar_noise_;  // its own stream, so that the sonar leaves every other draw as it was
   controllers::Perception perception_;
   StepRecord last_;
   EpisodeSummary summary_;
@@ -102,6 +110,10 @@ struct RunOptions {
 struct EpisodeResult {
   EpisodeSummary summary;
   std::vector<StepRecord> trajectory;
+  // With a sonar, the latest scan's ranges after each recorded step (m, max_range where nothing
+  // returned), sonar_beams a step in beam order (maps/sonar.hpp): float, 4 bytes a beam.
+  int sonar_beams = 0;
+  std::vector<float> sonar_ranges;
 };
 
 // Flies `mission` with `controller` from reset to the end. Never throws for what happens in

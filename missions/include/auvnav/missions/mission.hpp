@@ -1,6 +1,6 @@
 // A mission: where the vehicle starts, the targets it must reach in order, the world and the
-// ocean it flies in, the controller that flies it, and the limits. Read from YAML files
-// (docs/mission-format.md) or generated from a scenario family.
+// ocean it flies in, the controller that flies it, its sonar if any, and the limits. Read from YAML
+// files (docs/mission-format.md) or generated from a scenario family.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 
 #include <auvnav/controllers/controller.hpp>
 #include <auvnav/controllers/parameters.hpp>
+#include <auvnav/maps/sonar.hpp>
 #include <auvnav/maps/world_map.hpp>
 #include <auvnav/sim/ocean.hpp>
 
@@ -49,6 +50,7 @@ struct Mission {
   sim::OceanParameters ocean;
   ControllerChoice controller;
   MissionLimits limits;
+  std::optional<maps::SonarSpec> sonar;  // a forward-looking sonar on the nose, if it carries one
   std::uint64_t seed = 0;
   // Where the start and each target were written ("file:line:column"), for later messages.
   std::string start_at;

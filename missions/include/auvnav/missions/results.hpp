@@ -10,7 +10,8 @@
 
 namespace auvnav::missions {
 
-// One row per control step, units in the header.
+// One row per control step, units in the header; with a sonar, its latest scan's ranges follow
+// as sonar_0 ... sonar_{N-1} (m, beam order of maps/sonar.hpp, max_range where nothing returned).
 std::string trajectory_csv(const EpisodeResult& result);
 
 // Status, targets reached, collisions, minimum clearance, path length, steps, simulated time and

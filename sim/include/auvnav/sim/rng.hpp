@@ -32,6 +32,7 @@ enum class RngStream : std::uint64_t {
   kPolicyExploration = 0xac7,  // a policy controller's exploration, + its `seed` parameter
   kActionNoise = 0x4e015e,     // the action_noise wrapper, + its `noise_seed` parameter
   kPlannerSampler = 0xB1A5,    // OMPL planners' own generators
+  kSonarNoise = 0x50a4,        // an episode's sonar: its range noise
   kMissionSeed = 0x5eed,       // salt: a generated mission's episode seed
   kWallsFamily = 0x3a11,       // salt: the walls family's draws
   kPillarsFamily = 0x9111a5,   // salt: the pillars family's
