@@ -13,6 +13,8 @@
 
 namespace auvnav::learning {
 
+// Transitions drawn from a buffer, one row each: observation, action, reward, next observation
+// and whether the transition was terminal (1) or not (0).
 struct Batch {
   torch::Tensor obs, act, reward, next_obs, done;  // [B, 30], [B, 3], [B, 1], [B, 30], [B, 1]
   // [B, 1]: 1 where the actor may clone the logged action, 0 where not (offline, rows of the
@@ -22,23 +24,35 @@ struct Batch {
 
 class ReplayBuffer {
  public:
+  // An empty buffer of `capacity` transitions, all of its memory allocated here.
+  // @throws std::invalid_argument when capacity is 0.
   explicit ReplayBuffer(std::size_t capacity);
 
-  // `clonable` false: batches mark the row as one the actor must not clone (Batch::clone).
+  // Copies one transition in (kObservationWidth floats at `obs` and `next_obs`, kActionWidth at
+  // `act`), over the oldest once the buffer is full. `clonable` false: batches mark the row as
+  // one the actor must not clone (Batch::clone).
   void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
            bool clonable = true);
+  // `batch` rows drawn uniformly with replacement, every draw from `rng`. The buffer must not be
+  // empty (size() > 0).
   Batch sample(std::size_t batch, sim::Rng& rng) const;
-  // A batch of the given rows only (indices into this buffer), drawn as sample() draws from a
-  // buffer holding just those rows, in that order: a part of the data without a copy of it.
+  // A batch of the given rows only (indices into this buffer, below size()), drawn as sample()
+  // draws from a buffer holding just those rows, in that order: a part of the data without a
+  // copy of it. `rows` must not be empty.
   Batch sample_among(const std::vector<std::size_t>& rows, std::size_t batch, sim::Rng& rng) const;
+  // Transitions held (at most the capacity).
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return capacity_; }
 
-  // Binary file with a header (layout name, version, width, capacity, size, position); written
-  // atomically. load() refuses another layout or a truncated file. The clonable marks are not
+  // Binary file with a header (a magic word, the observation layout's version and width,
+  // capacity, size, position) and the rows held; written atomically. The clonable marks are not
   // saved (only offline training sets them, from its dataset, which it never saves): a loaded
   // buffer's rows are all clonable.
+  // @throws std::runtime_error naming the file when it cannot be written.
   void save(const std::string& path) const;
+  // Replaces the contents with a file save() wrote, into a buffer of the same capacity.
+  // @throws std::runtime_error naming the file when it cannot be opened, is no replay file, is of
+  // another observation layout or capacity, or is cut short.
   void load(const std::string& path);
 
  private:

@@ -13,15 +13,18 @@
 
 namespace auvnav::learning {
 
+// Thrust, stern-plane and rudder increments, each in [-1, 1] in units of ActionScale.
 using Action = std::array<float, kActionWidth>;
 
+// What one unit of action adds to each actuator (eq. 23-24).
 struct ActionScale {
   double thrust = 1.0;                      // N per unit action
   double stern_plane = sim::deg_to_rad(1);  // rad per unit action
   double rudder = sim::deg_to_rad(1);       // rad per unit action
 };
 
-// The actuator request an action makes from the held command.
+// The actuator request an action makes from the held command: each channel clipped to [-1, 1]
+// (a non-finite one read as 0), scaled and added. The vehicle's limits are not applied here.
 sim::ActuatorCommand apply_action(const sim::ActuatorCommand& held, const Action& a,
                                   const ActionScale& scale = {});
 // The action that moves `held` to `applied` (what a dataset records for any controller), in
@@ -36,6 +39,8 @@ struct EndFlags {
 };
 EndFlags end_flags(missions::EpisodeStatus status);
 
+// What one Environment::step reports: the next observation, the reward (its total and each
+// term), the end flags and the episode's status after the step.
 struct EnvStep {
   Observation observation{};
   double reward = 0.0;
@@ -45,22 +50,32 @@ struct EnvStep {
   missions::EpisodeStatus status = missions::EpisodeStatus::running;
 };
 
+// One vehicle flying one mission at a time as the MDP: reset starts an episode, step applies one
+// action. The observation is the nearest-obstacles view (two obstacles), as in datasets.
 class Environment {
  public:
+  // An environment without an episode: call reset before anything else. `reward` prices every
+  // step.
   explicit Environment(std::shared_ptr<const sim::Remus100> vehicle,
                        const RewardSettings& reward = {});
   // The episode points at the mission held here: an environment stays where it was built.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
 
-  // Starts `mission` (copied; the world is built here unless given).
+  // Starts `mission` (copied; the world is built here unless given, and a given one is copied)
+  // and returns its first observation. A mission that starts the hull in contact is over at
+  // once: the first step then reports the collision.
   Observation reset(const missions::Mission& mission);
   Observation reset(const missions::Mission& mission, const maps::WorldMap& world);
+  // Adds `action` (apply_action) to the held actuator command and steps the episode once. Once
+  // the episode has ended, the vehicle stays where it is and each step reports the end again,
+  // reward included: callers stop at the first step that is terminated or truncated.
   EnvStep step(const Action& action);
   // The increment `action` would apply from here, after the vehicle's limits: what a dataset
   // records, and so what the critics learned to value.
   Action applied_action(const Action& action) const;
 
+  // The episode in flight and its mission (after reset only).
   const missions::Episode& episode() const { return *episode_; }
   const missions::Mission& mission() const { return mission_; }
 

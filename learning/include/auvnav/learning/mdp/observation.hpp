@@ -1,6 +1,6 @@
 // The learned policies' observation: the paper's state (eq. 25-29) in an encoding that learns
 // well, defined once, named and versioned. Every checkpoint and dataset stores the layout's name,
-// version and width, and a policy is never fed another layout (learning/src/observation.cpp,
+// version and width, and a policy is never fed another layout (learning/src/mdp/observation.cpp,
 // docs/learning.md).
 #pragma once
 
@@ -11,6 +11,7 @@
 
 namespace auvnav::learning {
 
+// What names an observation layout in checkpoints, datasets and policy folders.
 struct ObservationLayout {
   const char* name;
   int version;
@@ -32,10 +33,12 @@ constexpr int kActionWidth = 3;
 
 using Observation = std::array<float, kObservationWidth>;
 
+// The kPaperLayout observation of what `p` perceives (p.vehicle and p.target must be set; the
+// first two of p.nearest, if any). Non-finite numbers (a diverged state) are encoded as 0.
 Observation encode_observation(const controllers::Perception& p);
 
-// Throws std::runtime_error unless (name, version, width) is the layout this build encodes;
-// `what` names the file or model being checked.
+// Checks that (name, version, width) is the layout this build encodes; `what` names the file or
+// model being checked. @throws std::runtime_error naming `what` and both layouts otherwise.
 void require_layout(const std::string& name, int version, int width, const std::string& what);
 
 }  // namespace auvnav::learning

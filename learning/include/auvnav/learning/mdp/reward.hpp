@@ -10,6 +10,8 @@
 
 namespace auvnav::learning {
 
+// The reward's constants, as the reward: section of a config names them. No range is checked,
+// here or by the config readers: a negative tau1 or a zero rho_o is taken as given.
 struct RewardSettings {
   // The per-step terms are all penalties, so an episode that ends early looks good unless ending
   // badly costs more than any timeout: the worst step is about -2.7 (raw), 800 of them about
@@ -38,16 +40,19 @@ struct RewardSettings {
 // Every constant by name, as configs spell them (for datasets' and policies' metadata).
 nlohmann::json to_json(const RewardSettings& s);
 
+// One step's reward term by term, each raw (before the scale k), and their scaled sum.
 struct RewardTerms {
   double goal = 0, progress = 0, los = 0, obstacle = 0, pitch_rate = 0, yaw_rate = 0, thrust = 0,
          stern = 0, rudder = 0, collision = 0;
   double total = 0;  // scale * sum
 };
 
-// Tracks the command history eq. 37 needs; one per episode.
+// Tracks the command history eq. 37 needs and the distance the progress term compares with;
+// one per episode.
 class RewardFunction {
  public:
   explicit RewardFunction(const RewardSettings& s = {}) : s_(s) {}
+  // Forgets the episode's history: call at the start of every episode.
   void reset() {
     history_.clear();
     previous_distance_ = -1;
@@ -55,7 +60,8 @@ class RewardFunction {
   const RewardSettings& settings() const { return s_; }
 
   // The reward of arriving in `p` (after the step) with the actuators it shows, `reached` when a
-  // target was captured in the step and `failed` on contact or divergence.
+  // target was captured in the step and `failed` on contact or divergence (p.vehicle and
+  // p.target must be set). Call once a step: it records the step's command and distance.
   RewardTerms operator()(const controllers::Perception& p, bool reached, bool failed);
 
  private:

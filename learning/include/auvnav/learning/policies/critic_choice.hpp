@@ -15,15 +15,18 @@
 
 namespace auvnav::learning {
 
+// A policy folder's critics, frozen, valuing proposals one observation at a time.
 class CriticChoice {
  public:
-  // The critics of a policy folder (critics.pt, written beside actor.pt by train-cql and
-  // train-sac; the network size and count from actor.json). Throws naming the file when there is
-  // none.
+  // The critics of a policy folder (critics.pt, written beside actor.pt by train-sac and by the
+  // offline trainers except for bc; the network size and count from actor.json).
+  // @throws std::runtime_error naming the file when critics.pt is absent or of other sizes, or
+  // when actor.json cannot be read (load_critics).
   explicit CriticChoice(const std::string& policy_dir);
-  // min over the critics of Q(observation, a) for each proposal.
+  // min over the critics of Q(observation, a) for each proposal, in the proposals' order.
   std::vector<float> values(const Observation& observation, const std::vector<Action>& proposals);
-  // The proposal of highest value (the first of equals); at least one proposal.
+  // The proposal of highest value (the first of equals).
+  // @throws std::invalid_argument when there is no proposal.
   Action choose(const Observation& observation, const std::vector<Action>& proposals);
 
  private:

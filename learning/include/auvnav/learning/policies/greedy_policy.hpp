@@ -15,15 +15,19 @@
 
 namespace auvnav::learning {
 
+// An actor's weights in Eigen, for one observation at a time; not thread-safe (one scratch).
 class GreedyPolicy {
  public:
-  // Copies the weights: later training of `actor` does not change this policy.
+  // Copies the weights (a CPU float actor's): later training of `actor` does not change this
+  // policy.
   explicit GreedyPolicy(Actor& actor);
+  // The deterministic action tanh(mean).
   Action act(const Observation& observation);
   // tanh(mean + std * n) with n standard normal from `rng`, std the actor's (its clamp).
   Action sample(const Observation& observation, sim::Rng& rng);
   // The mean action tanh(mean) first, then count - 1 draws as `sample` makes them, from one
-  // forward pass: the proposals a critic chooses among (critic_choice.hpp).
+  // forward pass: the proposals a critic chooses among (critic_choice.hpp). A count below 2
+  // gives the mean action alone.
   std::vector<Action> candidates(const Observation& observation, int count, sim::Rng& rng);
 
  private:

@@ -27,9 +27,15 @@ inline constexpr double kMaxSwitchMargin = 1e9;
 // path with a '/' to another policy folder (e.g. models/x), or a sub-folder of the model folder
 // that is no controller's name; default the folder's select.json ({"among": "...", "margin": m})
 // if it has one, else "actor+pid_apf+sac"; margin, how much more in the critics' units another
-// member must be worth to take over, default the margin of the select.json that gives the
-// members, else 1, chosen for models/iql on validation_dynamic.yaml). Members are built by the
-// registry that builds `select` (Registry::creating), with their default parameters.
+// member must be worth to take over, in [0, kMaxSwitchMargin], default the margin of the
+// select.json that gives the members, else 1, chosen for models/iql on
+// examples/suites/validation_dynamic.yaml; critics, policy folders with critics.pt joined by
+// '+', whose values are averaged, default the model folder, all of one action repeat). Members
+// are built by the registry that builds `select` (Registry::creating), with their default
+// parameters. The factory throws controllers::ConfigError naming the parameter or the file: a
+// select.json without a string `among` or with a margin out of range, fewer than two members or
+// an empty one, `select` among the members, a critics folder without critics.pt, critics of
+// differing action repeats, a member that cannot be built.
 void register_selector_controller(controllers::Registry& registry);
 
 }  // namespace auvnav::learning

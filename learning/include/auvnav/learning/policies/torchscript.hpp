@@ -11,9 +11,10 @@
 
 namespace auvnav::learning {
 
-// Writes `path` atomically. The module carries the observation layout (observation_layout,
-// observation_version, observation_width), action_repeat and the provenance as JSON text
-// (auvnav_metadata), as attributes that Python reads too.
+// Writes `actor` to `path` as a TorchScript module of its greedy action, atomically. The module
+// carries the observation layout (observation_layout, observation_version, observation_width),
+// action_repeat and the provenance as JSON text (auvnav_metadata), as attributes that Python
+// reads too. @throws std::runtime_error naming the file when the write fails.
 void export_torchscript(Actor& actor, int action_repeat, const nlohmann::json& provenance,
                         const std::string& path);
 

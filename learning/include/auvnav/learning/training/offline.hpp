@@ -14,6 +14,9 @@
 
 namespace auvnav::learning {
 
+// An offline training run: what trains (the algorithm, its networks and settings), how the
+// dataset is read, how long and how often it evaluates and checkpoints, and the validation
+// suite it evaluates on.
 struct TrainOfflineConfig {
   std::string source;     // the config file ("" for the defaults)
   std::string algorithm;  // "cql", "iql" or "bc" (the config's `algorithm:` or the command's)
@@ -43,14 +46,21 @@ struct TrainOfflineConfig {
 // Reads an offline training config (docs/learning.md), its base: chain and the overrides;
 // `algorithm` (from the command line; empty: the config's, else cql) names what trains. An
 // empty path gives the defaults (Table 2, CQL's beta 5) and the validation suite installed with
-// auvnav. @throws std::runtime_error naming the file, line and key.
+// auvnav. The validation suite is read here, so that a bad one fails before anything trains.
+// @throws std::runtime_error naming the file, line and key: an unknown key, a value of the wrong
+// type or out of range, another algorithm than the command's, a section of an algorithm that
+// does not train, heads for an algorithm other than cql, a validation suite that cannot be read
+// (missions::MissionError); with an empty path, any --set.
 TrainOfflineConfig load_train_offline_config(const std::string& path,
                                              const std::string& algorithm = "",
                                              const ConfigOverrides& overrides = {});
 
-// Trains into out_dir (checkpoints/, train.csv, eval.csv, policy/) from the dataset file.
-// @throws std::runtime_error naming the file and key when the dataset cannot train this config
-// or a checkpoint was trained otherwise (other dataset, rewards, heads or algorithm).
+// Trains into out_dir (checkpoints/, train.csv, eval.csv, policy/) from the dataset file, to
+// total_updates or Ctrl-C; `start` says whether a checkpoint there is resumed. `command_line`
+// goes into the policy's provenance.
+// @throws std::runtime_error naming the file and key when the dataset cannot be read or cannot
+// train this config (fewer transitions than a batch, a source it does not hold), or a
+// checkpoint was trained otherwise (other dataset, rewards, heads, algorithm or network sizes).
 TrainResult train_offline(const TrainOfflineConfig& config, const std::string& dataset,
                           const std::string& out_dir, Start start, const std::string& command_line);
 

@@ -20,6 +20,8 @@ struct CurriculumStage {
   long episodes = 0;
 };
 
+// An online SAC run: the families it trains and evaluates on, its length and pace, the replay
+// buffer, SAC's networks and settings, and the reward.
 struct TrainSacConfig {
   std::string source;                       // the config file, for messages and provenance
   std::string suite;                        // training scenario family (suite file)
@@ -40,14 +42,20 @@ struct TrainSacConfig {
   RewardSettings reward;
 };
 
-// Reads a training config (docs/learning.md), its base: chain and the overrides.
-// @throws std::runtime_error naming the file, line and key.
+// Reads a training config (docs/learning.md), its base: chain and the overrides. Suite paths are
+// relative to the config's folder; the validation suite defaults to the training suite. Every
+// suite is read here, so that a bad one fails before anything trains.
+// @throws std::runtime_error naming the file, line and key: no suite, an unknown key, a value of
+// the wrong type, a count below 1 (updates_per_step below 0), a suite that cannot be read
+// (missions::MissionError).
 TrainSacConfig load_train_sac_config(const std::string& path,
                                      const ConfigOverrides& overrides = {});
 
-// Trains into `out_dir` (checkpoints/, train.csv, eval.csv, policy/). `command_line` goes into
-// the policy's provenance. @throws std::runtime_error naming the file or key when a suite or a
-// checkpoint cannot serve this config (a checkpoint of other settings is not resumed).
+// Trains into `out_dir` (checkpoints/, train.csv, eval.csv, policy/), to total_env_steps or
+// Ctrl-C; `start` says whether a checkpoint there is resumed. `command_line` goes into the
+// policy's provenance. @throws std::runtime_error naming the file or key when a suite cannot be
+// read, or a checkpoint cannot continue this config: other network sizes or head count, another
+// replay capacity or parallel_envs. Other settings (seed, suite, reward, batch) are not compared.
 TrainResult train_sac(const TrainSacConfig& config, const std::string& out_dir, Start start,
                       const std::string& command_line);
 

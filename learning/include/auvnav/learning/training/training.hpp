@@ -17,6 +17,9 @@ class ActorCritic;  // agents/actor_critic.hpp
 // the newest complete checkpoint in the folder (afresh when there is none).
 enum class Start { kAfresh, kFromCheckpoint };
 
+// What a training run reports: its progress (env_steps, updates and episodes; the offline
+// trainer counts updates only), its wall time over every resumption, the last evaluation's
+// success and collision rates, and whether Ctrl-C stopped it (it resumes from there).
 struct TrainResult {
   long env_steps = 0, updates = 0, episodes = 0;
   double wall_seconds = 0;
@@ -40,7 +43,9 @@ struct LearningRateSchedule {
   std::vector<long> at;
   std::vector<double> actor_lr, critic_lr;
   double final_factor = 0.1;
-  // The rates at update `n` of `total`, from the config's `actor_lr` and `critic_lr`.
+  // The (actor, critic) rates at update `n` of `total`, from the config's `actor_lr` and
+  // `critic_lr`: kSteps the rates of the last `at` <= n (the config's before the first), kCosine
+  // the config's scaled by the cosine at n / total (past the end, final_factor).
   std::pair<double, double> rates(long n, long total, double actor_lr, double critic_lr) const;
 };
 
@@ -51,15 +56,17 @@ struct LearningRateSchedule {
 // a process that trains or benchmarks; memory is still freed at exit.
 void keep_freed_memory_for_reuse();
 
-// Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too.
+// Sets LibTorch's intra-op threads and, when the BLAS is OpenBLAS, its pool too; threads >= 1
+// (LibTorch refuses fewer with c10::Error).
 void set_compute_threads(int threads);
 // A training's `threads` for a model: with one batch shard (SacConfig::batch_shards), LibTorch's
 // own threads; with several, up to one thread a shard, each LibTorch operation single-threaded
 // on its shard's thread (LibTorch's and OpenBLAS's pools would only wait on each other).
 void use_threads(ActorCritic& model, int threads);
 
-// The reward: section of a config file (a training config, or a file with only that section).
-// @throws std::runtime_error naming the file, line and key.
+// The reward: section of a config file (a training config, or a file with only that section),
+// its base: chain merged. @throws std::runtime_error naming the file, line and key: a file that
+// cannot be read or parsed, no reward: section, an unknown key or a value of the wrong type.
 RewardSettings load_reward_config(const std::string& path);
 
 }  // namespace auvnav::learning
