@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include <auvnav/learning/training/training.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "nn/batch_shards.hpp"
 #include "nn/critic_pass.hpp"
 
 namespace {
@@ -121,19 +123,27 @@ BENCHMARK(BM_CqlUpdate)
     ->MinTime(3.0);
 
 // The machine's limit at the critics' shapes, in the same run: (7936 x 128) x (128 x 128), in
-// float32 and in bfloat16.
+// float32 and in bfloat16. With two threads each multiplies its own matrices (LibTorch's own
+// threads single), as the two batch shards of an update do: the two cores' joint rate.
 void BM_PeakMatmul(benchmark::State& state) {
-  learning::set_compute_threads(static_cast<int>(state.range(0)));
-  torch::NoGradGuard guard;
+  const int threads = static_cast<int>(state.range(0));
+  learning::set_compute_threads(1);
   const auto dtype = state.range(1) ? torch::kBFloat16 : torch::kFloat;
-  const torch::Tensor a = torch::randn({7936, 128}).to(dtype),
-                      b = torch::randn({128, 128}).to(dtype);
-  torch::Tensor c = torch::empty({7936, 128}, dtype);
+  struct Product {
+    torch::Tensor a, b, c;
+  };
+  std::vector<Product> products;
+  for (int t = 0; t < threads; ++t)
+    products.push_back({torch::randn({7936, 128}).to(dtype), torch::randn({128, 128}).to(dtype),
+                        torch::empty({7936, 128}, dtype)});
+  const auto multiply = [](Product& p) { torch::mm_out(p.c, p.a, p.b); };
+  learning::BatchShards pool(threads);  // the update's own persistent threads
+  pool.set_threads(threads);
   for (auto _ : state)
-    torch::mm_out(c, a, b);
-  state.counters["GFLOP_per_s"] =
-      benchmark::Counter(2.0 * 7936 * 128 * 128 * static_cast<double>(state.iterations()) / 1e9,
-                         benchmark::Counter::kIsRate);
+    pool.run([&](int k) { multiply(products[static_cast<std::size_t>(k)]); });
+  state.counters["GFLOP_per_s"] = benchmark::Counter(
+      2.0 * 7936 * 128 * 128 * threads * static_cast<double>(state.iterations()) / 1e9,
+      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PeakMatmul)
     ->Args({1, 0})

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -137,6 +138,8 @@ BENCHMARK(BM_BuildHarbour)->Unit(benchmark::kMillisecond);
 // The console's report, keeping each benchmark's real time per iteration (s) for the last line.
 class Recorder : public benchmark::ConsoleReporter {
  public:
+  // Coloured on a terminal only.
+  Recorder() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
   std::map<std::string, double> seconds;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
