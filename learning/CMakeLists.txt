@@ -13,7 +13,7 @@ set(nn src/nn/allocator.cpp src/nn/networks.cpp src/nn/actor_pass.cpp src/nn/cri
 set(agents src/agents/settings.cpp src/agents/actor_heads.cpp src/agents/actor_critic.cpp
            src/agents/algorithm.cpp src/agents/sac.cpp src/agents/cql.cpp src/agents/iql.cpp
            src/agents/behaviour_cloning.cpp)
-set(data src/data/replay.cpp src/data/dataset.cpp src/data/collect.cpp)
+set(data src/data/replay.cpp src/data/dataset.cpp src/data/merge.cpp src/data/collect.cpp)
 set(training src/training/config_reading.cpp src/training/trainer.cpp src/training/evaluation.cpp
              src/training/online.cpp src/training/online_config.cpp src/training/offline_data.cpp
              src/training/offline.cpp src/training/offline_config.cpp)

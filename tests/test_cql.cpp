@@ -149,6 +149,16 @@ TEST(BatchShards, ASettingOfMoreShardsThanRowsIsRefusedByName) {
             std::string::npos);
 }
 
+TEST(TrainOffline, AValidationOfNoEpisodesIsRefusedNamingTheLine) {
+  const fs::path file = fs::temp_directory_path() / "auvnav_no_validation_episodes.yaml";
+  std::ofstream(file) << "total_updates: 10\nvalidation:\n  episodes: 0\n";
+  EXPECT_NE(message_of([&] {
+              load_train_offline_config(file.string());
+            }).find(file.string() + ":3: validation.episodes: 0, expected a whole number >= 1"),
+            std::string::npos);
+  fs::remove(file);
+}
+
 // The hand-written passes against LibTorch's autograd on the same ensemble: Q of B states with
 // M actions each, and the gradients of a random linear function of Q.
 TEST(CriticPass, ForwardAndBackwardEqualAutograd) {

@@ -168,6 +168,13 @@ TEST(Dataset, RefusesMissingKeysWrongShapesNanRewardsAndOtherLayouts) {
   replace_key(path, "rewards", rewards, n, 0);
   expect_refused(path, "key 'rewards' row 3 is not finite");
 
+  // A transition credited to a source that is not its episode's (an offline trainer indexes its
+  // per-source tables by it).
+  Dataset foreign = d;
+  foreign.step_sources[2] = 7;
+  write_dataset(path, foreign);
+  expect_refused(path, "key 'infos/source' or 'infos/episode_id' row 2 is not its episode's");
+
   write_dataset(path, d);
   {
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);

@@ -163,6 +163,20 @@ void require_finite(const std::string& path, const std::string& key, const std::
                                " is not finite (" + std::to_string(v[i]) + ")");
 }
 
+// Each transition's infos/source and infos/episode_id are its episode's: the offline trainer
+// indexes per-source tables by the former.
+void require_rows_match_episodes(const std::string& path, const Dataset& d) {
+  for (const DatasetEpisode& e : d.episodes)
+    for (std::int64_t row = e.first; row < e.first + e.steps; ++row) {
+      const auto r = static_cast<std::size_t>(row);
+      if (d.step_sources[r] != e.source || d.episode_ids[r] != e.id)
+        throw std::runtime_error(path + ": key 'infos/source' or 'infos/episode_id' row " +
+                                 std::to_string(row) + " is not its episode's (episode " +
+                                 std::to_string(e.id) + ", source " + std::to_string(e.source) +
+                                 ")");
+    }
+}
+
 }  // namespace
 
 void Dataset::append_episode(const Dataset& from, const DatasetEpisode& e) {
@@ -375,12 +389,15 @@ Dataset read_dataset(const std::string& path) {
   require_rows(path, "episodes/steps", rows, e);
   std::int64_t next_row = 0;
   for (std::size_t i = 0; i < id.size(); ++i) {
-    if (first[i] != next_row || steps[i] < 1 || source[i] < 0 ||
-        source[i] >= static_cast<std::int32_t>(d.sources.size()))
+    if (first[i] != next_row || steps[i] < 1)
       throw std::runtime_error(path + ": episodes row " + std::to_string(i) +
                                " does not continue the transitions (first " +
                                std::to_string(first[i]) + ", expected " + std::to_string(next_row) +
                                ")");
+    if (source[i] < 0 || source[i] >= static_cast<std::int32_t>(d.sources.size()))
+      throw std::runtime_error(path + ": key 'episodes/source' row " + std::to_string(i) + " is " +
+                               std::to_string(source[i]) + ", expected a source index 0 to " +
+                               std::to_string(d.sources.size() - 1) + " (metadata 'sources')");
     next_row += steps[i];
     d.episodes.push_back(
         {id[i], source[i], task[i], status[i], success[i] != 0, ret[i], first[i], steps[i]});
@@ -388,86 +405,8 @@ Dataset read_dataset(const std::string& path) {
   if (next_row != static_cast<std::int64_t>(n))
     throw std::runtime_error(path + ": the episodes cover " + std::to_string(next_row) +
                              " transitions of " + std::to_string(n));
+  require_rows_match_episodes(path, d);
   return d;
-}
-
-Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names) {
-  if (parts.empty()) throw std::runtime_error("merge: no datasets given");
-  auto collection = [](const Dataset& d) {
-    const nlohmann::json& m = d.metadata;
-    return nlohmann::json{{"suite", m.value("suite", "")},
-                          {"seed", m.value("seed", nlohmann::json())},
-                          {"controllers", m.value("controllers", nlohmann::json())},
-                          {"episodes", m.value("episodes", nlohmann::json())},
-                          {"reward", m.value("reward", nlohmann::json())}};
-  };
-  bool shards = true;
-  for (const Dataset& d : parts) {
-    shards = shards && collection(d) == collection(parts.front()) && d.metadata.contains("shard");
-    if (d.metadata.value("reward", nlohmann::json()) !=
-        parts.front().metadata.value("reward", nlohmann::json()))
-      throw std::runtime_error("merge: " + names[static_cast<std::size_t>(&d - parts.data())] +
-                               " was collected with other reward constants than " + names.front());
-  }
-  Dataset out;
-  out.metadata = parts.front().metadata;
-  out.metadata.erase("shard");
-  out.metadata["merged_from"] = names;
-  if (shards) {
-    std::map<std::int64_t, std::pair<const Dataset*, const DatasetEpisode*>> by_id;
-    for (std::size_t p = 0; p < parts.size(); ++p)
-      for (const DatasetEpisode& e : parts[p].episodes)
-        if (!by_id.emplace(e.id, std::make_pair(&parts[p], &e)).second)
-          throw std::runtime_error("merge: episode " + std::to_string(e.id) + " is in " + names[p] +
-                                   " and in an earlier file (the same shard twice?)");
-    // Every shard of the collection once, or the merge is not the collection.
-    const int count = parts.front().metadata.at("shard").at(1).get<int>();
-    std::vector<int> seen(static_cast<std::size_t>(count), 0);
-    nlohmann::json skipped = nlohmann::json::array();  // {task, controller}, as collect lists them
-    for (const Dataset& d : parts) {
-      const nlohmann::json& shard = d.metadata.at("shard");
-      if (shard.at(1).get<int>() != count)
-        throw std::runtime_error("merge: " + names[static_cast<std::size_t>(&d - parts.data())] +
-                                 " is a shard of " + shard.at(1).dump() + ", " + names.front() +
-                                 " of " + std::to_string(count));
-      ++seen.at(shard.at(0).get<std::size_t>());
-      for (const auto& e : d.metadata.value("skipped_episodes", nlohmann::json::array()))
-        skipped.push_back(e);
-    }
-    for (int k = 0; k < count; ++k)
-      if (seen[static_cast<std::size_t>(k)] != 1)
-        throw std::runtime_error("merge: shard " + std::to_string(k) + "/" + std::to_string(count) +
-                                 " is given " + std::to_string(seen[static_cast<std::size_t>(k)]) +
-                                 " times (each shard exactly once)");
-    // Sources in the collection's order, as an unsharded run lists them.
-    out.sources = parts.front().metadata.value("controllers", std::vector<std::string>());
-    const auto order = [&](const nlohmann::json& e) {
-      const auto name = e.at("controller").get<std::string>();
-      return std::make_pair(
-          e.at("task").get<int>(),
-          std::find(out.sources.begin(), out.sources.end(), name) - out.sources.begin());
-    };
-    std::sort(skipped.begin(), skipped.end(),
-              [&](const auto& a, const auto& b) { return order(a) < order(b); });
-    out.metadata["skipped_episodes"] = skipped;
-    for (const auto& [id, where] : by_id)
-      out.append_episode(*where.first, *where.second);
-    return out;
-  }
-  std::int64_t offset = 0;
-  nlohmann::json collections = nlohmann::json::array();
-  for (const Dataset& d : parts) {
-    std::int64_t top = -1;
-    for (DatasetEpisode e : d.episodes) {
-      top = std::max(top, e.id);
-      e.id += offset;
-      out.append_episode(d, e);
-    }
-    offset += top + 1;
-    collections.push_back(collection(d));
-  }
-  out.metadata["collections"] = collections;
-  return out;
 }
 
 std::vector<SourceSummary> summarize_dataset(const Dataset& d) {

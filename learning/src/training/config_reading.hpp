@@ -64,6 +64,10 @@ inline void read_validation(const YAML::Node& root, const std::string& path, std
   read(v, "suite", file, path);
   if (!file.empty()) suite = (std::filesystem::path(path).parent_path() / file).string();
   read(v, "episodes", episodes, path);
+  if (episodes < 1)
+    throw std::runtime_error(path + ":" + std::to_string(v["episodes"].Mark().line + 1) +
+                             ": validation.episodes: " + std::to_string(episodes) +
+                             ", expected a whole number >= 1");
 }
 
 }  // namespace auvnav::learning::detail

@@ -66,7 +66,8 @@ Dataset read_dataset(const std::string& path);
 // different collections are concatenated in order, episode ids renumbered after the previous.
 // `names` holds one name a part (its file), for the messages and the metadata's merged_from.
 // @throws std::runtime_error when `parts` is empty, when two parts were priced with other reward
-// constants, or, for shards, when an episode id or a shard comes twice or a shard is missing.
+// constants, or, for shards, when an episode id or a shard comes twice or a shard is missing;
+// std::invalid_argument when `names` does not hold one name a part.
 Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names);
 
 // The same episodes as transitions of `repeat` steps each, for a policy that holds each decision
