@@ -88,6 +88,13 @@ add_test(NAME cli_plan_mission
          COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/plan)
 set_tests_properties(cli_plan_benchmark_log_parses cli_plan_mission PROPERTIES LABELS cli)
+# map build -> map info --json on a mission's wall (.bt and .ot); cut, foreign and missing map
+# files and a wrong extension refused by name.
+add_test(NAME cli_map
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/missions/wall_window_sonar.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/map)
+set_tests_properties(cli_map PROPERTIES LABELS cli)
 
 add_test(NAME cli_compare_and_figures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_compare_plots.sh $<TARGET_FILE:auvnav_cli>

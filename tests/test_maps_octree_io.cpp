@@ -1,6 +1,7 @@
 // OctoMap files: round trips, the writeBinary() pruning trap, and bad files refused by name.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,22 @@ TEST(OctreeIo, MissingGarbageAndForeignFilesAreRefusedByName) {
   std::ofstream(scratch("map.xyz")) << "1 2 3\n";
   EXPECT_THROW(load_octree(scratch("map.xyz")), std::runtime_error);
   EXPECT_THROW(save_octree(unpruned_cube(), scratch("map.xyz")), std::runtime_error);
+}
+
+// A file cut in half is refused, .ot as .bt (OctoMap's .ot reader stops quietly at its end).
+TEST(OctreeIo, AFileCutInHalfIsRefusedByName) {
+  for (const char* name : {"cut.bt", "cut.ot"}) {
+    save_octree(unpruned_cube(), scratch(name));
+    std::ifstream in(scratch(name), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(scratch(name), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    try {
+      load_octree(scratch(name));
+      ADD_FAILURE() << name << " loaded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

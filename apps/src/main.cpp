@@ -16,6 +16,7 @@
 #include "compare_command.hpp"
 #include "dataset_commands.hpp"
 #include "learning_commands.hpp"
+#include "map_commands.hpp"
 #include "output.hpp"
 #include "plan_command.hpp"
 #include "process_group.hpp"
@@ -147,6 +148,8 @@ int main(int argc, char** argv) {
   auvnav::apps::add_dataset_commands(app, collect_options, dataset_options);
   auvnav::apps::SweepOptions sweep_options;
   auvnav::apps::add_sweep_command(app, sweep_options);
+  auvnav::apps::MapOptions map_options;
+  auvnav::apps::add_map_commands(app, map_options);
   auto* version = app.add_subcommand("version", "Print the versions of auvnav and its libraries");
   CLI11_PARSE(app, argc, argv);
 
@@ -158,6 +161,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
     if (app.got_subcommand("plot")) return auvnav::apps::run_plot_command(plot_dir);
+    if (const int rc = auvnav::apps::run_map_commands(app, map_options); rc >= 0) return rc;
     auvnav::learning::keep_freed_memory_for_reuse();
     std::string command_line;
     for (int i = 0; i < argc; ++i)

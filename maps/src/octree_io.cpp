@@ -1,4 +1,6 @@
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +14,17 @@ namespace {
 
 std::runtime_error file_error(const std::filesystem::path& path, const std::string& what) {
   return std::runtime_error(path.string() + ": " + what);
+}
+
+// The node count an .ot file's header announces ("size N" before "data"), or -1 without one.
+long ot_header_size(std::istream& in) {
+  std::string line;
+  long size = -1;
+  while (std::getline(in, line) && line != "data")
+    if (line.rfind("size ", 0) == 0) size = std::atol(line.c_str() + 5);
+  in.clear();
+  in.seekg(0);
+  return size;
 }
 
 }  // namespace
@@ -41,8 +54,14 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path) 
     if (header.rfind("# Octomap OcTree file", 0) != 0) {
       throw file_error(path, "not an OctoMap tree file (.ot): the header did not parse");
     }
+    const long announced = ot_header_size(in);
     std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
     if (!tree) throw file_error(path, "not an OctoMap tree file (.ot): the data did not parse");
+    // OctoMap's reader goes on quietly past the end of a cut file: the stream and the header's
+    // node count tell.
+    if (!in || announced < 0 || static_cast<long>(tree->size()) != announced)
+      throw file_error(path, "OctoMap tree file (.ot) cut short: it ends before the " +
+                                 std::to_string(announced) + " nodes its header announces");
     auto* occupancy = dynamic_cast<octomap::OcTree*>(tree.get());
     if (!occupancy) {
       throw file_error(path, "holds an octree of type " + tree->getTreeType() +
@@ -67,6 +86,34 @@ void save_octree(const octomap::OcTree& tree, const std::filesystem::path& path)
   }
   if (!ok) throw file_error(path, "OctoMap could not serialize the tree");
   sim::write_file_atomically(path, out.str());
+}
+
+OctreeSummary summarize_octree(const octomap::OcTree& tree) {
+  OctreeSummary s;
+  s.resolution = tree.getResolution();
+  s.depth = tree.getTreeDepth();
+  s.leaves = tree.getNumLeafNodes();
+  s.memory_bytes = tree.memoryUsage();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    ++s.occupied_leaves;
+    // A leaf at depth d stands for 2^(depth - d) finest cells along each axis.
+    const std::uint64_t edge = std::uint64_t{1} << (s.depth - it.getDepth());
+    s.occupied_cells += edge * edge * edge;
+    const Vec3 centre(it.getX(), it.getY(), it.getZ());
+    const Vec3 half = Vec3::Constant(0.5 * it.getSize());
+    lo = lo.cwiseMin(centre - half);
+    hi = hi.cwiseMax(centre + half);
+  }
+  if (s.occupied_leaves > 0) s.occupied = Bounds{lo, hi};
+  if (s.leaves > 0) {  // OctoMap's own extent; an empty tree has none
+    double x = 0, y = 0, z = 0;
+    tree.getMetricSize(x, y, z);
+    s.metric_size = Vec3(x, y, z);
+  }
+  return s;
 }
 
 }  // namespace auvnav::maps
