@@ -1,11 +1,19 @@
 // ompl_los: plans a global path through every mission target on the static map with OMPL, then
 // follows it with 3-D LOS path-following guidance (a lookahead point on the path, segments
-// switched by along-track progress, so no waypoint is orbited), through the same local layer as
-// pid_apf, in which static obstacles push only when close (the plan has dealt with them; they
-// guard its corners). Replans from where the vehicle is when it strays from the path.
+// switched by along-track progress, so no waypoint is orbited); each leg runs on past its
+// target, so that the vehicle flies through it rather than toward it. Each leg's plan is checked
+// before it is flown: the vehicle's own model, flown by the same guidance and autopilot from the
+// state it will have, must capture the target keeping `rollout_margin` of water; the first plan of
+// a ladder of safety margins that does is kept. Moving obstacles near the vehicle are avoided by
+// the APF local layer, static ones guard its corners. It replans from where the vehicle is when it
+// strays from the path or passes a target.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <auvnav/controllers/apf_tracker.hpp>
 #include <auvnav/controllers/registry.hpp>
@@ -18,12 +26,24 @@ class OmplLos final : public Controller {
  public:
   explicit OmplLos(const Parameters& p)
       : tracker_(p),
-        plan_time_(p.number_in("plan_time", 0.5, 0.001, 600.0)),
+        plan_time_(p.number_in("plan_time", 10.0, 0.001, 600.0)),
+        plan_iterations_(static_cast<unsigned>(p.number_in("plan_iterations", 20000, 0, 1e9))),
         lookahead_(p.number_in("path_lookahead", 8.0, 0.5, 100.0)),
         stray_(p.number_in("stray_distance", 6.0, 1.0, 1000.0)),
-        handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)) {
+        rollout_margin_(p.number_in("rollout_margin", 0.3, 0.0, 20.0)),
+        handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)),
+        recheck_every_(static_cast<int>(p.number_in("recheck_every", 50, 1, 1e6))) {
     settings_.planner = p.text("planner", settings_.planner);
-    settings_.safety_margin = p.number_in("plan_margin", settings_.safety_margin, 0.0, 50.0);
+    const double margin = p.number_in("plan_margin", 1.5, 0.0, 50.0);
+    const double lowest = p.number_in("min_plan_margin", 0.0, 0.0, 50.0);
+    if (lowest > margin)
+      throw ConfigError("parameter 'min_plan_margin' = " + std::to_string(lowest) +
+                        ": expected at most plan_margin (" + std::to_string(margin) + ")");
+    // The ladder: the preferred margin, one wider, then narrower ones down to the lowest.
+    std::vector<double> margins = {margin, margin + 0.5};
+    for (double m = margin - 0.5; m > lowest - 1e-9; m -= 0.5)
+      margins.push_back(m);
+    if (margins.back() > lowest + 1e-9) margins.push_back(lowest);
     settings_.max_flight_path_angle =
         p.number_in("max_flight_path_angle", settings_.max_flight_path_angle, 0.05, 1.4);
     settings_.waypoint_spacing =
@@ -31,6 +51,14 @@ class OmplLos final : public Controller {
     // 5.5 m: the full-rudder turning circle is 9.0 m across at 1.5 m/s (auvnav trial turn), and
     // the autopilot turns at less than full rudder.
     settings_.turning_radius = p.number_in("turning_radius", 5.5, 0.0, 100.0);
+    // Then the same margins with wider curves, followed more tightly.
+    const double wide = p.number_in("wide_turning_radius", 7.5, 0.0, 100.0);
+    const double tight = p.number_in("tight_lookahead", 5.0, 0.5, 100.0);
+    for (const auto& [radius, lookahead] :
+         {std::pair{settings_.turning_radius, lookahead_}, std::pair{wide, tight}}) {
+      for (const double m : margins)
+        styles_.push_back({m, radius, lookahead});
+    }
     settings_.attempts = static_cast<int>(p.number_in("plan_attempts", 8, 1, 1000));
     settings_.seed = static_cast<std::uint64_t>(p.number_in("plan_seed", 1, 0, 1e15));
     settings_.parameters = p.passthrough("ompl.");
@@ -55,90 +83,279 @@ class OmplLos final : public Controller {
   void reset(const MissionContext& context) override {
     context_ = context;
     tracker_.reset(context.vehicle ? context.vehicle->control_step() : 0.1);
-    planner_.reset();
-    path_.clear();
-    leg_end_.clear();
+    planners_.clear();
+    legs_.clear();
     segment_ = 0;
+    plans_ = 0;
+    unchecked_legs_ = 0;
+    fresh_plan_wanted_ = false;
+    mode_ = "path";
   }
 
-  void on_target(int) override { tracker_.new_goal(); }
+  std::string episode_note() const override {
+    std::string note = std::to_string(plans_) + " plans";
+    if (unchecked_legs_ > 0)
+      note += ", " + std::to_string(unchecked_legs_) + " legs without a plan that flies";
+    return note + ", last step " + mode_;
+  }
+
+  void on_target(int index) override {
+    tracker_.new_goal();
+    segment_ = 0;
+    // A leg no plan flew from the predicted arrival is planned again from the real one.
+    const std::size_t i = static_cast<std::size_t>(index);
+    fresh_plan_wanted_ = i < legs_.size() && !legs_[i].checked;
+  }
 
   sim::ActuatorCommand act(const Perception& p) override {
     const Vec3& here = p.vehicle->position;
-    // Close to a target in open water the path has done its work: the local layer takes the
-    // vehicle in, as pid_apf does (a late handover at the path's end leaves it orbiting).
-    if ((p.target->position - here).norm() < handover_ && in_open_water(here, p.target->position))
-      return tracker_.track(p, p.target->position, true, p.target->speed);
-    if (path_.empty()) plan_from(here, p.vehicle->yaw, p.target_index);
+    if (legs_.empty() || fresh_plan_wanted_ || (p.step % recheck_every_ == 0 && !still_flies(p)))
+      plan_from(p);
+    // A leg that flies is flown as it was checked: the moving obstacles' known tracks were part
+    // of the check. A leg no plan flew has the local layer's guards: static obstacles within
+    // `static_influence` of its path, and what moves.
+    const bool checked = legs_[static_cast<std::size_t>(p.target_index)].checked;
+    // Close to a target in open water on a leg that flies, the path has done its work: the local
+    // layer takes the vehicle in, as pid_apf does (its guards against orbiting a target hold
+    // under a current).
+    if (checked && handing_over(here, *p.target)) {
+      mode_ = "handover";
+      Perception q = p;
+      q.nearest = &nothing_;
+      return tracker_.track(q, p.target->position, true, p.target->speed);
+    }
     PathFollowing f = follow(here, p.target_index);
-    if (f.cross_track > stray_) {
-      plan_from(here, p.vehicle->yaw, p.target_index);
+    if (f.cross_track > stray_ || passed(here, p.target_index)) {
+      plan_from(p);
       f = follow(here, p.target_index);
     }
-    // On the leg's last lookahead the target itself is the aim, with the guards against
-    // orbiting it that a target gets.
-    if (f.at_end)
-      return tracker_.track(p, p.target->position, true, p.target->speed,
-                            ApfTracker::Avoid::static_close);
-    // Nothing moving near: the path is flyable as planned, steered at by LOS alone.
-    if (!tracker_.moving_near(p)) return tracker_.steer(p, f.aim, p.target->speed);
+    if (legs_[static_cast<std::size_t>(p.target_index)].checked) {
+      mode_ = "path";
+      return tracker_.steer(p, f.aim, p.target->speed);
+    }
+    mode_ = "path, guarded";
     return tracker_.track(p, f.aim, false, p.target->speed, ApfTracker::Avoid::static_close);
   }
 
  private:
-  // Plans the remaining legs (from the vehicle through targets[first..]); a leg the planner
-  // cannot solve in time is flown straight, with the APF layer avoiding what moves.
-  void plan_from(const Vec3& from, double from_heading, int first) {
-    if (!planner_ && context_.map) planner_ = planners::make_ompl_planner(*context_.map, settings_);
-    path_.assign(1, from);
-    leg_end_.assign(context_.targets->size(), 0);
-    Vec3 a = from;
-    double heading = from_heading;
-    for (std::size_t i = static_cast<std::size_t>(first); i < context_.targets->size(); ++i) {
-      const Vec3 b = (*context_.targets)[i].position;
-      planners::PlanResult r;
-      if (planner_) r = planner_->plan({a, b, plan_time_, heading});
-      const Vec3 straight = b - a;
-      heading = r.ok() ? r.end_heading : std::atan2(straight.y(), straight.x());
-      if (r.ok() && r.waypoints.size() >= 2)
-        path_.insert(path_.end(), r.waypoints.begin() + 1, r.waypoints.end());
-      else
-        path_.push_back(b);
-      leg_end_[i] = path_.size() - 1;  // the target's point
-      a = b;
+  // Where the vehicle will be, as the plan check flies it: its state, its guidance's state and
+  // the path segment it follows.
+  // How a leg may be planned and followed, in the order tried.
+  struct Style {
+    double margin, turning_radius, lookahead;
+  };
+  struct Leg {
+    std::vector<Vec3> points;
+    double lookahead = 0;  // m, of the LOS guidance that follows it
+    bool checked = false;  // flown in advance to its target
+  };
+  struct Prediction {
+    sim::VehicleState state;
+    ApfTracker tracker;
+    std::size_t segment = 0;
+    int step = 0;  // of the mission
+  };
+
+  struct Outcome {
+    explicit Outcome(Prediction from) : end(std::move(from)) {}
+    bool captured = false;
+    double clearance = std::numeric_limits<double>::infinity();  // the hull's, static world, m
+    Prediction end;
+    bool flies(double margin) const { return captured && clearance >= margin; }
+    bool better_than(const Outcome& o) const {
+      return captured != o.captured ? captured : clearance > o.clearance;
     }
-    for (int i = 0; i < first; ++i)
-      leg_end_[static_cast<std::size_t>(i)] = 0;
+  };
+
+  // Plans the remaining legs (from the vehicle through targets[first..]), leg by leg from the
+  // predicted state at the previous target's capture. A leg no plan flies is flown by the best
+  // one (or straight, when none was found), with the APF layer avoiding what moves.
+  void plan_from(const Perception& p) {
+    ++plans_;
+    fresh_plan_wanted_ = false;
+    const int first = p.target_index;
+    const std::vector<Target>& targets = *context_.targets;
+    current_ = p.ground_velocity - sim::ground_velocity(*p.vehicle, Vec3::Zero());
+    legs_.assign(targets.size(), {});
+    Prediction at{*p.vehicle, tracker_, 0, p.step};
+    Vec3 from = p.vehicle->position;
+    double heading = p.vehicle->yaw;
+    for (std::size_t i = static_cast<std::size_t>(first); i < targets.size(); ++i) {
+      const Vec3 goal = targets[i].position;
+      Leg leg{run_on({from, goal}, lookahead_), lookahead_};  // straight, if nothing flies
+      double end_heading = std::atan2(goal.y() - from.y(), goal.x() - from.x());
+      std::optional<Outcome> best;
+      for (const Style& style : context_.map ? styles_ : std::vector<Style>{}) {
+        const planners::PlanResult r =
+            planner(style).plan({from, goal, plan_time_, heading, plan_iterations_});
+        if (!r.ok() || r.waypoints.size() < 2) continue;
+        Leg candidate{run_on(r.waypoints, style.lookahead), style.lookahead};
+        const Outcome o = predict(candidate, at, i);
+        if (!best || o.better_than(*best)) best = o, leg = candidate, end_heading = r.end_heading;
+        if (o.flies(rollout_margin_)) break;
+      }
+      if (!best) best = predict(leg, at, i);
+      leg.checked = best->flies(rollout_margin_);
+      if (!leg.checked) ++unchecked_legs_;
+      legs_[i] = std::move(leg);
+      at = best->captured ? best->end : arrival(goal, end_heading, best->end.step);
+      at.segment = 0;
+      at.tracker.new_goal();  // as on_target() does
+      from = goal;
+      heading = end_heading;
+    }
     segment_ = 0;
   }
 
-  // Whether the straight segment keeps the planning clearance from every static obstacle.
-  bool in_open_water(const Vec3& a, const Vec3& b) const {
-    if (!context_.map) return true;
-    const double keep = planners::planning_radius(settings_.safety_margin);
-    return maps::holds_along(
-        a, b, 0.5, [&](const Vec3& q) { return context_.map->static_clearance(q) >= keep; });
+  // Flies `leg` from `at` with the vehicle's model, the guidance and the autopilot, in the
+  // current measured at planning time, as act() will fly it, until target i is captured, passed,
+  // strayed from (act() would replan there), or the hull comes within the rollout margin of a
+  // static obstacle.
+  Outcome predict(const Leg& leg, const Prediction& at, std::size_t i) const {
+    const std::vector<Vec3>& path = leg.points;
+    Outcome out(at);
+    if (!context_.vehicle) return out.captured = true, out;  // no model: nothing to check
+    const std::size_t target_point = path.size() - 2;
+    const Target& target = (*context_.targets)[i];
+    Prediction& s = out.end;
+    double length = 0.0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k)
+      length += (path[k + 1] - path[k]).norm();
+    const sim::Remus100& model = *context_.vehicle;
+    const int steps = static_cast<int>((length / 0.8 + 60.0) / model.control_step());
+    const std::vector<maps::NearbyObstacle> none;  // the static world is the map's business
+    Perception q;
+    q.nearest = &none;
+    q.map = context_.map;
+    q.target = &target;
+    q.target_index = static_cast<int>(i);
+    for (int k = 0; k < steps; ++k) {
+      q.vehicle = &s.state;
+      q.ground_velocity = sim::ground_velocity(s.state, current_);
+      q.step = s.step;
+      sim::ActuatorCommand command;
+      if (handing_over(s.state.position, target)) {
+        command = s.tracker.track(q, target.position, true, target.speed);
+      } else {
+        const PathFollowing f =
+            follow_path(path, s.segment, path.size() - 2, s.state.position, leg.lookahead);
+        if (f.cross_track > stray_) return out;  // act() would replan here
+        command = s.tracker.steer(q, f.aim, target.speed);
+      }
+      ++s.step;
+      sim::StepInputs inputs;
+      inputs.current_ned = current_;
+      const sim::StepResult r = model.step(s.state, command, inputs);
+      if (r.status != sim::StepStatus::ok) return out;
+      s.state = r.state;
+      out.clearance = std::min(out.clearance, hull_clearance(s.state));
+      if (out.clearance < rollout_margin_) return out;
+      const double to_target = (target.position - s.state.position).norm();
+      if (to_target <= target.capture_radius) return out.captured = true, out;
+      if (s.segment >= target_point && to_target > 2 * target.capture_radius + 1) return out;
+    }
+    return out;
   }
 
-  // The first segment of target `index`'s leg: the one that starts at the previous target.
-  std::size_t first_segment(int index) const {
-    return index > 0 ? leg_end_[static_cast<std::size_t>(index - 1)] : 0;
+  // The state of a vehicle at `where`, cruising on `heading`: where the plan check starts a leg
+  // whose previous one no plan flew.
+  Prediction arrival(const Vec3& where, double heading, int step) const {
+    Prediction p{sim::VehicleState{}, tracker_, 0, step};
+    p.state.position = where;
+    p.state.yaw = heading;
+    p.state.velocity[0] = 1.5;
+    return p;
+  }
+
+  // The path with a point `lookahead` past its end along its last segment: the aim runs on
+  // through the target.
+  static std::vector<Vec3> run_on(std::vector<Vec3> path, double lookahead) {
+    const Vec3 d = path.back() - path[path.size() - 2];
+    path.push_back(path.back() +
+                   lookahead * (d.norm() > 1e-9 ? Vec3(d.normalized()) : Vec3::UnitX()));
+    return path;
+  }
+
+  // The hull's distance to the world at the state's time (the moving spheres where their known
+  // tracks put them): its capsule's axis sampled every 0.35 m or closer (5 points on the REMUS
+  // 100's 1.6 m), the nearest surface from each, less the hull's radius.
+  double hull_clearance(const sim::VehicleState& s) const {
+    if (!context_.map) return std::numeric_limits<double>::infinity();
+    const maps::Capsule hull = maps::hull_capsule(s, context_.vehicle->parameters());
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 4; ++k) {
+      const Vec3 q = hull.a + 0.25 * k * (hull.b - hull.a);
+      least = std::min(least, context_.map->static_clearance(q));
+      for (const maps::MovingSphere& m : context_.map->moving()) {
+        const maps::Sphere now = m.at(s.time);
+        least = std::min(least, (q - now.center).norm() - now.radius);
+      }
+    }
+    return least - hull.radius;
+  }
+
+  planners::Planner& planner(const Style& style) {
+    std::unique_ptr<planners::Planner>& slot = planners_[{style.margin, style.turning_radius}];
+    if (!slot) {
+      planners::OmplPlannerSettings s = settings_;
+      s.safety_margin = style.margin;
+      s.turning_radius = style.turning_radius;
+      slot = planners::make_ompl_planner(*context_.map, s);
+    }
+    return *slot;
+  }
+
+  // Whether the current leg, flown in advance from here, still captures its target: the current
+  // and the moving obstacles may have changed the prediction.
+  bool still_flies(const Perception& p) const {
+    const std::size_t i = static_cast<std::size_t>(p.target_index);
+    if (!legs_[i].checked) return true;  // nothing better was found; replanning is for strays
+    return predict(legs_[i], {*p.vehicle, tracker_, segment_, p.step}, i).flies(rollout_margin_);
+  }
+
+  // Whether the target is within `handover_distance` with open water (the planning clearance of
+  // the preferred margin from every static obstacle) on the straight way to it.
+  bool handing_over(const Vec3& here, const Target& target) const {
+    if ((target.position - here).norm() >= handover_) return false;
+    if (!context_.map) return true;
+    const double keep = planners::planning_radius(styles_.front().margin);
+    return maps::holds_along(here, target.position, 0.5, [&](const Vec3& q) {
+      return context_.map->static_clearance(q) >= keep;
+    });
+  }
+
+  // Whether the vehicle went on past target `index` without capturing it (the path's projection
+  // is beyond the target's point and the target falls behind).
+  bool passed(const Vec3& here, int index) const {
+    const Target& t = (*context_.targets)[static_cast<std::size_t>(index)];
+    return segment_ + 2 >= legs_[static_cast<std::size_t>(index)].points.size() &&
+           (t.position - here).norm() > 2 * t.capture_radius + 1;
   }
 
   PathFollowing follow(const Vec3& here, int target) {
-    const std::size_t last = leg_end_[static_cast<std::size_t>(target)] - 1;
-    segment_ = std::max(segment_, first_segment(target));
-    return follow_path(path_, segment_, last, here, lookahead_);
+    const Leg& leg = legs_[static_cast<std::size_t>(target)];
+    return follow_path(leg.points, segment_, leg.points.size() - 2, here, leg.lookahead);
   }
 
   ApfTracker tracker_;
   planners::OmplPlannerSettings settings_;
-  double plan_time_, lookahead_, stray_, handover_;
+  std::vector<Style> styles_;
+  double plan_time_;
+  unsigned plan_iterations_;
+  double lookahead_, stray_, rollout_margin_, handover_;
+  int recheck_every_;
   MissionContext context_;
-  std::unique_ptr<planners::Planner> planner_;
-  std::vector<Vec3> path_;
-  std::vector<std::size_t> leg_end_;  // index in path_ of each target's point
-  std::size_t segment_ = 0;
+  std::map<std::pair<double, double>, std::unique_ptr<planners::Planner>> planners_;
+  Vec3 current_ = Vec3::Zero();  // the water's velocity, measured when the plan was made
+  // Each target's leg: from the previous target (or where the plan was made) through the target
+  // and on past it; the legs of targets already reached are empty.
+  std::vector<Leg> legs_;
+  const std::vector<maps::NearbyObstacle> nothing_;  // the local layer's view on a checked leg
+  std::size_t segment_ = 0;                          // into the current target's leg
+  int plans_ = 0;
+  int unchecked_legs_ = 0;
+  bool fresh_plan_wanted_ = false;
+  const char* mode_ = "path";
 };
 
 }  // namespace

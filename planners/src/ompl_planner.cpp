@@ -10,6 +10,7 @@
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -120,7 +121,7 @@ class OmplPlanner final : public Planner {
     set(start.get(), r.start);
     set(goal.get(), r.goal);
     pdef->setStartAndGoalStates(start, goal);
-    status = solve(si, pdef, r.time_budget, seed, out);
+    status = solve(si, pdef, r, seed, out);
     std::vector<Vec3> pts;
     if (status != ob::PlannerStatus::EXACT_SOLUTION &&
         status != ob::PlannerStatus::APPROXIMATE_SOLUTION)
@@ -134,7 +135,7 @@ class OmplPlanner final : public Planner {
 
   // Runs the configured planner on the problem within the budget, timing it into `out`.
   ob::PlannerStatus solve(const ob::SpaceInformationPtr& si,
-                          const std::shared_ptr<ob::ProblemDefinition>& pdef, double budget,
+                          const std::shared_ptr<ob::ProblemDefinition>& pdef, const PlanRequest& r,
                           std::uint64_t seed, PlanResult& out) const {
     if (s_.objective == "clearance")
       pdef->setOptimizationObjective(std::make_shared<ob::MaximizeMinClearanceObjective>(si));
@@ -155,10 +156,10 @@ class OmplPlanner final : public Planner {
     // them to the problem only when they return, so "first solution" watches the callback.
     const ob::PlannerTerminationCondition found(
         [&] { return first >= 0 || pdef->hasExactSolution(); });
-    const ob::PlannerTerminationCondition ptc =
-        s_.stop_at_first_solution
-            ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(budget), found)
-            : ob::timedPlannerTerminationCondition(budget);
+    ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(r.time_budget);
+    if (s_.stop_at_first_solution) ptc = ob::plannerOrTerminationCondition(ptc, found);
+    ob::IterationTerminationCondition iterations(r.iteration_budget);
+    if (r.iteration_budget > 0) ptc = ob::plannerOrTerminationCondition(ptc, iterations);
     const ob::PlannerStatus status = planner->solve(ptc);
     out.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
     out.first_solution_time = first >= 0 ? first : out.planning_time;

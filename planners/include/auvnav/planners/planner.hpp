@@ -28,6 +28,10 @@ struct PlanRequest {
   Vec3 goal = Vec3::Zero();
   double time_budget = 1.0;    // s of planning (simplification not included)
   double start_heading = 0.0;  // rad; used when the planner plans curves (turning_radius > 0)
+  // > 0: the planner also stops after this many of its termination checks (about one an
+  // iteration). Within a time budget the clock never reaches, the plan is the same on any
+  // machine and under any load.
+  unsigned iteration_budget = 0;
 };
 
 struct PlanResult {
