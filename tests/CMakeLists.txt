@@ -89,7 +89,7 @@ add_test(NAME cli_plan_mission
                  --out ${CMAKE_CURRENT_BINARY_DIR}/plan)
 set_tests_properties(cli_plan_benchmark_log_parses cli_plan_mission PROPERTIES LABELS cli)
 # map build -> map info --json on a mission's wall (.bt and .ot); cut, foreign and missing map
-# files and a wrong extension refused by name.
+# files and a wrong extension refused by name; map import of a bathymetry grid.
 add_test(NAME cli_map
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map.sh $<TARGET_FILE:auvnav_cli>
                  ${PROJECT_SOURCE_DIR}/examples/missions/wall_window_sonar.yaml
@@ -163,6 +163,7 @@ target_compile_definitions(test_iql PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURC
 target_compile_options(test_iql PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 # The world families of the suite generator, suites of mission files, ompl_los on the examples.
 auvnav_test(test_world_families test_world_families.cpp LIBS auvnav::missions)
+auvnav_test(test_survey_import test_survey_import.cpp LIBS auvnav::missions)
 target_compile_definitions(test_world_families PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # Mission files as a suite, and one task of a suite flown alone.
 add_test(NAME cli_compare_mission_files

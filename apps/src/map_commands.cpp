@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <auvnav/maps/octree_io.hpp>
+#include <auvnav/maps/survey_import.hpp>
 #include <auvnav/maps/world_map.hpp>
 #include <auvnav/missions/scenario.hpp>
 
@@ -36,6 +37,22 @@ void add_map_commands(CLI::App& app, MapOptions& o) {
       ->required();
   build->add_option("--out", o.out, "OctoMap file: .bt (binary occupancy) or .ot (full tree)")
       ->required();
+  auto* import = map->add_subcommand(
+      "import", "Survey points (x y z or CSV a line, m) or a bathymetry grid as an OctoMap file");
+  import->add_option("file", o.file, "Survey file: one point a line, x north, y east, z (m)")
+      ->required();
+  import->add_option("--out", o.out, "OctoMap file: .bt (binary occupancy) or .ot (full tree)")
+      ->required();
+  import->add_option("--resolution", o.resolution, "Cell size, m")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  import->add_flag("--up", o.up, "z is elevation (positive up), not depth (NED, the default)");
+  import->add_flag("--grid", o.grid,
+                   "The points are a bathymetry grid (one depth a node of an even x-y lattice): "
+                   "a solid seabed, interpolated between nodes");
+  import->add_option("--thickness", o.thickness, "With --grid: seabed cells below the surface, m")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   auto* info = map->add_subcommand(
       "info", "Resolution, depth, occupied bounds, leaves, cells and memory of an OctoMap file");
   info->add_option("file", o.file, "OctoMap file (.bt or .ot)")->required();
@@ -65,30 +82,42 @@ nlohmann::json json_point(const Vec3& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
 }
 
-// save_octree's extensions, checked before the world is built, so a typo costs nothing.
-void check_map_extension(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".bt" || ext == ".ot") return;
-  throw std::runtime_error(path + ": " +
-                           (ext.empty() ? std::string("no map file extension")
-                                        : "unknown map file extension '" + ext + "'") +
-                           " (expected .bt, binary occupancy, or .ot, full tree)");
-}
-
-int run_map_build(const MapOptions& o) {
-  check_map_extension(o.out);
-  const missions::Mission mission = missions::load_mission_or_task(o.mission);
-  const maps::WorldMap world(mission.world);
-  const std::filesystem::path parent = std::filesystem::path(o.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  world.save(o.out);
-  const maps::OctreeSummary s = maps::summarize_octree(world.octree());
+void print_written(const std::string& path, const octomap::OcTree& tree) {
+  const maps::OctreeSummary s = maps::summarize_octree(tree);
   const std::string where =
       s.occupied ? "occupied " + point(s.occupied->min) + " to " + point(s.occupied->max) + " m NED"
                  : std::string("nothing occupied");
-  std::printf("wrote %s: resolution %s m, %llu occupied cells, %s\n", o.out.c_str(),
+  std::printf("wrote %s: resolution %s m, %llu occupied cells, %s\n", path.c_str(),
               number(s.resolution).c_str(), static_cast<unsigned long long>(s.occupied_cells),
               where.c_str());
+}
+
+void create_parent(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+int run_map_build(const MapOptions& o) {
+  maps::check_octree_extension(o.out);  // before the world is built: a typo costs nothing
+  const missions::Mission mission = missions::load_mission_or_task(o.mission);
+  const maps::WorldMap world(mission.world);
+  create_parent(o.out);
+  world.save(o.out);
+  print_written(o.out, world.octree());
+  return 0;
+}
+
+int run_map_import(const MapOptions& o) {
+  maps::check_octree_extension(o.out);
+  const maps::SurveyPoints survey =
+      maps::read_survey_points(o.file, o.up ? maps::VerticalAxis::up : maps::VerticalAxis::down);
+  const std::unique_ptr<octomap::OcTree> tree =
+      o.grid ? maps::octree_from_grid(survey, o.resolution, o.thickness)
+             : maps::octree_from_points(survey, o.resolution);
+  create_parent(o.out);
+  maps::save_octree(*tree, o.out);
+  std::printf("read %zu points from %s\n", survey.points.size(), o.file.c_str());
+  print_written(o.out, *tree);
   return 0;
 }
 
@@ -137,6 +166,7 @@ int run_map_commands(const CLI::App& app, const MapOptions& o) {
   const CLI::App* map = app.get_subcommand("map");
   if (!map->parsed()) return -1;
   if (map->got_subcommand("build")) return run_map_build(o);
+  if (map->got_subcommand("import")) return run_map_import(o);
   return run_map_info(o);
 }
 

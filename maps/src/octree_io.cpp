@@ -29,7 +29,16 @@ long ot_header_size(std::istream& in) {
 
 }  // namespace
 
+void check_octree_extension(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".bt" || ext == ".ot") return;
+  throw file_error(path, (ext.empty() ? std::string("no map file extension")
+                                      : "unknown map file extension '" + ext + "'") +
+                             " (expected .bt, binary occupancy, or .ot, full tree)");
+}
+
 std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path) {
+  check_octree_extension(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw file_error(path, "no such map file (expected an OctoMap .bt or .ot file)");
@@ -70,20 +79,14 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path) 
     tree.release();
     return std::unique_ptr<octomap::OcTree>(occupancy);
   }
-  throw file_error(path, "unknown map file extension '" + ext + "' (expected .bt or .ot)");
+  return {};  // not reached: the extension was checked
 }
 
 void save_octree(const octomap::OcTree& tree, const std::filesystem::path& path) {
+  check_octree_extension(path);
   std::ostringstream out(std::ios::binary);
-  const std::string ext = path.extension().string();
-  bool ok = false;
-  if (ext == ".bt") {
-    ok = tree.writeBinaryConst(out);  // writeBinary() would prune `tree` first
-  } else if (ext == ".ot") {
-    ok = tree.write(out);
-  } else {
-    throw file_error(path, "unknown map file extension '" + ext + "' (expected .bt or .ot)");
-  }
+  const bool ok = path.extension() == ".bt" ? tree.writeBinaryConst(out)  // writeBinary() prunes
+                                            : tree.write(out);
   if (!ok) throw file_error(path, "OctoMap could not serialize the tree");
   sim::write_file_atomically(path, out.str());
 }

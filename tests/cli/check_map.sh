@@ -1,7 +1,8 @@
 #!/bin/sh
 # auvnav map build and map info on wall_window_sonar.yaml: the wall as an OctoMap file (.bt and
 # .ot), its resolution, cells and bounds checked against the mission's numbers; a cut file, a text
-# file, a missing file and a wrong extension refused by name.
+# file, a missing file and a wrong extension refused by name. auvnav map import of a bathymetry
+# grid the script writes (elevation up, CSV), its cells against the grid's; a bad line named.
 set -eu
 AUVNAV=$1 MISSION=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -85,4 +86,37 @@ fi
 grep -Fq "$OUT/x.txt: unknown map file extension '.txt' (expected .bt" "$OUT/err" ||
   { echo "the error does not name x.txt and its extension:"; cat "$OUT/err"; exit 1; }
 test ! -e "$OUT/x.txt"
-echo "map build/info: checked"
+
+# A 11 x 11 grid, 2 m apart, elevation -15 m (15 m deep) everywhere: 20 x 20 m of seabed, 1 m thick.
+/usr/bin/python3 -c '
+import sys
+with open(sys.argv[1], "w") as f:
+    f.write("easting,northing,elevation\n")
+    for i in range(11):
+        for j in range(11):
+            f.write("%d,%d,-15\n" % (2 * i, 2 * j))
+' "$OUT/grid.csv"
+"$AUVNAV" map import "$OUT/grid.csv" --grid --up --thickness 1 --resolution 0.5 \
+  --out "$OUT/seabed.bt" | tee "$OUT/import.txt"
+grep -q "^read 121 points from $OUT/grid.csv$" "$OUT/import.txt"
+# 0 to 20 m in x and y: 41 cell columns of 0.5 m (the cells centred on 0 and 20 included), 15 to
+# 16 m deep: two or three cells a column as the surface falls on a cell face.
+"$AUVNAV" map info "$OUT/seabed.bt" --json > "$OUT/seabed.json"
+/usr/bin/python3 -c '
+import json, sys
+info = json.load(open(sys.argv[1]))
+assert info["resolution_m"] == 0.5, info
+assert 41 * 41 * 2 <= info["occupied_cells"] <= 41 * 41 * 3, info["occupied_cells"]
+lo, hi = info["occupied_min_m"], info["occupied_max_m"]
+assert lo[2] >= 14.5 and hi[2] <= 16.5 and lo[2] <= 15 and hi[2] >= 16, (lo, hi)
+assert lo[0] <= 0 and hi[0] >= 20 and lo[1] <= 0 and hi[1] >= 20, (lo, hi)
+print("map import: %d cells, %s to %s" % (info["occupied_cells"], lo, hi))
+' "$OUT/seabed.json"
+printf "0 0 5\n0 1 five\n" > "$OUT/bad.xyz"
+if "$AUVNAV" map import "$OUT/bad.xyz" --out "$OUT/bad.bt" > /dev/null 2> "$OUT/err"; then
+  echo "map import accepted a bad line"; exit 1
+fi
+grep -Fq "$OUT/bad.xyz:2: expected three numbers" "$OUT/err" ||
+  { echo "the error does not name bad.xyz:2:"; cat "$OUT/err"; exit 1; }
+test ! -e "$OUT/bad.bt"
+echo "map build/import/info: checked"

@@ -14,6 +14,10 @@
 
 namespace auvnav::maps {
 
+// Throws std::runtime_error naming the path unless it ends in .bt or .ot, the extensions
+// load_octree and save_octree know (so that a caller can refuse a name before building a tree).
+void check_octree_extension(const std::filesystem::path& path);
+
 // Reads a .bt or .ot file into an OcTree. Throws std::runtime_error naming the file and what was
 // wrong (missing, unreadable, not an octree, an octree of another type).
 std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path);
