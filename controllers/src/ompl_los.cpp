@@ -32,7 +32,8 @@ class OmplLos final : public Controller {
         stray_(p.number_in("stray_distance", 6.0, 1.0, 1000.0)),
         rollout_margin_(p.number_in("rollout_margin", 0.3, 0.0, 20.0)),
         handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)),
-        recheck_every_(static_cast<int>(p.number_in("recheck_every", 50, 1, 1e6))) {
+        recheck_every_(static_cast<int>(p.number_in("recheck_every", 50, 1, 1e6))),
+        spiral_angle_(p.number_in("spiral_angle", 0.45, 0.05, 1.2)) {
     settings_.planner = p.text("planner", settings_.planner);
     const double margin = p.number_in("plan_margin", 1.5, 0.0, 50.0);
     const double lowest = p.number_in("min_plan_margin", 0.0, 0.0, 50.0);
@@ -185,14 +186,35 @@ class OmplLos final : public Controller {
       Leg leg{run_on({from, goal}, lookahead_), lookahead_};  // straight, if nothing flies
       double end_heading = std::atan2(goal.y() - from.y(), goal.x() - from.x());
       std::optional<Outcome> best;
+      // Keeps the candidate if it is the best so far; whether it flies.
+      const auto consider = [&](std::vector<Vec3> points, double lookahead,
+                                double arrival_heading) {
+        Leg candidate{run_on(std::move(points), lookahead), lookahead};
+        const Outcome o = predict(candidate, at, i);
+        if (!best || o.better_than(*best))
+          best = o, leg = std::move(candidate), end_heading = arrival_heading;
+        return o.flies(rollout_margin_);
+      };
+      bool flies = false;
       for (const Style& style : context_.map ? styles_ : std::vector<Style>{}) {
         const planners::PlanResult r =
             planner(style).plan({from, goal, plan_time_, heading, plan_iterations_});
         if (!r.ok() || r.waypoints.size() < 2) continue;
-        Leg candidate{run_on(r.waypoints, style.lookahead), style.lookahead};
-        const Outcome o = predict(candidate, at, i);
-        if (!best || o.better_than(*best)) best = o, leg = candidate, end_heading = r.end_heading;
-        if (o.flies(rollout_margin_)) break;
+        if ((flies = consider(r.waypoints, style.lookahead, r.end_heading))) break;
+      }
+      // A leg steeper than the vehicle climbs: first a helix at the start, then a plan from it.
+      for (const double side : {1.0, -1.0}) {
+        if (flies || !context_.map) break;
+        const std::vector<Vec3> helix = spiral(from, heading, goal, side);
+        if (helix.size() < 2) break;  // not steep
+        const Vec3 d = helix.back() - helix[helix.size() - 2];
+        const planners::PlanResult r =
+            planner(styles_.front())
+                .plan({helix.back(), goal, plan_time_, std::atan2(d.y(), d.x()), plan_iterations_});
+        if (!r.ok()) continue;
+        std::vector<Vec3> points = helix;
+        points.insert(points.end(), r.waypoints.begin() + 1, r.waypoints.end());
+        flies = consider(points, styles_.back().lookahead, r.end_heading);
       }
       if (!best) best = predict(leg, at, i);
       leg.checked = best->flies(rollout_margin_);
@@ -205,6 +227,34 @@ class OmplLos final : public Controller {
       heading = end_heading;
     }
     segment_ = 0;
+  }
+
+  // From `from` on `heading`, a helix of the wide turning radius toward `side` (+1 starboard)
+  // climbing or diving toward the goal's depth at `spiral_angle`, until the rest of the leg is
+  // flyable within the flight-path limit (with a fifth to spare): `from` and the helix's points
+  // a metre apart. Only `from` when the leg is not too steep or the helix leaves the workspace.
+  std::vector<Vec3> spiral(const Vec3& from, double heading, const Vec3& goal, double side) const {
+    const auto horizontal = [](const Vec3& a, const Vec3& b) {
+      return std::hypot(b.x() - a.x(), b.y() - a.y());
+    };
+    const double limit = 0.8 * std::tan(settings_.max_flight_path_angle);
+    std::vector<Vec3> out{from};
+    if (std::abs(goal.z() - from.z()) <= limit * horizontal(from, goal)) return out;
+    const double radius = styles_.back().turning_radius;
+    const Vec3 centre = from + side * radius * Vec3(-std::sin(heading), std::cos(heading), 0.0);
+    const double start = std::atan2(from.y() - centre.y(), from.x() - centre.x());
+    const double rate = std::copysign(std::tan(spiral_angle_), goal.z() - from.z());
+    const maps::Bounds& b = context_.map->bounds();
+    for (double s = 1.0; s < 4 * 2 * sim::kPi * radius; s += 1.0) {
+      const double phi = start + side * s / radius;
+      const Vec3 p(centre.x() + radius * std::cos(phi), centre.y() + radius * std::sin(phi),
+                   from.z() + rate * s);
+      if (!((p.array() > b.min.array() + 2.0).all() && (p.array() < b.max.array() - 2.0).all()))
+        return {from};
+      out.push_back(p);
+      if (std::abs(goal.z() - p.z()) <= limit * horizontal(p, goal)) return out;
+    }
+    return {from};
   }
 
   // Flies `leg` from `at` with the vehicle's model, the guidance and the autopilot, in the
@@ -344,6 +394,7 @@ class OmplLos final : public Controller {
   unsigned plan_iterations_;
   double lookahead_, stray_, rollout_margin_, handover_;
   int recheck_every_;
+  double spiral_angle_;  // rad: the helix's flight-path angle
   MissionContext context_;
   std::map<std::pair<double, double>, std::unique_ptr<planners::Planner>> planners_;
   Vec3 current_ = Vec3::Zero();  // the water's velocity, measured when the plan was made
