@@ -51,6 +51,28 @@ set_tests_properties(cli_rejects_bad_option PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_version COMMAND auvnav_cli version)
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "OMPL 1\\.5")
 set_tests_properties(cli_trial_turn cli_rejects_bad_option cli_version PROPERTIES LABELS cli)
+# Values CLI11 would take silently wrong (a seed beyond 2^63 - 1 saturated; 0 or fewer tasks
+# meant the suite's count; --runs -3 hung the benchmark) are refused naming the option.
+set(AUVNAV_SUITE ${PROJECT_SOURCE_DIR}/examples/suites/boxes100.yaml)
+foreach(bad "seed_overflow;compare;--seed;99999999999999999999;is beyond 9223372036854775807"
+            "seed_negative;compare;--seed;-5;expected a seed"
+            "episodes_zero;compare;--episodes;0;--episodes: Value 0 not in range 1 to 1000000"
+            "episodes_huge;collect;--episodes;1000000000;--episodes: Value 1000000000 not in range")
+  list(GET bad 0 name)
+  list(GET bad 1 command)
+  list(GET bad 2 option)
+  list(GET bad 3 value)
+  list(GET bad 4 message)
+  add_test(NAME cli_refuses_${name}
+           COMMAND auvnav_cli ${command} --suite ${AUVNAV_SUITE} ${option}=${value}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_refuses)
+  set_tests_properties(cli_refuses_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}" LABELS cli)
+endforeach()
+add_test(NAME cli_refuses_negative_runs
+         COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
+                 --benchmark --runs=-3)
+set_tests_properties(cli_refuses_negative_runs PROPERTIES
+  PASS_REGULAR_EXPRESSION "--runs: Value -3 not in range 1 to 100000" LABELS cli TIMEOUT 30)
 
 # An outside project builds against the installed package with find_package(auvnav).
 add_test(NAME install_find_package

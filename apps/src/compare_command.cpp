@@ -11,6 +11,7 @@
 #include <auvnav/sim/files.hpp>
 
 #include "all_controllers.hpp"
+#include "cli_checks.hpp"
 
 namespace auvnav::apps {
 
@@ -29,8 +30,11 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
       ->delimiter(',')
       ->capture_default_str();
   c->add_option("--plugin", o.plugins, "Shared library registering more controllers (repeatable)");
-  c->add_option("--episodes", o.episodes, "Tasks 0..N-1 (default: the suite's count)");
-  c->add_option("--seed", o.seed, "Suite seed (default: the suite's)")->excludes(files);
+  c->add_option("--episodes", o.episodes, "Tasks 0..N-1 (default: the suite's count)")
+      ->check(task_count());
+  c->add_option("--seed", o.seed, "Suite seed (default: the suite's)")
+      ->check(seed_value())
+      ->excludes(files);
   c->add_option("--threads", o.threads, "Parallel episodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));

@@ -10,6 +10,7 @@
 #include <auvnav/learning/training/online.hpp>
 
 #include "all_controllers.hpp"
+#include "cli_checks.hpp"
 
 namespace auvnav::apps {
 
@@ -23,8 +24,9 @@ void add_dataset_commands(CLI::App& app, CollectOptions& c, DatasetOptions& d) {
       ->delimiter(',')
       ->capture_default_str();
   collect->add_option("--plugin", c.plugins, "Shared library registering more controllers");
-  collect->add_option("--episodes", c.episodes, "Tasks 0..N-1, each flown by every controller");
-  collect->add_option("--seed", c.seed, "Suite seed (default: the suite's)");
+  collect->add_option("--episodes", c.episodes, "Tasks 0..N-1, each flown by every controller")
+      ->check(task_count());
+  collect->add_option("--seed", c.seed, "Suite seed (default: the suite's)")->check(seed_value());
   collect->add_option("--threads", c.threads, "Parallel episodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));

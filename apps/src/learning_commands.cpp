@@ -10,6 +10,8 @@
 #include <auvnav/learning/training/offline.hpp>
 #include <auvnav/learning/training/online.hpp>
 
+#include "cli_checks.hpp"
+
 namespace auvnav::apps {
 
 namespace {
@@ -20,7 +22,7 @@ void add_overrides(CLI::App* cmd, TrainOptions& o) {
   cmd->add_option("--out", o.out, "Folder for checkpoints, curves and the policy")->required();
   cmd->add_flag("--resume", o.resume, "Continue from the newest checkpoint in --out");
   cmd->add_option("--seed", o.seed, "The run's seed, in place of the config's")
-      ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
+      ->check(seed_value());
   cmd->add_option("--set", o.sets,
                   "Change a config key, KEY.PATH=VALUE (YAML value; repeatable), e.g. "
                   "--set sac.actor_lr=3e-4");
@@ -68,7 +70,9 @@ void add_learning_commands(CLI::App& app, TrainOptions& t, TrainOfflineOptions& 
   auto* eval = app.add_subcommand("evaluate", "Fly a trained policy greedily over a suite");
   eval->add_option("model", e.model, "Policy folder (actor.json, actor.pt)")->required();
   eval->add_option("--suite", e.suite, "Suite file")->required();
-  eval->add_option("--episodes", e.episodes, "Missions 0..N-1 of the suite")->capture_default_str();
+  eval->add_option("--episodes", e.episodes, "Missions 0..N-1 of the suite")
+      ->capture_default_str()
+      ->check(task_count());
 }
 
 int run_train_sac(const TrainOptions& o, const std::string& command_line) {

@@ -13,6 +13,7 @@
 #include <auvnav/learning/training/training.hpp>
 #include <auvnav/planners/planner.hpp>
 
+#include "cli_checks.hpp"
 #include "compare_command.hpp"
 #include "dataset_commands.hpp"
 #include "learning_commands.hpp"
@@ -76,7 +77,9 @@ void add_trial_command(CLI::App& app, TrialOptions& o, std::string& out_dir,
   trial->add_flag("--neutral", o.neutrally_buoyant, "Trim the vehicle to neutral buoyancy (W = B)");
   trial->add_flag("!--no-depth-hold", o.hold_depth,
                   "Leave the stern plane at zero in turn and zigzag");
-  trial->add_option("--seed", o.seed, "Seed for currents and disturbances")->capture_default_str();
+  trial->add_option("--seed", o.seed, "Seed for currents and disturbances")
+      ->capture_default_str()
+      ->check(auvnav::apps::seed_value());
   trial->add_option("--out", out_dir, "Folder for trajectory.csv and summary.json")
       ->capture_default_str();
 }

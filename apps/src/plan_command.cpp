@@ -10,6 +10,8 @@
 #include <auvnav/planners/planner.hpp>
 #include <auvnav/sim/files.hpp>
 
+#include "cli_checks.hpp"
+
 namespace auvnav::apps {
 
 using sim::Vec3;
@@ -34,12 +36,14 @@ void add_plan_command(CLI::App& app, PlanOptions& o) {
                    "With --turning-radius: plans drawn, the shortest kept (ompl_los: 8)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  plan->add_option("--seed", o.seed, "Planner seed (default: the mission's; ompl_los: 1)");
+  plan->add_option("--seed", o.seed, "Planner seed (default: the mission's; ompl_los: 1)")
+      ->check(seed_value());
   plan->add_flag("--benchmark", o.benchmark,
                  "Run several planners with OMPL's Benchmark and write its log");
   plan->add_option("--planners", o.planners, "Planners for --benchmark")->delimiter(',');
   plan->add_option("--runs", o.runs, "Runs per planner and leg for --benchmark")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   plan->add_option("--out", o.out, "Folder for waypoints CSV or the benchmark log")
       ->capture_default_str();
 }
@@ -56,8 +60,8 @@ int run_plan_command(const PlanOptions& o) {
       worlds.push_back(std::make_unique<maps::WorldMap>(m.world));
       Vec3 a = m.start.position;
       for (std::size_t i = 0; i < m.targets.size(); ++i) {
-        experiments.push_back({planners::benchmark_experiment_name(m.name, i), worlds.back().get(), a,
-                               m.targets[i].target.position});
+        experiments.push_back({planners::benchmark_experiment_name(m.name, i), worlds.back().get(),
+                               a, m.targets[i].target.position});
         a = m.targets[i].target.position;
       }
     }

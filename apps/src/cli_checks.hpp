@@ -1,0 +1,38 @@
+// Checks for command-line values that CLI11 would otherwise take silently wrong: a number beyond
+// the integer's range saturates in its conversion (--seed 99999999999999999999 became
+// 9223372036854775807), and a count of 0 or less would mean "the default" to the commands.
+#pragma once
+
+#include <charconv>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace auvnav::apps {
+
+// The most tasks (episodes) a command flies or collects at once: a million tasks of ten
+// controllers is a few GiB of results; more is a typo.
+constexpr int kMaxTasks = 1'000'000;
+
+// A seed: a decimal integer from 0 to 2^63 - 1, refused (with the text given) beyond it.
+inline CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, v);
+        if (error == std::errc::result_out_of_range)
+          return "seed " + text + " is beyond 9223372036854775807 (2^63 - 1)";
+        if (error != std::errc() || stop != end || v < 0)
+          return "expected a seed, an integer from 0 to 9223372036854775807, got '" + text + "'";
+        return {};
+      },
+      "SEED in [0 - 2^63-1]");
+}
+
+// A count of tasks: 1 to kMaxTasks.
+inline CLI::Range task_count() {
+  return CLI::Range(1, kMaxTasks);
+}
+
+}  // namespace auvnav::apps
