@@ -81,6 +81,23 @@ colour: blue
   EXPECT_GE(p.size(), 6u);
 }
 
+// Taken silently wrong by YAML and a cast before: a key given twice kept its first value, a
+// step limit of 2.5 flew as 2.
+TEST(MissionFile, ADoubledKeyAndAFractionalCountAreRefused) {
+  const auto p = problems_of(R"(name: twice
+start: {position: [0, 0, 0], heading_deg: 90}
+targets:
+  - {position: [0, 30, 5], capture_radius: 2, capture_radius: 3}
+limits: {max_steps: 2.5}
+name: again
+)");
+  EXPECT_TRUE(mentions(p, "bad.yaml:4:") && mentions(p, "targets[0].capture_radius: given twice"))
+      << ::testing::PrintToString(p);
+  EXPECT_TRUE(mentions(p, "bad.yaml:6:1: name: given twice"));
+  EXPECT_TRUE(mentions(p, "bad.yaml:5:") &&
+              mentions(p, "limits.max_steps: '2.5' is not a whole number"));
+}
+
 TEST(MissionFile, NotYamlAndMissingTargetsAreRefused) {
   EXPECT_TRUE(mentions(problems_of("targets: [1, 2\n"), "not valid YAML"));
   EXPECT_TRUE(mentions(problems_of("name: x\n"), "targets: missing"));

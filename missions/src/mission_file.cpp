@@ -328,8 +328,7 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
   detail::read_sonar(r, root["sonar"], "sonar", m.sonar);
   if (const YAML::Node l = root["limits"];
       l.IsDefined() && r.expect_map(l, "limits", {"max_steps"})) {
-    if (auto s = r.number(l, "max_steps", "limits", false, 1, 1e8))
-      m.limits.max_steps = static_cast<int>(*s);
+    if (auto s = r.whole_number(l, "max_steps", "limits", false, 1, 1e8)) m.limits.max_steps = *s;
   }
   auto mark = [&](const YAML::Node& n) {
     return source_name + (n.IsDefined() ? ":" + std::to_string(n.Mark().line + 1) + ":" +

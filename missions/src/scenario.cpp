@@ -192,7 +192,7 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
   }
   f.name =
       r.text(root, "suite", "", false).value_or(std::filesystem::path(source_name).stem().string());
-  if (auto n = r.number(root, "episodes", "", true, 1, 1e7)) f.episodes = static_cast<int>(*n);
+  if (auto n = r.whole_number(root, "episodes", "", true, 1, 1e7)) f.episodes = *n;
   if (auto s = r.number(root, "seed", "", false, 0, 1.8e19))
     f.seed = static_cast<std::uint64_t>(*s);
   // The template is a mission without targets: reuse the mission reader with a placeholder.
@@ -247,8 +247,8 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
         t.IsDefined() &&
         r.expect_map(t, "generate.targets",
                      {"count", "min", "max", "min_leg_length", "capture_radius"})) {
-      if (auto n = r.number(t, "count", "generate.targets", false, 1, 1000))
-        f.target_count = static_cast<int>(*n);
+      if (auto n = r.whole_number(t, "count", "generate.targets", false, 1, 1000))
+        f.target_count = *n;
       const auto lo = r.vec3(t, "min", "generate.targets", false),
                  hi = r.vec3(t, "max", "generate.targets", false);
       if (lo && hi) f.target_box = {*lo, *hi};
@@ -260,10 +260,10 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
     if (const YAML::Node s = g["static_spheres"];
         s.IsDefined() &&
         r.expect_map(s, "generate.static_spheres", {"count", "on_path", "radius", "keep_clear"})) {
-      if (auto n = r.number(s, "count", "generate.static_spheres", false, 0, 1e4))
-        f.static_spheres = static_cast<int>(*n);
-      if (auto n = r.number(s, "on_path", "generate.static_spheres", false, 0, 1e4))
-        f.static_on_path = static_cast<int>(*n);
+      if (auto n = r.whole_number(s, "count", "generate.static_spheres", false, 0, 1e4))
+        f.static_spheres = *n;
+      if (auto n = r.whole_number(s, "on_path", "generate.static_spheres", false, 0, 1e4))
+        f.static_on_path = *n;
       range(s, "radius", "generate.static_spheres", f.static_radius);
       if (auto v = r.number(s, "keep_clear", "generate.static_spheres", false, 0, 100))
         f.keep_clear = *v;
@@ -271,10 +271,10 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
     if (const YAML::Node s = g["moving_spheres"];
         s.IsDefined() && r.expect_map(s, "generate.moving_spheres",
                                       {"count", "across_path", "radius", "speed", "start_clear"})) {
-      if (auto n = r.number(s, "count", "generate.moving_spheres", false, 0, 1e4))
-        f.moving_spheres = static_cast<int>(*n);
-      if (auto n = r.number(s, "across_path", "generate.moving_spheres", false, 0, 1e4))
-        f.moving_across_path = static_cast<int>(*n);
+      if (auto n = r.whole_number(s, "count", "generate.moving_spheres", false, 0, 1e4))
+        f.moving_spheres = *n;
+      if (auto n = r.whole_number(s, "across_path", "generate.moving_spheres", false, 0, 1e4))
+        f.moving_across_path = *n;
       range(s, "radius", "generate.moving_spheres", f.moving_radius);
       range(s, "speed", "generate.moving_spheres", f.moving_speed);
       if (auto v = r.flag(s, "start_clear", "generate.moving_spheres")) f.moving_start_clear = *v;

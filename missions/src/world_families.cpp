@@ -351,12 +351,7 @@ struct FamilyReader {
     }
   }
   void count(const char* key, int& out, double hi) {
-    if (auto n = r.number(node, key, path, false, 0, hi)) {
-      if (*n != std::floor(*n))
-        r.problem(node[key], join(path, key), "expected a whole number");
-      else
-        out = static_cast<int>(*n);
-    }
+    if (auto n = r.whole_number(node, key, path, false, 0, hi)) out = *n;
   }
   void value(const char* key, double& out, double lo, double hi) {
     if (auto v = r.number(node, key, path, false, lo, hi)) out = *v;

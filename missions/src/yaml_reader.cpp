@@ -52,8 +52,11 @@ bool YamlReader::expect_map(const YAML::Node& node, const std::string& path,
     problem(node, path, "expected a mapping of keys to values");
     return false;
   }
+  std::set<std::string> seen;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>("");
+    if (!seen.insert(key).second)
+      problem(kv.first, join(path, key), "given twice (only one value may be given)");
     if (!known.count(key)) {
       std::string list;
       for (const std::string& k : known)
@@ -87,6 +90,18 @@ std::optional<double> YamlReader::number(const YAML::Node& map, const std::strin
     return std::nullopt;
   }
   return v;
+}
+
+std::optional<int> YamlReader::whole_number(const YAML::Node& map, const std::string& key,
+                                            const std::string& path, bool required, double lo,
+                                            double hi) {
+  const std::optional<double> v = number(map, key, path, required, lo, hi);
+  if (!v) return std::nullopt;
+  if (*v != std::floor(*v)) {
+    problem(map[key], join(path, key), "'" + map[key].Scalar() + "' is not a whole number");
+    return std::nullopt;
+  }
+  return static_cast<int>(*v);
 }
 
 std::optional<std::string> YamlReader::text(const YAML::Node& map, const std::string& key,

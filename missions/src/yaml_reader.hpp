@@ -24,13 +24,17 @@ class YamlReader {
   // A message that names its key itself, as a validator's "sonar: max_range = -1, expected ...".
   void problem_naming_key(const YAML::Node& at, const std::string& message);
 
-  // Reports keys of `map` not in `known` (and a non-map node).
+  // Reports keys of `map` not in `known`, keys given twice (YAML readers keep one of them
+  // silently) and a non-map node.
   bool expect_map(const YAML::Node& node, const std::string& path,
                   const std::set<std::string>& known);
 
   std::optional<double> number(const YAML::Node& map, const std::string& key,
                                const std::string& path, bool required, double lo = -1e300,
                                double hi = 1e300);
+  // A number that must be whole (a count, a step limit): 2.5 is reported, not truncated.
+  std::optional<int> whole_number(const YAML::Node& map, const std::string& key,
+                                  const std::string& path, bool required, double lo, double hi);
   std::optional<std::string> text(const YAML::Node& map, const std::string& key,
                                   const std::string& path, bool required);
   std::optional<sim::Vec3> vec3(const YAML::Node& map, const std::string& key,
