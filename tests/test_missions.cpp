@@ -98,6 +98,16 @@ name: again
               mentions(p, "limits.max_steps: '2.5' is not a whole number"));
 }
 
+TEST(MissionFile, ANameThatWouldLeaveTheOutputFolderIsRefused) {
+  for (const char* name : {"../../outside", "a/b", "..", "back\\slash"}) {
+    const auto p =
+        problems_of(std::string("name: '") + name + "'\ntargets: [{position: [0, 30, 5]}]\n");
+    EXPECT_TRUE(mentions(p, "bad.yaml:1:") && mentions(p, "name: '") &&
+                mentions(p, "cannot name output files"))
+        << name << ": " << ::testing::PrintToString(p);
+  }
+}
+
 TEST(MissionFile, NotYamlAndMissingTargetsAreRefused) {
   EXPECT_TRUE(mentions(problems_of("targets: [1, 2\n"), "not valid YAML"));
   EXPECT_TRUE(mentions(problems_of("name: x\n"), "targets: missing"));

@@ -317,7 +317,7 @@ Mission parse_mission(const std::string& yaml_text, const std::string& source_na
     throw MissionError(r.problems());
   }
   m.name =
-      r.text(root, "name", "", false).value_or(std::filesystem::path(source_name).stem().string());
+      r.plain_name(root, "name", "").value_or(std::filesystem::path(source_name).stem().string());
   if (auto s = r.number(root, "seed", "", false, 0, 1.8e19))
     m.seed = static_cast<std::uint64_t>(*s);
   read_start(r, root["start"], m.start);

@@ -191,7 +191,7 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
     throw MissionError(r.problems());
   }
   f.name =
-      r.text(root, "suite", "", false).value_or(std::filesystem::path(source_name).stem().string());
+      r.plain_name(root, "suite", "").value_or(std::filesystem::path(source_name).stem().string());
   if (auto n = r.whole_number(root, "episodes", "", true, 1, 1e7)) f.episodes = *n;
   if (auto s = r.number(root, "seed", "", false, 0, 1.8e19))
     f.seed = static_cast<std::uint64_t>(*s);

@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -102,6 +103,23 @@ std::optional<int> YamlReader::whole_number(const YAML::Node& map, const std::st
     return std::nullopt;
   }
   return static_cast<int>(*v);
+}
+
+std::optional<std::string> YamlReader::plain_name(const YAML::Node& map, const std::string& key,
+                                                  const std::string& path) {
+  const std::optional<std::string> name = text(map, key, path, false);
+  if (!name) return std::nullopt;
+  const bool control = std::any_of(name->begin(), name->end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (name->empty() || *name == "." || *name == ".." || control ||
+      name->find_first_of("/\\") != std::string::npos) {
+    problem(map[key], join(path, key),
+            "'" + *name +
+                "' cannot name output files (expected a name without '/', '\\', "
+                "control characters, and not '.' or '..')");
+    return std::nullopt;
+  }
+  return name;
 }
 
 std::optional<std::string> YamlReader::text(const YAML::Node& map, const std::string& key,

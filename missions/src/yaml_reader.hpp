@@ -35,6 +35,10 @@ class YamlReader {
   // A number that must be whole (a count, a step limit): 2.5 is reported, not truncated.
   std::optional<int> whole_number(const YAML::Node& map, const std::string& key,
                                   const std::string& path, bool required, double lo, double hi);
+  // A name that output folders and files are named by: text without '/', '\\' or control
+  // characters, not "." or ".." (a name "../x" wrote outside the output folder).
+  std::optional<std::string> plain_name(const YAML::Node& map, const std::string& key,
+                                        const std::string& path);
   std::optional<std::string> text(const YAML::Node& map, const std::string& key,
                                   const std::string& path, bool required);
   std::optional<sim::Vec3> vec3(const YAML::Node& map, const std::string& key,
