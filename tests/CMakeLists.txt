@@ -14,6 +14,7 @@ endfunction()
 
 auvnav_test(test_remus100_physics test_remus100_physics.cpp LIBS auvnav::sim)
 auvnav_test(test_ocean_determinism test_ocean_determinism.cpp LIBS auvnav::sim)
+auvnav_test(test_files test_files.cpp LIBS auvnav::sim)
 auvnav_test(test_maps_geometry test_maps_geometry.cpp LIBS auvnav::maps)
 auvnav_test(test_maps_octree_io test_maps_octree_io.cpp LIBS auvnav::maps)
 auvnav_test(test_world_map test_world_map.cpp LIBS auvnav::maps fcl)

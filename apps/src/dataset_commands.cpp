@@ -8,6 +8,7 @@
 
 #include <auvnav/learning/data/collect.hpp>
 #include <auvnav/learning/training/online.hpp>
+#include <auvnav/sim/files.hpp>
 
 #include "all_controllers.hpp"
 #include "cli_checks.hpp"
@@ -201,6 +202,7 @@ int collect_in_parts(const CollectOptions& o, const CollectJob& job, const Proce
 
 int run_collect(const CollectOptions& o, const std::string& command_line,
                 const ProcessGroup& group) {
+  sim::check_replaceable(o.out);  // before the flying, not after it
   const CollectJob job = prepare_collect(o, command_line);
   if (o.parts > 0 || o.resume || group.size() > 1) return collect_in_parts(o, job, group);
   const auto t0 = std::chrono::steady_clock::now();

@@ -9,7 +9,17 @@
 
 namespace auvnav::sim {
 
+void check_replaceable(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st) || std::filesystem::is_regular_file(st)) return;
+  throw std::runtime_error(path.string() +
+                           ": is there and is not a regular file (a device, folder or socket "
+                           "is never replaced by a result)");
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  check_replaceable(path);
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

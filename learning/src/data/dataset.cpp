@@ -9,6 +9,7 @@
 
 #include <auvnav/learning/data/dataset.hpp>
 #include <auvnav/learning/mdp/environment.hpp>
+#include <auvnav/sim/files.hpp>
 
 namespace auvnav::learning {
 namespace {
@@ -264,6 +265,7 @@ Dataset with_collision_penalty(Dataset data, double collision_penalty) {
 
 void write_dataset(const std::string& path, const Dataset& d) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr dumps
+  sim::check_replaceable(path);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);

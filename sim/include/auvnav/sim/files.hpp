@@ -9,7 +9,12 @@ namespace auvnav::sim {
 
 // Writes `content` to a temporary file beside `path`, then renames it over `path`, so a reader
 // never sees half a file and a crash never destroys the previous one. Throws std::runtime_error
-// naming the file on failure.
+// naming the file on failure, and without writing when check_replaceable() refuses the path.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// Throws std::runtime_error naming `path` when something that is not a regular file is there (a
+// device such as /dev/full, a folder, a socket): replacing it by rename would destroy it. Called
+// before a result is written, and before long work whose result goes there.
+void check_replaceable(const std::filesystem::path& path);
 
 }  // namespace auvnav::sim

@@ -1,0 +1,57 @@
+// Files written whole or not at all (sim/files.hpp), and never over something that is not a file.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <auvnav/sim/files.hpp>
+
+#include "error_of.hpp"
+
+namespace auvnav::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / "auvnav_test_files";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Files, AWriteReplacesTheFileAndLeavesNoTemporary) {
+  const fs::path dir = scratch();
+  write_file_atomically(dir / "a.txt", "first");
+  write_file_atomically(dir / "a.txt", "second");
+  EXPECT_EQ(read(dir / "a.txt"), "second");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+// `collect --out /dev/full` renamed its result over the device node.
+TEST(Files, AFolderOrADeviceIsNeverReplaced) {
+  const fs::path dir = scratch();
+  fs::create_directories(dir / "results");
+  EXPECT_PRED_FORMAT2(testing::IsSubstring, (dir / "results").string() + ": is there and is not",
+                      test_support::error_of([&] { write_file_atomically(dir / "results", "x"); }));
+  EXPECT_TRUE(fs::is_directory(dir / "results"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  if (fs::is_character_file("/dev/full")) {
+    EXPECT_PRED_FORMAT2(testing::IsSubstring, "/dev/full: is there and is not a regular file",
+                        test_support::error_of([] { check_replaceable("/dev/full"); }));
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
+  EXPECT_NO_THROW(check_replaceable(dir / "new.txt"));  // nothing there yet
+}
+
+}  // namespace
+}  // namespace auvnav::sim
