@@ -15,8 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / "auvnav_test_files";
+// A folder of its own for each test: ctest runs them in parallel.
+fs::path scratch(const std::string& test) {
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_test_files_" + test);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -30,7 +31,7 @@ std::string read(const fs::path& p) {
 }
 
 TEST(Files, AWriteReplacesTheFileAndLeavesNoTemporary) {
-  const fs::path dir = scratch();
+  const fs::path dir = scratch("replace");
   write_file_atomically(dir / "a.txt", "first");
   write_file_atomically(dir / "a.txt", "second");
   EXPECT_EQ(read(dir / "a.txt"), "second");
@@ -39,7 +40,7 @@ TEST(Files, AWriteReplacesTheFileAndLeavesNoTemporary) {
 
 // `collect --out /dev/full` renamed its result over the device node.
 TEST(Files, AFolderOrADeviceIsNeverReplaced) {
-  const fs::path dir = scratch();
+  const fs::path dir = scratch("never");
   fs::create_directories(dir / "results");
   EXPECT_PRED_FORMAT2(testing::IsSubstring, (dir / "results").string() + ": is there and is not",
                       test_support::error_of([&] { write_file_atomically(dir / "results", "x"); }));
