@@ -139,8 +139,6 @@ class OmplLos final : public Controller {
   }
 
  private:
-  // Where the vehicle will be, as the plan check flies it: its state, its guidance's state and
-  // the path segment it follows.
   // How a leg may be planned and followed, in the order tried.
   struct Style {
     double margin, turning_radius, lookahead;
@@ -150,6 +148,8 @@ class OmplLos final : public Controller {
     double lookahead = 0;  // m, of the LOS guidance that follows it
     bool checked = false;  // flown in advance to its target
   };
+  // Where the vehicle will be, as the plan check flies it: its state, its guidance's state and
+  // the path segment it follows.
   struct Prediction {
     sim::VehicleState state;
     ApfTracker tracker;
@@ -265,7 +265,6 @@ class OmplLos final : public Controller {
     const std::vector<Vec3>& path = leg.points;
     Outcome out(at);
     if (!context_.vehicle) return out.captured = true, out;  // no model: nothing to check
-    const std::size_t target_point = path.size() - 2;
     const Target& target = (*context_.targets)[i];
     Prediction& s = out.end;
     double length = 0.0;
@@ -300,9 +299,9 @@ class OmplLos final : public Controller {
       s.state = r.state;
       out.clearance = std::min(out.clearance, hull_clearance(s.state));
       if (out.clearance < rollout_margin_) return out;
-      const double to_target = (target.position - s.state.position).norm();
-      if (to_target <= target.capture_radius) return out.captured = true, out;
-      if (s.segment >= target_point && to_target > 2 * target.capture_radius + 1) return out;
+      if ((target.position - s.state.position).norm() <= target.capture_radius)
+        return out.captured = true, out;
+      if (passed(leg, s.segment, target, s.state.position)) return out;
     }
     return out;
   }
@@ -332,14 +331,15 @@ class OmplLos final : public Controller {
   double hull_clearance(const sim::VehicleState& s) const {
     if (!context_.map) return std::numeric_limits<double>::infinity();
     const maps::Capsule hull = maps::hull_capsule(s, context_.vehicle->parameters());
+    moving_now_.clear();  // each moving sphere where it is at the state's time, once
+    for (const maps::MovingSphere& m : context_.map->moving())
+      moving_now_.push_back(m.at(s.time));
     double least = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 4; ++k) {
       const Vec3 q = hull.a + 0.25 * k * (hull.b - hull.a);
       least = std::min(least, context_.map->static_clearance(q));
-      for (const maps::MovingSphere& m : context_.map->moving()) {
-        const maps::Sphere now = m.at(s.time);
+      for (const maps::Sphere& now : moving_now_)
         least = std::min(least, (q - now.center).norm() - now.radius);
-      }
     }
     return least - hull.radius;
   }
@@ -377,8 +377,11 @@ class OmplLos final : public Controller {
   // Whether the vehicle went on past target `index` without capturing it (the path's projection
   // is beyond the target's point and the target falls behind).
   bool passed(const Vec3& here, int index) const {
-    const Target& t = (*context_.targets)[static_cast<std::size_t>(index)];
-    return segment_ + 2 >= legs_[static_cast<std::size_t>(index)].points.size() &&
+    const std::size_t i = static_cast<std::size_t>(index);
+    return passed(legs_[i], segment_, (*context_.targets)[i], here);
+  }
+  static bool passed(const Leg& leg, std::size_t segment, const Target& t, const Vec3& here) {
+    return segment + 2 >= leg.points.size() &&
            (t.position - here).norm() > 2 * t.capture_radius + 1;
   }
 
@@ -402,6 +405,7 @@ class OmplLos final : public Controller {
   // and on past it; the legs of targets already reached are empty.
   std::vector<Leg> legs_;
   const std::vector<maps::NearbyObstacle> nothing_;  // the local layer's view on a checked leg
+  mutable std::vector<maps::Sphere> moving_now_;     // hull_clearance's scratch
   std::size_t segment_ = 0;                          // into the current target's leg
   int plans_ = 0;
   int unchecked_legs_ = 0;

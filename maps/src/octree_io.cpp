@@ -45,41 +45,35 @@ std::unique_ptr<octomap::OcTree> load_octree(const std::filesystem::path& path) 
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw file_error(path, "cannot be opened for reading");
-  const std::string ext = path.extension().string();
-  if (ext == ".bt") {
+  std::string header;
+  std::getline(in, header);
+  in.seekg(0);
+  if (path.extension() == ".bt") {
     auto tree = std::make_unique<octomap::OcTree>(0.1);
-    std::string header;
-    std::getline(in, header);
-    in.seekg(0);
     if (header.rfind("# Octomap OcTree binary file", 0) != 0 || !tree->readBinary(in)) {
       throw file_error(path, "not an OctoMap binary tree (.bt): the header or data did not parse");
     }
     return tree;
   }
-  if (ext == ".ot") {
-    std::string header;
-    std::getline(in, header);
-    in.seekg(0);
-    if (header.rfind("# Octomap OcTree file", 0) != 0) {
-      throw file_error(path, "not an OctoMap tree file (.ot): the header did not parse");
-    }
-    const long announced = ot_header_size(in);
-    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
-    if (!tree) throw file_error(path, "not an OctoMap tree file (.ot): the data did not parse");
-    // OctoMap's reader goes on quietly past the end of a cut file: the stream and the header's
-    // node count tell.
-    if (!in || announced < 0 || static_cast<long>(tree->size()) != announced)
-      throw file_error(path, "OctoMap tree file (.ot) cut short: it ends before the " +
-                                 std::to_string(announced) + " nodes its header announces");
-    auto* occupancy = dynamic_cast<octomap::OcTree*>(tree.get());
-    if (!occupancy) {
-      throw file_error(path, "holds an octree of type " + tree->getTreeType() +
-                                 ", expected an OcTree (occupancy)");
-    }
-    tree.release();
-    return std::unique_ptr<octomap::OcTree>(occupancy);
+  // .ot, the one other extension check_octree_extension lets through
+  if (header.rfind("# Octomap OcTree file", 0) != 0) {
+    throw file_error(path, "not an OctoMap tree file (.ot): the header did not parse");
   }
-  return {};  // not reached: the extension was checked
+  const long announced = ot_header_size(in);
+  std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
+  if (!tree) throw file_error(path, "not an OctoMap tree file (.ot): the data did not parse");
+  // OctoMap's reader goes on quietly past the end of a cut file: the stream and the header's
+  // node count tell.
+  if (!in || announced < 0 || static_cast<long>(tree->size()) != announced)
+    throw file_error(path, "OctoMap tree file (.ot) cut short: it ends before the " +
+                               std::to_string(announced) + " nodes its header announces");
+  auto* occupancy = dynamic_cast<octomap::OcTree*>(tree.get());
+  if (!occupancy) {
+    throw file_error(path, "holds an octree of type " + tree->getTreeType() +
+                               ", expected an OcTree (occupancy)");
+  }
+  tree.release();
+  return std::unique_ptr<octomap::OcTree>(occupancy);
 }
 
 void save_octree(const octomap::OcTree& tree, const std::filesystem::path& path) {
