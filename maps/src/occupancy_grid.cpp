@@ -383,6 +383,14 @@ double OccupancyGrid::cast_from(const Origin& origin, const Vec3& dir, double ma
     for (int e = 0; e < 3; ++e) {
       const int lo = static_cast<int>((box >> (3 * e)) & 7u);
       const int hi = static_cast<int>((box >> (3 * e + 9)) & 7u);
+      if (dir[e] == 0.0) {
+        // The ray stays in one layer of cells on this axis: in the box's range or not. (Its
+        // 1e300-scaled face distances differ by rounding from zero where the ray runs along a
+        // face, and would decide wrongly.)
+        const int layer = c[e] - kBlock * b[e];
+        if (layer < lo || layer > hi) t_in = kInf;
+        continue;
+      }
       const int m_lo = up[e] ? lo : kBlock - 1 - hi, m_hi = up[e] ? hi : kBlock - 1 - lo;
       const double behind = block_next[e] - block_step[e];
       const double t_lo = behind + m_lo * step_delta[e];
