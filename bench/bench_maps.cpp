@@ -152,6 +152,81 @@ void BM_Reference_RasterizeByUpdateNode(benchmark::State& state) {
 }
 BENCHMARK(BM_Reference_RasterizeByUpdateNode)->Unit(benchmark::kMillisecond);
 
+// A seabed like seabed100's (a bottom at 27 m, two ridges, six mounds) under a 72 m workspace:
+// the hull's clearance through the foot-point search, beside FCL's distance from the same hull
+// to the seabed's cells in the OcTree (the general route, accurate to a cell).
+struct SeabedScene {
+  WorldMap map{spec()};
+  std::vector<Capsule> hulls;
+  std::shared_ptr<fcl::OcTreed> fcl_tree;
+  static WorldSpec spec() {
+    WorldSpec w;
+    w.bounds = {Vec3(-36, -36, -36), Vec3(36, 36, 36)};
+    Seabed bed;
+    bed.depth = 27;
+    bed.ridges = {{{-10, -30}, {-14, 30}, 13, 9}, {{8, -34}, {20, 20}, 10, 7}};
+    auvnav::sim::Rng rng(3);
+    for (int i = 0; i < 6; ++i)
+      bed.mounds.push_back(
+          {{rng.uniform(-30, 30), rng.uniform(-30, 30)}, rng.uniform(1, 3), rng.uniform(1.5, 3)});
+    w.seabed = bed;
+    return w;
+  }
+  SeabedScene() {
+    auvnav::sim::Rng rng(7);
+    for (int i = 0; i < 64; ++i) {  // 1-8 m above the bottom
+      const double x = rng.uniform(-30, 30), y = rng.uniform(-30, 30);
+      const Vec3 p(x, y, map.seabed()->depth_at(x, y) - rng.uniform(1, 8));
+      hulls.push_back(hull_capsule(p, rng.uniform(-0.5, 0.5), rng.uniform(-3, 3), 1.6, 0.19));
+    }
+    fcl_tree =
+        std::make_shared<fcl::OcTreed>(std::make_shared<const octomap::OcTree>(map.octree()));
+  }
+};
+SeabedScene& seabed_scene() {
+  static SeabedScene s;
+  return s;
+}
+
+void BM_SeabedClearance(benchmark::State& state) {
+  SeabedScene& s = seabed_scene();
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(s.map.clearance(s.hulls[i++ % s.hulls.size()]));
+}
+BENCHMARK(BM_SeabedClearance)->Unit(benchmark::kMicrosecond);
+
+void BM_SeabedPointDistance(benchmark::State& state) {
+  SeabedScene& s = seabed_scene();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Capsule& c = s.hulls[i++ % s.hulls.size()];
+    benchmark::DoNotOptimize(s.map.static_clearance(0.5 * (c.a + c.b)));
+  }
+}
+BENCHMARK(BM_SeabedPointDistance)->Unit(benchmark::kMicrosecond);
+
+void BM_Reference_FclDistanceCapsuleSeabedCells(benchmark::State& state) {
+  SeabedScene& s = seabed_scene();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Capsule& c = s.hulls[i++ % s.hulls.size()];
+    fcl::Capsuled cap(c.radius, (c.b - c.a).norm());
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(&cap, capsule_pose(c), s.fcl_tree.get(), fcl::Transform3d::Identity(), request,
+                  result);
+    benchmark::DoNotOptimize(result.min_distance);
+  }
+}
+BENCHMARK(BM_Reference_FclDistanceCapsuleSeabedCells)->Unit(benchmark::kMicrosecond);
+
+void BM_BuildSeabedWorld(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(WorldMap(SeabedScene::spec()));
+}
+BENCHMARK(BM_BuildSeabedWorld)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -200,3 +200,15 @@ add_test(NAME cli_run_suite_task
                  --out ${CMAKE_CURRENT_BINARY_DIR}/run_suite_task)
 set_tests_properties(cli_run_suite_task PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "walls100/3 with los_pid: collision")
+# The world under the figures: maps::occupied_cubes; auvnav run's scene.json (obstacles against
+# the mission file, map-file cells as voxels) and auvnav plot on a run folder.
+auvnav_test(test_scene_figures test_scene_figures.cpp LIBS auvnav::maps)
+add_test(NAME cli_run_scene_figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_scene_figures.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/missions/survey.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/scene_figures)
+set_tests_properties(cli_run_scene_figures PROPERTIES LABELS cli)
+# The seabed: depth, slope and distance against independent numbers, in the world map, in mission
+# files and as the suite generator's family (examples/suites/seabed100.yaml).
+auvnav_test(test_seabed test_seabed.cpp LIBS auvnav::missions)
+target_compile_definitions(test_seabed PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

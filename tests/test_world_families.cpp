@@ -58,8 +58,8 @@ TEST_P(ShippedFamily, IsDeterministicClearAndBlocked) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Suites, ShippedFamily,
-                         ::testing::Values("walls100", "pillars100", "boxes100", "harbour100",
-                                           "mixed100"));
+                         ::testing::Values("walls100", "pillars100", "boxes100", "seabed100",
+                                           "harbour100", "mixed100"));
 
 TEST(WorldFamilies, WallsBlockEveryTaskAndLeaveAnOpening) {
   const ScenarioFamily f = load_suite(kSuites + "walls100.yaml");
@@ -216,7 +216,8 @@ TEST_P(ExampleMission, OmplLosFliesIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, ExampleMission,
-                         ::testing::Values("harbour", "window_wall", "pillar_field", "survey"));
+                         ::testing::Values("harbour", "window_wall", "pillar_field", "survey",
+                                           "seabed"));
 
 }  // namespace
 }  // namespace auvnav::missions

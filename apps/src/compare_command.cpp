@@ -1,5 +1,6 @@
 #include "compare_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "all_controllers.hpp"
 #include "cli_checks.hpp"
+#include "scene.hpp"
 
 namespace auvnav::apps {
 
@@ -54,45 +56,6 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
 
 namespace {
 
-// The scene of one task as JSON, for the trajectory figure: start, targets, static spheres and
-// the tracks of the moving ones.
-nlohmann::json scene_json(const missions::Mission& m) {
-  nlohmann::json j;
-  j["start"] = {m.start.position.x(), m.start.position.y(), m.start.position.z()};
-  for (const auto& t : m.targets)
-    j["targets"].push_back({t.target.position.x(), t.target.position.y(), t.target.position.z()});
-  const auto xyz = [](const sim::Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
-  j["spheres"] = nlohmann::json::array();
-  j["boxes"] = nlohmann::json::array();
-  j["cylinders"] = nlohmann::json::array();
-  for (const maps::Shape& s : m.world.shapes) {
-    if (const auto* sp = std::get_if<maps::Sphere>(&s)) {
-      j["spheres"].push_back({sp->center.x(), sp->center.y(), sp->center.z(), sp->radius});
-    } else if (const auto* b = std::get_if<maps::Box>(&s)) {
-      j["boxes"].push_back(
-          {{"center", xyz(b->center)}, {"half_extents", xyz(b->half_extents)}, {"yaw", b->yaw}});
-    } else if (const auto* c = std::get_if<maps::Cylinder>(&s)) {
-      j["cylinders"].push_back({{"center", xyz(c->center)},
-                                {"axis", xyz(c->axis)},
-                                {"radius", c->radius},
-                                {"half_length", c->half_length}});
-    }
-  }
-  j["bounds"] = {xyz(m.world.bounds.min), xyz(m.world.bounds.max)};
-  j["moving"] = nlohmann::json::array();
-  for (const maps::MovingSphere& ms : m.world.moving) {
-    if (const auto* tr = dynamic_cast<const maps::BackAndForth*>(ms.motion.get())) {
-      j["moving"].push_back(
-          {{"a", {tr->a().x(), tr->a().y(), tr->a().z()}},
-           {"b", {tr->b().x(), tr->b().y(), tr->b().z()}},
-           {"radius", ms.radius},
-           {"start",
-            {ms.motion->position(0).x(), ms.motion->position(0).y(), ms.motion->position(0).z()}}});
-    }
-  }
-  return j;
-}
-
 // A controller spec as a file name: '%' and '/' percent-encoded (a spec may name a folder, e.g.
 // select:model=models/x), which Python's urllib.parse.unquote reads back.
 std::string file_name_of(const std::string& spec) {
@@ -109,14 +72,15 @@ void record_task(const missions::ScenarioFamily& suite, int task,
   const maps::WorldMap world(m.world);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::filesystem::create_directories(dir);
-  sim::write_file_atomically(std::filesystem::path(dir) / "scene.json",
-                             scene_json(m).dump(1) + "\n");
+  double longest = 0.0;  // s: the moving spheres' tracks are sampled over the longest flight
   for (const std::string& name : names) {
     auto c = registry.create_from_spec(name);
     const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
     sim::write_file_atomically(std::filesystem::path(dir) / (file_name_of(name) + ".csv"),
                                missions::trajectory_csv(r));
+    longest = std::max(longest, r.summary.sim_time);
   }
+  write_scene(std::filesystem::path(dir) / "scene.json", m, longest);
 }
 
 }  // namespace
@@ -302,16 +266,28 @@ int run_merge_command(const MergeOptions& o, const std::string& command_line) {
 
 void add_plot_command(CLI::App& app, std::string& dir) {
   auto* p = app.add_subcommand(
-      "plot", "Draw the figures of an auvnav compare results folder or of a training run");
-  p->add_option("dir", dir, "Results folder of auvnav compare, or --out of train-sac/train-cql")
+      "plot",
+      "Draw the figures of an auvnav run folder, a compare results folder or a training run");
+  p->add_option("dir", dir,
+                "--out of auvnav run (trajectory.csv), of auvnav compare, or of "
+                "train-sac/train-cql")
       ->required();
 }
 
 int run_plot_command(const std::string& dir) {
-  // A training run (train.csv) gets its curves; a comparison its tables' figures.
-  const bool training = std::filesystem::exists(std::filesystem::path(dir) / "train.csv");
-  const std::string cmd = std::string("/usr/bin/python3 '" AUVNAV_SOURCE_DIR "/apps/plot/") +
-                          (training ? "plot_training.py" : "plot_compare.py") + "' '" + dir + "'";
+  // A training run (train.csv) gets its curves, a flown mission (trajectory.csv) its track over
+  // the scene, a comparison its tables' figures.
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  const std::string scripts = AUVNAV_SOURCE_DIR "/apps/plot/";
+  std::string cmd;
+  if (fs::exists(d / "train.csv"))
+    cmd = "/usr/bin/python3 '" + scripts + "plot_training.py' '" + dir + "'";
+  else if (fs::exists(d / "trajectory.csv"))
+    cmd = "/usr/bin/python3 '" + scripts + "plot_trajectory.py' '" +
+          (d / "trajectory.csv").string() + "'";
+  else
+    cmd = "/usr/bin/python3 '" + scripts + "plot_compare.py' '" + dir + "'";
   std::fflush(stdout);  // our lines first, then the plotting script's
   const int rc = std::system(cmd.c_str());
   return rc == 0 ? 0 : 6;

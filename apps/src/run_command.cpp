@@ -1,6 +1,7 @@
 #include "run_command.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include <auvnav/missions/scenario.hpp>
 
 #include "all_controllers.hpp"
+#include "scene.hpp"
 
 namespace auvnav::apps {
 
@@ -25,7 +27,9 @@ void add_run_command(CLI::App& app, RunOptions& o) {
                   "Controller, instead of the mission's (name or name:key=value:...)");
   run->add_option("--plugin", o.plugins,
                   "Shared library registering more controllers (repeatable)");
-  run->add_option("--out", o.out, "Folder for trajectory.csv and summary.json");
+  run->add_option("--out", o.out,
+                  "Folder for trajectory.csv, summary.json and scene.json (auvnav plot DIR draws "
+                  "them)");
   run->add_flag("--quiet", o.quiet, "Print nothing but errors");
 }
 
@@ -56,6 +60,7 @@ int run_mission_command(const RunOptions& o) {
 
   const std::string out = o.out.empty() ? "out/run/" + mission.name : o.out;
   missions::write_episode(out, result, mission, spec);
+  write_scene(std::filesystem::path(out) / "scene.json", mission, result.summary.sim_time);
   const missions::EpisodeSummary& s = result.summary;
   if (!o.quiet) {
     std::printf("%s with %s: %s (%s)\n", mission.name.c_str(), spec.c_str(),
@@ -66,7 +71,7 @@ int run_mission_command(const RunOptions& o) {
         s.targets_reached, s.target_count, s.min_clearance, s.path_length,
         s.straight_line > 0 ? s.path_length / s.straight_line : 0.0, s.steps, s.sim_time,
         s.steps ? 1e6 * s.controller_seconds / s.steps : 0.0);
-    std::printf("  wrote %s/trajectory.csv and %s/summary.json\n", out.c_str(), out.c_str());
+    std::printf("  wrote %s/trajectory.csv, summary.json and scene.json\n", out.c_str());
   }
   return s.status == missions::EpisodeStatus::success ? 0 : 4;
 }

@@ -63,6 +63,7 @@ ApfTracker::ApfTracker(const Parameters& p)
       safety_margin_(p.number_in("safety_margin", 1.0, 0.0, 20.0)),
       surface_scale_(p.number_in("surface_scale", 3.0, 0.1, 50.0)),
       static_influence_(p.number_in("static_influence", 3.0, 0.1, 100.0)),
+      seabed_influence_(p.number_in("seabed_influence", 3.0, 0.1, 100.0)),
       gap_seek_(p.flag("gap_seek", true)),
       gap_range_(p.number_in("gap_range", 40.0, 5.0, 200.0)),
       gap_clearance_(p.number_in("gap_clearance", 1.5, 0.1, 20.0)) {
@@ -100,7 +101,10 @@ std::vector<FieldObstacle> ApfTracker::field_obstacles(const Perception& p, Avoi
   std::vector<FieldObstacle> obstacles;
   for (const maps::NearbyObstacle& o : *p.nearest) {
     const bool moving = o.source == maps::NearbyObstacle::Source::moving;
-    const double influence = avoid == Avoid::static_close && !moving ? static_influence_ : 0.0;
+    double influence = avoid == Avoid::static_close && !moving ? static_influence_ : 0.0;
+    // The bottom pushes only from close by: a target a few metres above it stays reachable.
+    if (o.source == maps::NearbyObstacle::Source::seabed)
+      influence = influence > 0 ? std::min(influence, seabed_influence_) : seabed_influence_;
     const maps::Shape* shape = o.source == maps::NearbyObstacle::Source::shape && p.map
                                    ? &p.map->shapes()[static_cast<std::size_t>(o.index)]
                                    : nullptr;
@@ -150,7 +154,7 @@ namespace {
 
 // Distance from p to the nearest structure: the paper's spheres are the field's business alone.
 double structure_clearance(const maps::WorldMap& map, const Vec3& p) {
-  return maps::structure_distance(map.shapes(), p);
+  return map.structure_clearance(p);
 }
 
 // Whether the segment keeps `clearance` from every structure, sampled every half metre. Its

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -111,6 +112,58 @@ OctreeSummary summarize_octree(const octomap::OcTree& tree) {
     s.metric_size = Vec3(x, y, z);
   }
   return s;
+}
+
+OccupiedCubes occupied_cubes(const octomap::OcTree& tree, std::size_t max_cubes) {
+  if (max_cubes == 0) throw std::invalid_argument("occupied_cubes: max_cubes must be at least 1");
+  OccupiedCubes out;
+  out.resolution = tree.getResolution();
+  const unsigned tree_depth = tree.getTreeDepth();
+  // A cube as one integer: its depth above the three 16-bit key coordinates of its centre, so
+  // that sorting orders by depth, then key, and equal cubes are neighbours.
+  const auto pack = [](const octomap::OcTreeKey& k, unsigned depth) {
+    return std::uint64_t{depth} << 48 | std::uint64_t{k[0]} << 32 | std::uint64_t{k[1]} << 16 |
+           std::uint64_t{k[2]};
+  };
+  const auto depth_of = [](std::uint64_t c) { return static_cast<unsigned>(c >> 48); };
+  const auto key_of = [](std::uint64_t c) {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(c >> 32 & 0xffff),
+                              static_cast<octomap::key_type>(c >> 16 & 0xffff),
+                              static_cast<octomap::key_type>(c & 0xffff));
+  };
+  std::vector<std::uint64_t> cubes;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const std::uint64_t edge = std::uint64_t{1} << (tree_depth - it.getDepth());
+    out.occupied_cells += edge * edge * edge;
+    cubes.push_back(pack(it.getKey(), it.getDepth()));
+  }
+  // The leaves of one tree do not overlap, and neither do the ancestors at depth d - 1 of the
+  // depth-d leaves and the leaves shallower than d - 1 (those ancestors are inner nodes), so
+  // merging one level at a time keeps the cubes disjoint.
+  unsigned depth = tree_depth;
+  std::sort(cubes.begin(), cubes.end());
+  while (cubes.size() > max_cubes && depth > 0) {
+    --depth;
+    for (std::uint64_t& c : cubes)
+      if (depth_of(c) > depth) c = pack(tree.adjustKeyAtDepth(key_of(c), depth), depth);
+    std::sort(cubes.begin(), cubes.end());
+    cubes.erase(std::unique(cubes.begin(), cubes.end()), cubes.end());
+  }
+  out.depth = depth;
+  out.cubes.reserve(cubes.size());
+  for (const std::uint64_t c : cubes) {
+    const octomap::OcTreeKey k = key_of(c);
+    const unsigned d = depth_of(c);
+    out.cubes.push_back(
+        {Vec3(tree.keyToCoord(k[0], d), tree.keyToCoord(k[1], d), tree.keyToCoord(k[2], d)),
+         tree.getNodeSize(d)});
+  }
+  return out;
+}
+
+OccupiedCubes occupied_cubes(const std::filesystem::path& path, std::size_t max_cubes) {
+  return occupied_cubes(*load_octree(path), max_cubes);
 }
 
 }  // namespace auvnav::maps

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <dynamicEDT3D/dynamicEDTOctomap.h>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,6 +28,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Above this many cells the dense distance field (24 bytes a cell) is not built and map-only
 // distances fall back to FCL's distance(), which is exact but costs hundreds of microseconds.
 constexpr double kMaxDistanceFieldCells = 64e6;
+// The seabed in the paper's nearest-obstacle summary: a sphere this large tangent to the bottom
+// reads as a surface to a state that knows only spheres.
+constexpr double kSeabedRadius = 5.0;  // m
 
 octomap::point3d to_point(const Vec3& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
@@ -88,6 +92,7 @@ struct WorldMap::Static {
   double resolution = 0.0;
   double field_range = 0.0;
   std::vector<Shape> shapes;
+  std::optional<Seabed> seabed;
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_shapes;  // null for spheres
   std::vector<fcl::Transform3d> fcl_poses;
   std::shared_ptr<octomap::OcTree> all;         // shapes rasterized + map files
@@ -97,6 +102,11 @@ struct WorldMap::Static {
   std::unique_ptr<detail::OccupancyGrid> grid;  // `all` for rays; null if too large
 
   double map_only_distance(const Vec3& p) const;  // to the nearest map cell surface, >= 0
+  double seabed_distance(const Vec3& p) const {   // signed; +inf without a seabed
+    return seabed ? signed_distance(*seabed, p) : kInf;
+  }
+  // The least seabed distance of the hull's axis sampled every 0.2 m, less the hull's radius.
+  double seabed_clearance(const Capsule& hull) const;
   // Entry distance into the first occupied cell of `all` along the unit `dir`, +inf if none
   // within max_range; 0 from an occupied start cell.
   double static_ray(const Vec3& origin, const Vec3& dir, double max_range) const;
@@ -118,6 +128,15 @@ double WorldMap::Static::map_only_distance(const Vec3& p) const {
   fcl::DistanceResultd result;
   fcl::distance(&probe, tf, fcl_map_only.get(), fcl::Transform3d::Identity(), request, result);
   return std::max(0.0, result.min_distance);
+}
+
+double WorldMap::Static::seabed_clearance(const Capsule& hull) const {
+  if (!seabed) return kInf;
+  const int n = 1 + static_cast<int>(std::ceil((hull.b - hull.a).norm() / 0.2));
+  double best = kInf;
+  for (int i = 0; i <= n; ++i)
+    best = std::min(best, signed_distance(*seabed, hull.a + (hull.b - hull.a) * (double(i) / n)));
+  return best - hull.radius;
 }
 
 namespace {
@@ -148,6 +167,7 @@ void validate_spec(const WorldSpec& spec) {
                                   describe(b.max));
     }
   }
+  if (spec.seabed) validate_seabed(*spec.seabed, "seabed");
   for (std::size_t i = 0; i < spec.moving.size(); ++i) {
     const MovingSphere& m = spec.moving[i];
     const std::string what = "moving obstacle " + std::to_string(i);
@@ -279,6 +299,50 @@ void rasterize(const Shape& shape, const Bounds& world, const octomap::OcTree& t
   }
 }
 
+// The seabed in the tree: the cells whose centres lie at most kSeabedShell below the bottom (the
+// surface is what the sonar sees; a solid to the workspace's floor would cost cells for nothing).
+constexpr double kSeabedShell = 2.0;  // m
+
+detail::KeyBox seabed_keys(const Seabed& bed, const Bounds& world, const octomap::OcTree& tree) {
+  detail::KeyBox keys;
+  // The bottom's highest point is at most the flat depth less every term's height.
+  double top = bed.depth;
+  for (const SeabedRidge& r : bed.ridges)
+    top -= r.height;
+  for (const SeabedMound& m : bed.mounds)
+    top -= m.height;
+  const Vec3 lo(world.min.x(), world.min.y(), std::max(world.min.z(), top));
+  const Vec3 hi(world.max.x(), world.max.y(), std::min(world.max.z(), bed.depth + kSeabedShell));
+  if (hi.z() < lo.z()) return keys;
+  const octomap::OcTreeKey k0 = tree.coordToKey(to_point(lo)), k1 = tree.coordToKey(to_point(hi));
+  for (int a = 0; a < 3; ++a) {
+    keys.lo[a] = k0[static_cast<unsigned>(a)];
+    keys.hi[a] = k1[static_cast<unsigned>(a)];
+  }
+  return keys;
+}
+
+template <class Mark>
+void rasterize_seabed(const Seabed& bed, const Bounds& world, const octomap::OcTree& tree,
+                      Mark&& mark) {
+  const detail::KeyBox keys = seabed_keys(bed, world, tree);
+  if (keys.empty()) return;
+  auto coord = [&](int i) { return tree.keyToCoord(static_cast<octomap::key_type>(i)); };
+  for (int i = keys.lo[0]; i <= keys.hi[0]; ++i) {
+    for (int j = keys.lo[1]; j <= keys.hi[1]; ++j) {
+      const double bottom = bed.depth_at(coord(i), coord(j));
+      for (int k = keys.lo[2]; k <= keys.hi[2]; ++k) {
+        const double z = coord(k);
+        if (z >= bottom && z <= bottom + kSeabedShell) {
+          mark(octomap::OcTreeKey(static_cast<octomap::key_type>(i),
+                                  static_cast<octomap::key_type>(j),
+                                  static_cast<octomap::key_type>(k)));
+        }
+      }
+    }
+  }
+}
+
 // Calls cell(key of `into`) for every occupied cell of a loaded file (same resolution), pruned
 // leaves expanded into cells.
 template <class Cell>
@@ -334,6 +398,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
   s->resolution = spec.resolution;
   s->field_range = spec.distance_field_range;
   s->shapes = spec.shapes;
+  s->seabed = spec.seabed;
   s->all = std::make_shared<octomap::OcTree>(spec.resolution);
   for (const Shape& shape : spec.shapes) {
     if (const auto* b = std::get_if<Box>(&shape)) {
@@ -384,6 +449,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
     keys.extend(shape_keys(shape, spec.bounds, *s->all));
   for (const auto& file : files)
     keys.extend(file_keys(*file, *s->all));
+  if (spec.seabed) keys.extend(seabed_keys(*spec.seabed, spec.bounds, *s->all));
   if (!keys.empty()) {  // slack: the boxes' keys come from float corners, spheres' columns not
     for (int a = 0; a < 3; ++a) {
       keys.lo[a] = std::max(0, keys.lo[a] - 1);
@@ -397,6 +463,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
       rasterize(shape, spec.bounds, *s->all, mark);
     for (const auto& file : files)
       for_each_occupied_cell(*file, *s->all, mark);
+    if (spec.seabed) rasterize_seabed(*spec.seabed, spec.bounds, *s->all, mark);
     grid->finish();
     grid->write_to(*s->all);
     s->grid = std::move(grid);
@@ -408,6 +475,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
       rasterize(shape, spec.bounds, all, mark);
     for (const auto& file : files)
       merge_occupied(*file, all);
+    if (spec.seabed) rasterize_seabed(*spec.seabed, spec.bounds, all, mark);
     all.updateInnerOccupancy();
     all.prune();
   }
@@ -433,6 +501,9 @@ const std::vector<Shape>& WorldMap::shapes() const {
 bool WorldMap::has_map_content() const {
   return static_->map_only != nullptr;
 }
+const std::optional<Seabed>& WorldMap::seabed() const {
+  return static_->seabed;
+}
 const octomap::OcTree& WorldMap::octree() const {
   return *static_->all;
 }
@@ -456,6 +527,7 @@ double WorldMap::clearance(const Capsule& hull) const {
   }
   for (const Sphere& m : moving_now_)
     best = std::min(best, signed_distance(hull, m));
+  best = std::min(best, s.seabed_clearance(hull));
   if (s.map_only) {
     // Sample the hull's axis at half-cell spacing: the map is no finer than its cells.
     const double len = (hull.b - hull.a).norm();
@@ -480,6 +552,7 @@ bool WorldMap::in_collision(const Capsule& hull) const {
   for (const Sphere& m : moving_now_) {
     if (signed_distance(hull, m) <= 0) return true;
   }
+  if (s.seabed_clearance(hull) <= 0) return true;
   if (s.fcl_map_only && s.map_only->getNumLeafNodes() > 0) {
     const FclCapsule cap(hull);
     fcl::CollisionRequestd request;
@@ -490,6 +563,21 @@ bool WorldMap::in_collision(const Capsule& hull) const {
   }
   return false;
 }
+
+namespace {
+
+// The centre of the sphere of `radius` tangent to the surface at its point nearest `point`, on
+// the obstacle's side (`distance` < 0: the point is inside); `fallback` points inward when the
+// point lies on the surface.
+Vec3 tangent_centre(const Vec3& surface, const Vec3& point, double distance, double radius,
+                    const Vec3& fallback) {
+  const Vec3 to_surface = surface - point;
+  const double n = to_surface.norm();
+  const Vec3 inward = n > 1e-12 ? Vec3((distance >= 0 ? 1.0 : -1.0) * to_surface / n) : fallback;
+  return surface + radius * inward;
+}
+
+}  // namespace
 
 std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) const {
   const Static& s = *static_;
@@ -510,15 +598,10 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
       o.radius = sphere->radius;
       o.distance = signed_distance(point, *sphere);
     } else {
-      // The sphere tangent to the surface at the nearest point, on the obstacle's side.
-      const Vec3 surface = nearest_surface_point(s.shapes[i], point);
       o.distance = signed_distance(s.shapes[i], point);
       o.radius = equivalent_radius(s.shapes[i]);
-      const Vec3 to_surface = surface - point;
-      const double n = to_surface.norm();
-      const Vec3 inward =
-          n > 1e-12 ? Vec3((o.distance >= 0 ? 1.0 : -1.0) * to_surface / n) : Vec3::UnitX();
-      o.center = surface + o.radius * inward;
+      o.center = tangent_centre(nearest_surface_point(s.shapes[i], point), point, o.distance,
+                                o.radius, Vec3::UnitX());
     }
     add(o);
   }
@@ -530,6 +613,16 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
     o.radius = moving_now_[i].radius;
     o.velocity = moving_[i].motion->velocity(time_);
     o.distance = signed_distance(point, moving_now_[i]);
+    add(o);
+  }
+  if (s.seabed) {
+    // The bottom as the sphere of kSeabedRadius tangent to it at the nearest surface point.
+    NearbyObstacle o;
+    o.source = NearbyObstacle::Source::seabed;
+    o.distance = signed_distance(*s.seabed, point);
+    o.radius = kSeabedRadius;
+    o.center = tangent_centre(nearest_surface_point(*s.seabed, point), point, o.distance, o.radius,
+                              Vec3::UnitZ());
     add(o);
   }
   if (s.field) {
@@ -650,10 +743,16 @@ std::size_t WorldMap::ray_grid_bytes() const {
 
 double WorldMap::static_clearance(const Vec3& point) const {
   const Static& s = *static_;
-  double best = s.map_only_distance(point);
+  double best = std::min(s.map_only_distance(point), s.seabed_distance(point));
   for (const Shape& shape : s.shapes)
     best = std::min(best, signed_distance(shape, point));
   return best;
+}
+
+double WorldMap::structure_clearance(const Vec3& point) const {
+  const Static& s = *static_;
+  return std::min(
+      {structure_distance(s.shapes, point), s.map_only_distance(point), s.seabed_distance(point)});
 }
 
 bool WorldMap::is_valid(const Vec3& point, double inflation) const {

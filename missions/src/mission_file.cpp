@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 #include <auvnav/missions/mission.hpp>
@@ -110,14 +111,64 @@ void read_moving(YamlReader& r, const YAML::Node& n, const std::string& path,
   }
 }
 
+// One ridge or mound of a seabed: its place (`place_keys`, each two numbers), height and width.
+template <class Term>
+std::optional<Term> read_seabed_term(YamlReader& r, const YAML::Node& n, const std::string& path,
+                                     const std::vector<std::string>& place_keys) {
+  std::set<std::string> known{"height", "width"};
+  known.insert(place_keys.begin(), place_keys.end());
+  if (!r.expect_map(n, path, known)) return std::nullopt;
+  std::vector<std::optional<std::vector<double>>> places;
+  for (const std::string& key : place_keys)
+    places.push_back(r.numbers(n, key, path, 2, true));
+  const auto height = r.number(n, "height", path, true, 0, 1e4);
+  const auto width = r.number(n, "width", path, true, 0.01, 1e4);
+  if (!height || !width) return std::nullopt;
+  for (const auto& p : places)
+    if (!p) return std::nullopt;
+  Term t;
+  t.height = *height;
+  t.width = *width;
+  if constexpr (std::is_same_v<Term, maps::SeabedRidge>) {
+    t.from = {(*places[0])[0], (*places[0])[1]};
+    t.to = {(*places[1])[0], (*places[1])[1]};
+  } else {
+    t.at = {(*places[0])[0], (*places[0])[1]};
+  }
+  return t;
+}
+
+void read_seabed(YamlReader& r, const YAML::Node& n, maps::WorldSpec& w) {
+  if (!n.IsDefined() || !r.expect_map(n, "world.seabed", {"depth", "ridges", "mounds"})) return;
+  maps::Seabed bed;
+  if (auto d = r.number(n, "depth", "world.seabed", true, -1e4, 1e4)) bed.depth = *d;
+  const auto terms = [&](const char* key, const std::vector<std::string>& place, auto& out) {
+    const YAML::Node list = n[key];
+    if (!list.IsDefined()) return;
+    if (!list.IsSequence()) {
+      r.problem(list, std::string("world.seabed.") + key, "expected a list");
+      return;
+    }
+    using Term = typename std::decay_t<decltype(out)>::value_type;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string path = std::string("world.seabed.") + key + "[" + std::to_string(i) + "]";
+      if (auto t = read_seabed_term<Term>(r, list[i], path, place)) out.push_back(*t);
+    }
+  };
+  terms("ridges", {"from", "to"}, bed.ridges);
+  terms("mounds", {"at"}, bed.mounds);
+  w.seabed = bed;
+}
+
 void read_world(YamlReader& r, const YAML::Node& n, const std::string& base_dir,
                 maps::WorldSpec& w) {
   if (!n.IsDefined()) return;
-  if (!r.expect_map(
-          n, "world",
-          {"bounds", "resolution", "obstacles", "moving", "map_files", "distance_field_range"})) {
+  if (!r.expect_map(n, "world",
+                    {"bounds", "resolution", "obstacles", "moving", "map_files",
+                     "distance_field_range", "seabed"})) {
     return;
   }
+  read_seabed(r, n["seabed"], w);
   if (const YAML::Node b = n["bounds"];
       b.IsDefined() && r.expect_map(b, "world.bounds", {"min", "max"})) {
     const auto lo = r.vec3(b, "min", "world.bounds", true),

@@ -13,6 +13,12 @@
 namespace auvnav::missions {
 namespace {
 
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 using detail::uniform_in;
 using detail::YamlReader;
 
@@ -43,7 +49,8 @@ bool placeable(const Mission& m, const Vec3& c, double r, double keep_clear) {
 }
 
 double structure_distance(const Mission& m, const Vec3& p) {
-  return maps::structure_distance(m.world.shapes, p);
+  const double d = maps::structure_distance(m.world.shapes, p);
+  return m.world.seabed ? std::min(d, maps::signed_distance(*m.world.seabed, p)) : d;
 }
 
 // Shortens a moving sphere's track to the water around its start point that keeps it 0.5 m off
@@ -108,6 +115,8 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
     m.targets.push_back(t);
     from = p;
   }
+  // The seabed first: it sets the targets' depths, which the other families' legs then follow.
+  if (f.families.seabed.enabled) detail::add_seabed(f, index, m);
   detail::add_world_families(f, index, m);
   for (int i = 0; i < f.static_spheres; ++i) {
     const double r = f.static_radius.draw(rng);
@@ -169,6 +178,10 @@ bool straight_line_blocked(const Mission& m) {
     for (const maps::MovingSphere& ms : m.world.moving) {
       if (segment_distance(a, b, ms.motion->position(0.0)) < ms.radius + 0.1) return true;
     }
+    if (m.world.seabed && !maps::holds_along(a, b, 0.05, [&](const Vec3& q) {
+          return maps::signed_distance(*m.world.seabed, q) >= 0.1;
+        }))
+      return true;
     a = b;
   }
   return false;
@@ -226,9 +239,10 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
   }
   const YAML::Node g = root["generate"];
   if (!g.IsDefined()) r.problem(root, "generate", "missing");
-  if (g.IsDefined() && r.expect_map(g, "generate",
-                                    {"start", "targets", "static_spheres", "moving_spheres",
-                                     "current", "walls", "pillars", "boxes", "harbour"})) {
+  if (g.IsDefined() &&
+      r.expect_map(g, "generate",
+                   {"start", "targets", "static_spheres", "moving_spheres", "current", "walls",
+                    "pillars", "boxes", "harbour", "seabed"})) {
     auto range = [&](const YAML::Node& n, const char* key, const std::string& path, Range& out) {
       if (auto v = r.numbers(n, key, path, 2, false)) {
         if ((*v)[1] < (*v)[0])
@@ -284,6 +298,13 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
       range(c, "speed", "generate.current", f.current_speed);
     }
     detail::parse_world_families(r, g, f.base.world.bounds, f.families);
+    const SeabedFamily& bed = f.families.seabed;
+    if (bed.enabled && bed.target_altitude.lo < f.capture_radius + 0.5) {
+      r.problem(g["seabed"], "generate.seabed.target_altitude",
+                "its low end must be at least the capture radius plus 0.5 m (" +
+                    number_text(f.capture_radius + 0.5) +
+                    " m), or a target's capture sphere reaches into the bottom");
+    }
   }
   if (!r.problems().empty()) throw MissionError(r.problems());
   return f;

@@ -458,6 +458,34 @@ void parse_harbour(YamlReader& r, const YAML::Node& n, HarbourFamily& h) {
                   " m), or the entrance may lie on the straight line");
 }
 
+void parse_seabed(YamlReader& r, const YAML::Node& n, SeabedFamily& b, const maps::Bounds& bounds) {
+  FamilyReader fr{r, n, "generate.seabed"};
+  if (!r.expect_map(
+          n, fr.path,
+          {"depth", "target_altitude", "ridge_climb", "ridge_slope", "ridge_length",
+           "ridge_yaw_deg", "mounds", "mound_height", "mound_width", "rocks", "rock_radius"}))
+    return;
+  b.enabled = true;
+  fr.range("depth", b.depth, -1e4, 1e4);
+  fr.range("target_altitude", b.target_altitude, 0.5, 1000);
+  fr.range("ridge_climb", b.ridge_climb, 0, 1000);
+  fr.range("ridge_slope", b.ridge_slope, 0.01, 3);
+  fr.range("ridge_length", b.ridge_length, 1, 1e4);
+  fr.range("ridge_yaw_deg", b.ridge_yaw_deg, -80, 80);
+  fr.count("mounds", b.mounds, 1000);
+  fr.range("mound_height", b.mound_height, 0, 100);
+  fr.range("mound_width", b.mound_width, 0.1, 100);
+  fr.count("rocks", b.rocks, 1000);
+  fr.range("rock_radius", b.rock_radius, 0.1, 50);
+  // The targets float above the bottom inside the workspace: the bottom must lie in it with room.
+  if (b.depth.hi > bounds.max.z() || b.depth.lo - b.target_altitude.hi < bounds.min.z() + 1.0)
+    r.problem(n["depth"].IsDefined() ? n["depth"] : n, "generate.seabed.depth",
+              "expected a bottom inside the workspace (z " +
+                  FamilyReader::number_text(bounds.min.z()) + " to " +
+                  FamilyReader::number_text(bounds.max.z()) +
+                  ") with room for the targets' altitude above it");
+}
+
 }  // namespace
 
 void parse_world_families(YamlReader& r, const YAML::Node& g, const maps::Bounds& bounds,
@@ -466,6 +494,7 @@ void parse_world_families(YamlReader& r, const YAML::Node& g, const maps::Bounds
   if (const YAML::Node n = g["pillars"]; n.IsDefined()) parse_pillars(r, n, f.pillars, bounds);
   if (const YAML::Node n = g["boxes"]; n.IsDefined()) parse_boxes(r, n, f.boxes);
   if (const YAML::Node n = g["harbour"]; n.IsDefined()) parse_harbour(r, n, f.harbour);
+  if (const YAML::Node n = g["seabed"]; n.IsDefined()) parse_seabed(r, n, f.seabed, bounds);
 }
 
 }  // namespace auvnav::missions::detail

@@ -16,7 +16,9 @@ void add_world_families(const ScenarioFamily& f, int index, Mission& m);
 void add_harbour(const ScenarioFamily& f, int index, Mission& m);
 // One harbour layout and its targets from `rng`; false (m's targets unusable) if they do not fit.
 bool try_harbour(const ScenarioFamily& f, int index, sim::Rng& rng, Mission& m);
-// Reads generate.walls / pillars / boxes / harbour; problems go to the reader.
+// Lays the seabed of mission `index` under its legs and sets the targets' depths above it.
+void add_seabed(const ScenarioFamily& f, int index, Mission& m);
+// Reads generate.walls / pillars / boxes / harbour / seabed; problems go to the reader.
 void parse_world_families(YamlReader& r, const YAML::Node& generate, const maps::Bounds& bounds,
                           WorldFamilies& families);
 

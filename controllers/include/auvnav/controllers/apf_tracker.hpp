@@ -52,6 +52,7 @@ class ApfTracker {
   double safety_margin_;
   double surface_scale_;
   double static_influence_;
+  double seabed_influence_;
   bool gap_seek_;
   double gap_range_, gap_clearance_;
   std::optional<Vec3> subgoal_;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <octomap/OcTree.h>
 
@@ -38,5 +39,29 @@ struct OctreeSummary {
   std::size_t memory_bytes = 0;      // OcTree::memoryUsage()
 };
 OctreeSummary summarize_octree(const octomap::OcTree& tree);
+
+// An occupied region of a tree as an axis-aligned cube, NED, m. Its edge is the tree's resolution
+// for a cell at the finest depth, twice that for a node one level up, and so on.
+struct OccupiedCube {
+  Vec3 center = Vec3::Zero();
+  double size = 0.0;  // edge, m
+};
+
+// A tree's occupied leaves as cubes, for drawing. Where there would be more than `max_cubes`,
+// the leaves below a depth are merged into their ancestor at that depth, one level coarser at a
+// time, until at most `max_cubes` remain: a merged cube is drawn whole where any part of it was
+// occupied (the occupied volume grows, never shrinks). The cubes do not overlap and come in a
+// fixed order (by depth, then key: the same tree gives the same list).
+struct OccupiedCubes {
+  std::vector<OccupiedCube> cubes;
+  std::uint64_t occupied_cells = 0;  // what they stand for: the occupied volume in cells of
+                                     // `resolution`, as summarize_octree counts it
+  double resolution = 0.0;           // the tree's finest cell, m
+  unsigned depth = 0;                // the deepest level a cube lies at (tree depth: no merging)
+};
+// Throws std::invalid_argument for max_cubes = 0.
+OccupiedCubes occupied_cubes(const octomap::OcTree& tree, std::size_t max_cubes);
+// The same for a map file, read with load_octree (whose errors it throws).
+OccupiedCubes occupied_cubes(const std::filesystem::path& path, std::size_t max_cubes);
 
 }  // namespace auvnav::maps

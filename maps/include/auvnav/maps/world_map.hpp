@@ -10,6 +10,7 @@
 
 #include <auvnav/maps/geometry.hpp>
 #include <auvnav/maps/motion.hpp>
+#include <auvnav/maps/seabed.hpp>
 #include <auvnav/maps/shapes.hpp>
 
 namespace octomap {
@@ -24,6 +25,7 @@ struct WorldSpec {
   std::vector<Shape> shapes;                             // static obstacles, exact
   std::vector<std::filesystem::path> map_files;          // .bt/.ot: static, map-only content
   std::vector<MovingSphere> moving;                      // moving obstacles
+  std::optional<Seabed> seabed;                          // static, exact; its top 2 m in the OcTree
   // Distances from map-only content are exact up to this range (a distance field is built over
   // the workspace when map files are given); farther obstacles read as this far.
   double distance_field_range = 10.0;  // m
@@ -31,9 +33,9 @@ struct WorldSpec {
 
 // What the paper's state needs of one nearby obstacle, measured from a query point.
 struct NearbyObstacle {
-  enum class Source { shape, moving, map_cell };
+  enum class Source { shape, moving, map_cell, seabed };
   Source source = Source::shape;
-  int index = -1;                // into WorldSpec::shapes or ::moving; -1 for map cells
+  int index = -1;                // into WorldSpec::shapes or ::moving; -1 for map cells, seabed
   Vec3 center = Vec3::Zero();    // of the obstacle, or of its equivalent sphere
   double radius = 0.0;           // m, of the obstacle or of its equivalent sphere
   Vec3 velocity = Vec3::Zero();  // m/s, earth frame
@@ -58,6 +60,7 @@ class WorldMap {
   const std::vector<Shape>& shapes() const;
   const std::vector<MovingSphere>& moving() const { return moving_; }
   bool has_map_content() const;  // whether map files contributed obstacles
+  const std::optional<Seabed>& seabed() const;
 
   // Moves the moving obstacles to time t (s since the start of the episode).
   void set_time(double t);
@@ -95,6 +98,9 @@ class WorldMap {
   bool is_valid(const Vec3& point, double inflation) const;
   // For planners' clearance objectives: distance from `point` to the nearest static obstacle.
   double static_clearance(const Vec3& point) const;
+  // Distance from `point` to the nearest structure: the static obstacles that are not spheres
+  // (boxes, cylinders, the seabed, map cells), which a controller may treat as surfaces.
+  double structure_clearance(const Vec3& point) const;
 
   // The static content as one OcTree (shapes rasterized + map files), for tools and files.
   const octomap::OcTree& octree() const;

@@ -1,6 +1,7 @@
 // World families of the suite generator beyond the paper's spheres: walls with an opening,
-// pillar fields and pipes, boxes (hulls, blocks) and harbours. Each family is drawn from its own
-// random stream of the task, so adding one to a suite leaves the draws of the others unchanged.
+// pillar fields and pipes, boxes (hulls, blocks), harbours and seabeds. Each family is drawn from
+// its own random stream of the task, so adding one to a suite leaves the draws of the others
+// unchanged.
 #pragma once
 
 #include <string>
@@ -59,14 +60,33 @@ struct HarbourFamily {
   int hulls = 2;
 };
 
+// A seabed under the legs (maps::Seabed): a flat bottom with a ridge across every leg whose crest
+// rises above the straight line, mounds beside the legs, rocks (spheres half sunk in the bottom)
+// on the crests, and the targets a little above the bottom, so that the vehicle must climb and
+// descend.
+struct SeabedFamily {
+  bool enabled = false;
+  Range depth{24, 30};           // m (NED z) of the flat bottom
+  Range target_altitude{4, 7};   // m of the targets above the bottom below them
+  Range ridge_climb{2, 6};       // m (at least) the crest rises above the straight line it crosses
+  Range ridge_slope{0.3, 0.6};   // the ridge's steepest flank (rise over run): sets its width
+  Range ridge_length{40, 80};    // m, along the crest
+  Range ridge_yaw_deg{-30, 30};  // from square across the leg
+  int mounds = 6;                // beside the legs
+  Range mound_height{1, 3}, mound_width{1.5, 3};  // m
+  int rocks = 4;                                  // on the crests
+  Range rock_radius{1, 2.5};                      // m
+};
+
 struct WorldFamilies {
   WallsFamily walls;
   PillarsFamily pillars;
   BoxesFamily boxes;
   HarbourFamily harbour;
+  SeabedFamily seabed;
   bool any() const {
     return walls.count > 0 || pillars.count > 0 || pillars.pipes > 0 || boxes.count > 0 ||
-           harbour.enabled;
+           harbour.enabled || seabed.enabled;
   }
 };
 

@@ -38,6 +38,7 @@ enum class RngStream : std::uint64_t {
   kPillarsFamily = 0x9111a5,   // salt: the pillars family's
   kBoxesFamily = 0xb0e5,       // salt: the boxes family's
   kHarbourFamily = 0x4a7b,     // salt: the harbour family's
+  kSeabedFamily = 0x5eabed,    // salt: the seabed family's
 };
 
 // The seed of stream `stream` (+ offset) of `seed`.
