@@ -171,7 +171,16 @@ double free_run(const maps::WorldMap& map, const Vec3& a, const Vec3& d, double 
   double run = 0.0;
   while (run + 1.0 <= range) {
     const Vec3 q = a + (run + 1.0) * d;
-    if (!map.bounds().contains(q) || structure_clearance(map, q) < clearance) break;
+    if (!map.bounds().contains(q)) break;
+    const double c = structure_clearance(map, q);
+    if (c < clearance) break;
+    // A distance changes by at most the way moved: the whole metres within c - clearance of q
+    // keep the clearance too (the workspace is a box: clear at both ends, clear between).
+    const double skip = std::min(std::floor(c - clearance), std::floor(range - run - 1.0));
+    if (skip >= 1.0 && map.bounds().contains(q + skip * d)) {
+      run += 1.0 + skip;
+      continue;
+    }
     run += 1.0;
   }
   return run;
