@@ -39,8 +39,8 @@ struct MergeOptions {
 void add_merge_command(CLI::App& app, MergeOptions& options);
 int run_merge_command(const MergeOptions& options, const std::string& command_line);
 
-// `auvnav plot DIR`: the figures of a compare results folder (PNG and SVG), through Debian's
-// matplotlib. Returns the plotting script's exit status.
+// `auvnav plot DIR`: the figures (PNG and SVG) of a run folder, a compare results folder or a
+// training run, through Debian's matplotlib. Returns 0, or 6 when the plotting script failed.
 void add_plot_command(CLI::App& app, std::string& dir);
 int run_plot_command(const std::string& dir);
 
