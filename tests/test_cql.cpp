@@ -571,6 +571,28 @@ TEST(TrainingExamples, EveryConfigLoadsAndSaysWhatItIsFor) {
   EXPECT_LE(configs, 8);
 }
 
+// A count or weight out of its range is refused naming the key and the range, before anything
+// trains (updates_per_step: 1e9 trained for ever before the first environment step).
+TEST(TrainingExamples, OutOfRangeSettingsAreRefusedByKey) {
+  const std::string sac = AUVNAV_EXAMPLES_DIR "/training/sac.yaml";
+  const auto refusal = [&](const std::string& set) {
+    return message_of([&] {
+      load_train_sac_config(sac, {std::nullopt, {set, "sac.bfloat16=false"}});
+    });
+  };
+  EXPECT_NE(refusal("updates_per_step=1e9").find("updates_per_step = 1e9: expected 0 to 1000"),
+            std::string::npos)
+      << refusal("updates_per_step=1e9");
+  EXPECT_NE(refusal("parallel_envs=0").find("parallel_envs = 0: expected 1 to"), std::string::npos);
+  EXPECT_NE(refusal("reward.k3=-1").find("k3 = -1: expected 0 to"), std::string::npos)
+      << refusal("reward.k3=-1");
+  EXPECT_NE(refusal("reward.scale=.nan").find("scale = .nan: expected"), std::string::npos)
+      << refusal("reward.scale=.nan");
+  EXPECT_NE(refusal("reward.collision_penalty=3000").find("collision_penalty = 3000"),
+            std::string::npos);
+  EXPECT_EQ(refusal("updates_per_step=0.5"), "(nothing thrown)");
+}
+
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {
   torch::manual_seed(3);
   Actor actor(kObservationWidth, kActionWidth, 32, 3);

@@ -227,6 +227,14 @@ int run_dataset_commands(const CLI::App& app, const CollectOptions& c, const Dat
       print_info(path, learning::read_dataset(path));
     return 0;
   }
+  // One file named twice (a.h5 a.h5, or by two paths) would double its episodes.
+  for (std::size_t i = 0; i < d.inputs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(d.inputs[i], d.inputs[j], ec))
+        throw std::runtime_error("dataset merge: " + d.inputs[i] + " and " + d.inputs[j] +
+                                 " are the same file: expected each collection once");
+    }
   std::vector<learning::Dataset> parts;
   for (const std::string& path : d.inputs)
     parts.push_back(learning::read_dataset(path));

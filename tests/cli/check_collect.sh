@@ -10,6 +10,12 @@ rm -rf "$OUT" && mkdir -p "$OUT"
   --out "$OUT/s1.h5" > /dev/null
 "$AUVNAV" dataset merge "$OUT/s1.h5" "$OUT/s0.h5" --out "$OUT/merged.h5" > /dev/null
 "$AUVNAV" dataset info "$OUT/merged.h5" | grep -q "12 episodes"
+# One file twice, by two names, would double its episodes: refused, naming both.
+if "$AUVNAV" dataset merge "$OUT/s0.h5" "$OUT/../collect/s0.h5" --out "$OUT/twice.h5" 2> "$OUT/err"; then
+  echo "a file merged with itself was accepted"; exit 1
+fi
+grep -q "are the same file" "$OUT/err" || { echo "unclear refusal:"; cat "$OUT/err"; exit 1; }
+test ! -e "$OUT/twice.h5"
 if "$AUVNAV" collect --suite "$SUITE" --controllers pid_apf --shard 2/2 --out "$OUT/x.h5" 2> "$OUT/err"; then
   echo "a bad --shard was accepted"; exit 1
 fi

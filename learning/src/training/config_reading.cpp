@@ -133,15 +133,27 @@ RewardSettings read_reward(const YAML::Node& r, const std::string& path) {
        "k_turn", "turn_error", "k51", "k52", "k53", "tau1", "collision_penalty", "k_progress"},
       path, "reward");
   RewardSettings w;
-  read(r, "scale", w.scale, path), read(r, "goal_bonus", w.goal_bonus, path),
-      read(r, "k1", w.k1, path);
-  read(r, "k21", w.k21, path), read(r, "k22", w.k22, path), read(r, "k3", w.k3, path);
-  read(r, "rho_o", w.rho_o, path), read(r, "obstacle_floor", w.obstacle_floor, path);
-  read(r, "k41", w.k41, path), read(r, "k42", w.k42, path),
-      read(r, "turn_error", w.turn_error, path);
-  read(r, "k_turn", w.k_turn, path), read(r, "k_progress", w.k_progress, path);
-  read(r, "k51", w.k51, path), read(r, "k52", w.k52, path), read(r, "k53", w.k53, path);
-  read(r, "tau1", w.tau1, path), read(r, "collision_penalty", w.collision_penalty, path);
+  // Finite weights of the documented signs: a NaN or a reversed penalty trains nonsense quietly.
+  constexpr double kBig = 1e9;
+  read_in(r, "scale", w.scale, path, 1e-9, 1e3);
+  read_in(r, "goal_bonus", w.goal_bonus, path, -kBig, kBig);
+  for (auto [key, value] : {std::pair{"k1", &w.k1},
+                            {"k21", &w.k21},
+                            {"k22", &w.k22},
+                            {"k3", &w.k3},
+                            {"k41", &w.k41},
+                            {"k42", &w.k42},
+                            {"k_turn", &w.k_turn},
+                            {"k_progress", &w.k_progress},
+                            {"k51", &w.k51},
+                            {"k52", &w.k52},
+                            {"k53", &w.k53}})
+    read_in(r, key, *value, path, 0, kBig);
+  read_in(r, "rho_o", w.rho_o, path, 1e-3, 1e3);
+  read_in(r, "obstacle_floor", w.obstacle_floor, path, -kBig, 0);
+  read_in(r, "turn_error", w.turn_error, path, 1e-6, 3.1416);
+  read_in(r, "tau1", w.tau1, path, 1, 1000);
+  read_in(r, "collision_penalty", w.collision_penalty, path, -kBig, 0);
   return w;
 }
 

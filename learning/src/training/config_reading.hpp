@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,22 @@ inline void read(const YAML::Node& n, const char* key, T& out, const std::string
   } catch (const YAML::Exception&) {
     throw std::runtime_error(where + ":" + std::to_string(v.Mark().line + 1) + ": " + key + ": '" +
                              (v.IsScalar() ? v.Scalar() : "") + "' has the wrong type");
+  }
+}
+
+// read(), then checks lo <= value <= hi (NaN fails): throws naming the file, line, key, the value
+// and the range.
+template <class T>
+inline void read_in(const YAML::Node& n, const char* key, T& out, const std::string& where,
+                    double lo, double hi) {
+  read(n, key, out, where);
+  const YAML::Node v = n[key];
+  const double x = static_cast<double>(out);
+  if (v.IsDefined() && !(x >= lo && x <= hi)) {
+    std::ostringstream m;
+    m << where << ":" << v.Mark().line + 1 << ": " << key << " = " << v.Scalar() << ": expected "
+      << lo << " to " << hi;
+    throw std::runtime_error(m.str());
   }
 }
 

@@ -136,13 +136,11 @@ TrainOfflineConfig load_train_offline_config(const std::string& path, const std:
   c.algorithm = choose_algorithm(root, path, algorithm);
   read_validation(root, path, c.validation_suite, c.validation_episodes);
   read(root, "seed", c.seed, path);
-  read(root, "total_updates", c.total_updates, path);
-  read(root, "eval_every", c.eval_every, path);
-  read(root, "checkpoint_every", c.checkpoint_every, path);
-  read(root, "threads", c.threads, path);
+  read_in(root, "total_updates", c.total_updates, path, 1, 1e12);
+  read_in(root, "eval_every", c.eval_every, path, 1, 1e12);
+  read_in(root, "checkpoint_every", c.checkpoint_every, path, 1, 1e12);
+  read_in(root, "threads", c.threads, path, 1, 256);
   read(root, "switch_margin", c.switch_margin, path);
-  if (c.total_updates < 1 || c.eval_every < 1 || c.checkpoint_every < 1 || c.threads < 1)
-    throw std::runtime_error(path + ": counts must be >= 1");
   read_settings(root, path, c);
   read_sources(root, path, c);
   if (const YAML::Node s = root["lr_schedule"]; s.IsDefined())

@@ -43,19 +43,16 @@ TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverri
     }
   }
   read(root, "seed", c.seed, path);
-  read(root, "total_env_steps", c.total_env_steps, path);
-  read(root, "parallel_envs", c.parallel_envs, path);
-  read(root, "start_steps", c.start_steps, path);
-  read(root, "warmup_hold", c.warmup_hold, path);
-  read(root, "updates_per_step", c.updates_per_step, path);
-  read(root, "eval_every", c.eval_every, path);
-  read(root, "checkpoint_every", c.checkpoint_every, path);
-  read(root, "replay_capacity", c.replay_capacity, path);
-  read(root, "threads", c.threads, path);
-  if (c.parallel_envs < 1 || c.total_env_steps < 1 || c.eval_every < 1 || c.checkpoint_every < 1 ||
-      c.replay_capacity < 1 || c.threads < 1 || c.warmup_hold < 1 || c.updates_per_step < 0) {
-    throw std::runtime_error(path + ": counts must be >= 1 and updates_per_step >= 0");
-  }
+  // Ranges that keep a run finite: updates_per_step 1e9 trained for ever before its first step.
+  read_in(root, "total_env_steps", c.total_env_steps, path, 1, 1e12);
+  read_in(root, "parallel_envs", c.parallel_envs, path, 1, 4096);
+  read_in(root, "start_steps", c.start_steps, path, 0, 1e12);
+  read_in(root, "warmup_hold", c.warmup_hold, path, 1, 1e6);
+  read_in(root, "updates_per_step", c.updates_per_step, path, 0, 1000);
+  read_in(root, "eval_every", c.eval_every, path, 1, 1e12);
+  read_in(root, "checkpoint_every", c.checkpoint_every, path, 1, 1e12);
+  read_in(root, "replay_capacity", c.replay_capacity, path, 1, 1e9);
+  read_in(root, "threads", c.threads, path, 1, 256);
   try {
     if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(read_section(root, "sac", path));
   } catch (const std::runtime_error& e) {
