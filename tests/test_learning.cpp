@@ -189,6 +189,17 @@ void add_random_transitions(ReplayBuffer& replay, int count, sim::Rng& rng) {
   }
 }
 
+// Drawing from nothing is an error that says so (it divided by zero).
+TEST(Replay, AnEmptyBufferOrRowListIsRefused) {
+  ReplayBuffer replay(10);
+  sim::Rng rng(1);
+  EXPECT_THROW(replay.sample(4, rng), std::logic_error);
+  EXPECT_THROW(replay.sample_among({}, 4, rng), std::invalid_argument);
+  add_random_transitions(replay, 3, rng);
+  EXPECT_EQ(replay.sample(4, rng).obs.size(0), 4);
+  EXPECT_EQ(replay.sample_among({0, 2}, 4, rng).obs.size(0), 4);
+}
+
 TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   Sac agent(tiny(), 1);
   ReplayBuffer replay(1000);

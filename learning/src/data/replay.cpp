@@ -78,11 +78,14 @@ Batch ReplayBuffer::gather(std::size_t batch, RowOf row_of) const {
 }
 
 Batch ReplayBuffer::sample(std::size_t batch, sim::Rng& rng) const {
+  // A draw from nothing divided by zero (SIGFPE) before this check.
+  if (size_ == 0) throw std::logic_error("ReplayBuffer::sample: the buffer holds no transitions");
   return gather(batch, [&] { return draw_index(size_, rng); });
 }
 
 Batch ReplayBuffer::sample_among(const std::vector<std::size_t>& rows, std::size_t batch,
                                  sim::Rng& rng) const {
+  if (rows.empty()) throw std::invalid_argument("ReplayBuffer::sample_among: no rows to draw from");
   return gather(batch, [&] { return rows[draw_index(rows.size(), rng)]; });
 }
 

@@ -33,12 +33,13 @@ class ReplayBuffer {
   // one the actor must not clone (Batch::clone).
   void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
            bool clonable = true);
-  // `batch` rows drawn uniformly with replacement, every draw from `rng`. The buffer must not be
-  // empty (size() > 0).
+  // `batch` rows drawn uniformly with replacement, every draw from `rng`.
+  // @throws std::logic_error when the buffer is empty.
   Batch sample(std::size_t batch, sim::Rng& rng) const;
   // A batch of the given rows only (indices into this buffer, below size()), drawn as sample()
   // draws from a buffer holding just those rows, in that order: a part of the data without a
-  // copy of it. `rows` must not be empty.
+  // copy of it (the rows are not checked here, for speed). @throws std::invalid_argument for no
+  // rows.
   Batch sample_among(const std::vector<std::size_t>& rows, std::size_t batch, sim::Rng& rng) const;
   // Transitions held (at most the capacity).
   std::size_t size() const { return size_; }
