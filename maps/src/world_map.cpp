@@ -619,10 +619,11 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
     // The bottom as the sphere of kSeabedRadius tangent to it at the nearest surface point.
     NearbyObstacle o;
     o.source = NearbyObstacle::Source::seabed;
-    o.distance = signed_distance(*s.seabed, point);
+    const Vec3 surface = nearest_surface_point(*s.seabed, point);  // one search for both
+    const double gap = (point - surface).norm();
+    o.distance = point.z() > s.seabed->depth_at(point.x(), point.y()) ? -gap : gap;
     o.radius = kSeabedRadius;
-    o.center = tangent_centre(nearest_surface_point(*s.seabed, point), point, o.distance, o.radius,
-                              Vec3::UnitZ());
+    o.center = tangent_centre(surface, point, o.distance, o.radius, Vec3::UnitZ());
     add(o);
   }
   if (s.field) {

@@ -16,10 +16,6 @@ struct RidgeDraw {
   double slope = 0;   // steepest flank, sets the width from the height
 };
 
-Vec3 leg_start(const Mission& m, std::size_t leg) {
-  return leg == 0 ? m.start.position : m.targets[leg - 1].target.position;
-}
-
 // The ridge through the crossing, `height` above the flat bottom.
 void set_ridge(maps::SeabedRidge& r, const RidgeDraw& d, double height) {
   const maps::Vec2 c = d.crossing.head<2>();

@@ -59,10 +59,6 @@ bool clear_of(const Mission& m, const Shape& s, double keep_clear) {
   return true;
 }
 
-Vec3 leg_start(const Mission& m, std::size_t leg) {
-  return leg == 0 ? m.start.position : m.targets[leg - 1].target.position;
-}
-
 // The pieces of one wall across the leg at `p` (normal n, tangent t): a door (full height) or a
 // window (an opening bounded above and below), at lateral offset `offset` from p.
 std::vector<Shape> wall_pieces(const maps::Bounds& bounds, const Vec3& p, const Vec3& n,

@@ -8,6 +8,10 @@
 namespace auvnav::missions::detail {
 
 Vec3 uniform_in(const maps::Bounds& b, sim::Rng& rng);
+// Where leg `leg` begins: the start, or the previous target.
+inline Vec3 leg_start(const Mission& m, std::size_t leg) {
+  return leg == 0 ? m.start.position : m.targets[leg - 1].target.position;
+}
 // A point on one of the straight legs (drawn at random), between fractions `from` and `to` of it.
 Vec3 point_on_a_leg(const Mission& m, sim::Rng& rng, double from, double to);
 // Adds the walls, pillars, pipes and boxes of the suite's families to mission `index`.
