@@ -124,6 +124,12 @@ add_test(NAME cli_compare_and_figures
                  ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
                  ${PROJECT_SOURCE_DIR}/apps/plot/plot_compare.py ${CMAKE_CURRENT_BINARY_DIR}/compare_figures)
 set_tests_properties(cli_compare_and_figures PROPERTIES LABELS cli)
+# Ten controllers' tables within 120 columns, the paired view by labels, a legend of full specs.
+add_test(NAME cli_compare_terminal_width
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_compare_terminal.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml ${PROJECT_SOURCE_DIR}/models
+                 ${CMAKE_CURRENT_BINARY_DIR}/compare_terminal)
+set_tests_properties(cli_compare_terminal_width PROPERTIES LABELS cli)
 auvnav_test(test_dataset test_dataset.cpp LIBS auvnav::learning auvnav_dep::hdf5)
 target_compile_definitions(test_dataset PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(test_dataset PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)

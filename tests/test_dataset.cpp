@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <hdf5.h>
+#include <sstream>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/data/collect.hpp>
+#include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/scenario.hpp>
 
 namespace auvnav::learning {
@@ -320,6 +322,134 @@ TEST(Dataset, RepricingWithoutTheRewardConstantsIsRefusedNamingThem) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("collision_penalty"), std::string::npos) << e.what();
   }
+}
+
+// A dataset of one one-step episode per status given, valid for read_dataset.
+Dataset one_step_episodes(const std::vector<missions::EpisodeStatus>& statuses) {
+  Dataset d;
+  d.sources = {"x"};
+  for (std::size_t i = 0; i < statuses.size(); ++i) {
+    d.observations.insert(d.observations.end(), kObservationWidth, 0.5f);
+    d.next_observations.insert(d.next_observations.end(), kObservationWidth, 0.25f);
+    d.actions.insert(d.actions.end(), kActionWidth, 0.0f);
+    d.rewards.push_back(1.0f);
+    d.terminals.push_back(statuses[i] != missions::EpisodeStatus::timeout);
+    d.timeouts.push_back(statuses[i] == missions::EpisodeStatus::timeout);
+    d.episode_ids.push_back(static_cast<std::int64_t>(i));
+    d.step_sources.push_back(0);
+    d.episodes.push_back({static_cast<std::int64_t>(i), 0, static_cast<std::int32_t>(i),
+                          static_cast<std::int32_t>(statuses[i]),
+                          statuses[i] == missions::EpisodeStatus::success, 1.0,
+                          static_cast<std::int64_t>(i), 1});
+  }
+  return d;
+}
+
+std::vector<std::int32_t> stored_statuses(const std::string& path) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t set = H5Dopen2(f, "episodes/status", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(set);
+  std::vector<std::int32_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space), H5Dclose(set), H5Fclose(f);
+  return v;
+}
+
+nlohmann::json stored_metadata(const std::string& path) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t set = H5Dopen2(f, "metadata/auvnav", H5P_DEFAULT);
+  const hid_t type = H5Dget_type(set);
+  std::string text(H5Tget_size(type), '\0');
+  H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+  H5Tclose(type), H5Dclose(set), H5Fclose(f);
+  return nlohmann::json::parse(text.c_str());
+}
+
+// Rewrites episodes/status and metadata/auvnav, as a file numbered otherwise would hold them.
+void restate(const std::string& path, const std::vector<std::int32_t>& statuses,
+             const nlohmann::json& meta) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, "episodes/status", H5P_DEFAULT);
+  H5Ldelete(f, "metadata/auvnav", H5P_DEFAULT);
+  const hsize_t rows = statuses.size();
+  hid_t space = H5Screate_simple(1, &rows, nullptr);
+  hid_t set = H5Dcreate2(f, "episodes/status", H5T_NATIVE_INT32, space, H5P_DEFAULT, H5P_DEFAULT,
+                         H5P_DEFAULT);
+  H5Dwrite(set, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, statuses.data());
+  H5Dclose(set), H5Sclose(space);
+  const std::string text = meta.dump();
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, text.size());
+  space = H5Screate(H5S_SCALAR);
+  set = H5Dcreate2(f, "metadata/auvnav", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str());
+  H5Dclose(set), H5Sclose(space), H5Tclose(type), H5Fclose(f);
+}
+
+// One numbering of statuses in every output (docs/outputs.md): EpisodeStatus's, running 0,
+// success 1, ..., as datasets' episodes/status and compare's comparison.log store them.
+TEST(StatusNumbering, DatasetsAndTheComparisonLogNumberStatusesAlike) {
+  using missions::EpisodeStatus;
+  const std::vector<std::string> names = {"running", "success",  "collision",
+                                          "timeout", "diverged", "controller_error"};
+  EXPECT_EQ(missions::episode_status_names(), names);
+  EXPECT_EQ(static_cast<int>(EpisodeStatus::success), 1);
+  EXPECT_EQ(static_cast<int>(EpisodeStatus::controller_error), 5);
+  const std::vector<EpisodeStatus> ended = {EpisodeStatus::success, EpisodeStatus::collision,
+                                            EpisodeStatus::timeout, EpisodeStatus::diverged,
+                                            EpisodeStatus::controller_error};
+  const std::vector<std::int32_t> numbers = {1, 2, 3, 4, 5};
+
+  // comparison.log: the enum lists the names by number, and each run's first value is its number.
+  std::vector<missions::EpisodeRecord> records;
+  for (std::size_t i = 0; i < ended.size(); ++i) {
+    missions::EpisodeRecord r;
+    r.task = static_cast<int>(i);
+    r.controller = "x";
+    r.summary.status = ended[i];
+    records.push_back(r);
+  }
+  std::istringstream log(missions::ompl_benchmark_log(records, {"x"}, nlohmann::json::object()));
+  std::string line;
+  bool enum_seen = false;
+  std::vector<std::int32_t> logged;
+  while (std::getline(log, line)) {
+    if (line.rfind("episode_status|", 0) == 0) {
+      EXPECT_EQ(line, "episode_status|running|success|collision|timeout|diverged|controller_error");
+      enum_seen = true;
+    }
+    if (line == "5 runs")
+      for (int k = 0; k < 5 && std::getline(log, line); ++k)
+        logged.push_back(std::stoi(line.substr(0, line.find(';'))));
+  }
+  EXPECT_TRUE(enum_seen);
+  EXPECT_EQ(logged, numbers);
+
+  // A dataset: the same numbers in episodes/status, their names in metadata status_names.
+  const std::string path = temp_file("statuses.h5");
+  write_dataset(path, one_step_episodes(ended));
+  EXPECT_EQ(stored_statuses(path), numbers);
+  nlohmann::json meta = stored_metadata(path);
+  EXPECT_EQ(meta.at("status_names"), nlohmann::json(names));
+  std::vector<std::int32_t> back;
+  for (const DatasetEpisode& e : read_dataset(path).episodes)
+    back.push_back(e.status);
+  EXPECT_EQ(back, numbers);
+
+  // A file whose status_names number otherwise (success 0, as comparison.log once did) is read
+  // by name; a name or a number that is no status is refused, naming the file.
+  meta["status_names"] = {"success", "collision", "timeout", "diverged", "controller_error"};
+  restate(path, {0, 1, 2, 3, 4}, meta);
+  back.clear();
+  for (const DatasetEpisode& e : read_dataset(path).episodes)
+    back.push_back(e.status);
+  EXPECT_EQ(back, numbers);
+  restate(path, {0, 1, 2, 3, 5}, meta);
+  expect_refused(path, "key 'episodes/status' row 4 is 5, expected a status number 0 to 4");
+  meta["status_names"] = {"success", "collision", "lost", "diverged", "controller_error"};
+  restate(path, {0, 1, 2, 3, 4}, meta);
+  expect_refused(path, "metadata 'status_names' lists 'lost'");
+  fs::remove(path);
 }
 
 }  // namespace

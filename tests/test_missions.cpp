@@ -409,47 +409,71 @@ bool same_outcome(const EpisodeSummary& a, const EpisodeSummary& b) {
          a.min_clearance == b.min_clearance && a.targets_reached == b.targets_reached;
 }
 
-// Ten controllers with long specs (scripts/main.sh's) still fit a 120-column terminal in the
-// paired view: columns by number, each row's number beside its name.
-TEST(Compare, ThePairedViewOfTenLongNamesFits120Columns) {
-  std::vector<std::string> names = {"pid_apf",
-                                    "sac",
-                                    "cql",
-                                    "select:model=models/cql_heads",
-                                    "select:model=models/cql_heads_seed2",
-                                    "iql",
-                                    "select",
-                                    "select:model=models/offline_select",
-                                    "ompl_los",
-                                    "los_pid"};
+// Ten controllers with long specs (scripts/main.sh's, and a model given by a long path) still
+// fit a 120-column terminal: each has a label (A, B, ...) that the paired view's columns use, a
+// name shortened where it would not fit, and a legend giving every label's full spec.
+TEST(Compare, TheTablesOfTenLongNamesFit120ColumnsWithALegend) {
+  std::vector<std::string> names = {
+      "pid_apf",
+      "sac",
+      "cql",
+      "select:model=models/cql_heads",
+      "select:model=models/cql_heads_seed2",
+      "iql",
+      "select",
+      "select:model=/home/someone/experiments/2024/models/offline_select_seed7",
+      "ompl_los",
+      "los_pid"};
   std::vector<ControllerStats> stats(names.size());
   std::vector<std::vector<int>> paired(names.size(), std::vector<int>(names.size(), 0));
   for (std::size_t k = 0; k < names.size(); ++k) {
     stats[k].controller = names[k];
-    paired[k][(k + 1) % names.size()] = static_cast<int>(10 * k + 7);
+    stats[k].episodes = 1000;
+    paired[k][(k + 1) % names.size()] = static_cast<int>(100 * k + 7);
   }
   const std::string table = comparison_table(stats, paired, names);
+  std::istringstream all(table);
+  std::string line;
+  while (std::getline(all, line))
+    EXPECT_LE(line.size(), 120u) << line;
+  const std::string labels = "ABCDEFGHIJ";
+  // The statistics: each row starts with its label; names that fit are whole.
+  std::istringstream first(table);
+  std::getline(first, line);  // the header
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::getline(first, line);
+    EXPECT_EQ(line.substr(0, 3), std::string(1, labels[k]) + "  ") << line;
+    if (names[k].size() < 30) {
+      EXPECT_NE(line.find(" " + names[k] + " "), std::string::npos) << line;
+    }
+  }
+  // The paired view: columns by label, rows by label (then the name, maybe shortened).
   const std::string view = table.substr(table.find("paired:"));
   std::istringstream lines(view);
-  std::string line;
-  int rows = 0;
   std::getline(lines, line);  // the caption
-  std::getline(lines, line);  // the column numbers
-  EXPECT_NE(line.find(" 10"), std::string::npos) << line;
-  while (std::getline(lines, line)) {
-    EXPECT_LE(line.size(), 120u) << line;
+  std::getline(lines, line);  // the column labels
+  std::istringstream columns(line);
+  const std::vector<std::string> heads{std::istream_iterator<std::string>(columns),
+                                       std::istream_iterator<std::string>()};
+  ASSERT_EQ(heads.size(), names.size()) << line;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    EXPECT_EQ(heads[k], std::string(1, labels[k]));
+  for (std::size_t row = 0; row < names.size(); ++row) {
+    ASSERT_TRUE(std::getline(lines, line));
     std::istringstream cells(line);
-    int number = 0;
-    std::string name;
-    cells >> number >> name;
-    EXPECT_EQ(number, rows + 1);
-    EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
+    std::string label, name;
+    cells >> label >> name;
+    EXPECT_EQ(label, std::string(1, labels[row])) << line;
     std::vector<int> values{std::istream_iterator<int>(cells), std::istream_iterator<int>()};
     ASSERT_EQ(values.size(), names.size()) << line;
-    EXPECT_EQ(values[(static_cast<std::size_t>(rows) + 1) % names.size()], 10 * rows + 7);
-    ++rows;
+    EXPECT_EQ(values[(row + 1) % names.size()], 100 * static_cast<int>(row) + 7) << line;
   }
-  EXPECT_EQ(rows, 10);
+  // The legend: every label with its full spec.
+  const std::string legend = view.substr(view.find("legend: "));
+  for (std::size_t k = 0; k < names.size(); ++k)
+    EXPECT_NE(legend.find(std::string(1, labels[k]) + " = " + names[k]), std::string::npos)
+        << names[k] << "\n"
+        << legend;
 }
 
 TEST(Compare, ParallelAndShardedRunsEqualTheSerialRun) {

@@ -110,7 +110,7 @@ int finish_comparison(const CompareOptions& o, const CompareJob& job,
                                  missions::paired_wins(records, s.controllers), s.controllers)
           .c_str(),
       stdout);
-  std::printf("wrote %s/episodes.csv, summary.csv, summary.json\n", o.out.c_str());
+  std::printf("wrote %s/episodes.csv, summary.csv, summary.json, comparison.log\n", o.out.c_str());
   const int record = o.trajectory_task >= 0 ? o.trajectory_task : (o.plots ? 0 : -1);
   if (record >= 0) {
     record_task(job.suite, record, s.controllers, job.registry, o.out + "/trajectories");

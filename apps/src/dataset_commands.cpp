@@ -222,6 +222,10 @@ int run_dataset_commands(const CLI::App& app, const CollectOptions& c, const Dat
   if (app.got_subcommand("collect")) return run_collect(c, command_line, group);
   const CLI::App* dataset = app.get_subcommand("dataset");
   if (!dataset->parsed()) return -1;
+  // Reading and merging files is one process's work: under an MPI launcher (a job script that
+  // runs every line on every rank) only rank 0 does it, else each rank printed the table and
+  // each wrote the merged file.
+  if (group.rank() != 0) return 0;
   if (dataset->got_subcommand("info")) {
     for (const std::string& path : d.inputs)
       print_info(path, learning::read_dataset(path));

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -117,12 +118,9 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
       r.task = std::stoi(f[0]);
       r.controller = f[1];
       EpisodeSummary& s = r.summary;
-      s.status = EpisodeStatus::controller_error;
-      bool known = false;
-      for (int k = 0; k <= static_cast<int>(EpisodeStatus::controller_error); ++k)
-        if (f[2] == to_string(static_cast<EpisodeStatus>(k)))
-          s.status = static_cast<EpisodeStatus>(k), known = true;
-      if (!known) throw std::invalid_argument("unknown status '" + f[2] + "'");
+      const std::optional<EpisodeStatus> status = episode_status_from_string(f[2]);
+      if (!status) throw std::invalid_argument("unknown status '" + f[2] + "'");
+      s.status = *status;
       s.targets_reached = std::stoi(f[3]);
       s.target_count = std::stoi(f[4]);
       s.min_clearance = std::stod(f[5]);
@@ -263,26 +261,17 @@ std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
       << 0.0 << " MB per run\n"
       << text("wall_seconds", "0") << " seconds spent to collect the data\n"
       << "1 enum type\n"
-      << "mission_status|success|collision|timeout|diverged|controller_error\n"
-      << controllers.size() << " planners\n";
-  const auto status_index = [](EpisodeStatus st) {
-    switch (st) {
-      case EpisodeStatus::success:
-        return 0;
-      case EpisodeStatus::collision:
-        return 1;
-      case EpisodeStatus::timeout:
-        return 2;
-      case EpisodeStatus::diverged:
-        return 3;
-      default:
-        return 4;
-    }
-  };
+      << "episode_status";
+  // The enum lists the names by number: EpisodeStatus's own numbering, as datasets store it
+  // (running 0, success 1, ...; docs/outputs.md). A finished episode is never "running", but the
+  // name keeps its place so that the numbers are the same everywhere.
+  for (const std::string& name : episode_status_names())
+    log << '|' << name;
+  log << '\n' << controllers.size() << " planners\n";
   for (const std::string& c : controllers) {
     log << "controller_" << c << "\n0 common properties\n"
         << "10 properties for each run\n"
-        << "mission_status ENUM\nsolved BOOLEAN\ntargets_reached INTEGER\nmin_clearance REAL\n"
+        << "episode_status ENUM\nsolved BOOLEAN\ntargets_reached INTEGER\nmin_clearance REAL\n"
         << "path_length REAL\npath_ratio REAL\nsteps INTEGER\nsim_time REAL\n"
         << "controller_time_per_step REAL\ntime REAL\n";
     std::vector<const EpisodeRecord*> mine;
@@ -292,8 +281,8 @@ std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
     log << mine.size() << " runs\n";
     for (const EpisodeRecord* r : mine) {
       const EpisodeSummary& s = r->summary;
-      log << status_index(s.status) << "; " << (s.status == EpisodeStatus::success ? 1 : 0) << "; "
-          << s.targets_reached << "; " << s.min_clearance << "; " << s.path_length << "; "
+      log << static_cast<int>(s.status) << "; " << (s.status == EpisodeStatus::success ? 1 : 0)
+          << "; " << s.targets_reached << "; " << s.min_clearance << "; " << s.path_length << "; "
           << (s.straight_line > 0 ? s.path_length / s.straight_line : 0.0) << "; " << s.steps
           << "; " << s.sim_time << "; " << (s.steps ? s.controller_seconds / s.steps : 0.0) << "; "
           << s.controller_seconds << "; \n";
@@ -362,44 +351,105 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
                              ompl_benchmark_log(records, controllers, about));
 }
 
+namespace {
+
+// The label of controller k in the terminal tables: A, B, ..., Z, AA, AB, ...
+std::string column_label(std::size_t k) {
+  std::string label;
+  for (std::size_t n = k + 1; n > 0; n = (n - 1) / 26)
+    label.insert(label.begin(), static_cast<char>('A' + (n - 1) % 26));
+  return label;
+}
+
+// `text` in at most `width` characters: its head and tail around "..", whole if it fits.
+std::string shortened(const std::string& text, std::size_t width) {
+  if (text.size() <= width) return text;
+  if (width < 6) return text.substr(0, width);
+  const std::size_t head = (width - 2) / 2, tail = width - 2 - head;
+  return text.substr(0, head) + ".." + text.substr(text.size() - tail);
+}
+
+}  // namespace
+
 std::string comparison_table(const std::vector<ControllerStats>& stats,
                              const std::vector<std::vector<int>>& paired,
                              const std::vector<std::string>& controllers) {
-  // The name column as wide as the longest name: controllers with parameters ("sac:explore=true").
-  int name_w = 10;
+  // Each controller has a label (A, B, ...) for the paired view's columns and a name column that
+  // keeps the table within kTerminalColumns: a long spec (select:model=some/folder) is shortened
+  // there, and the legend below gives every label's full spec (the files keep full specs).
+  constexpr std::size_t kTerminalColumns = 120;
+  constexpr std::size_t kStatsColumns = 80;  // the columns after the name
+  const std::size_t n = controllers.size();
+  std::size_t label_w = 1;
+  for (std::size_t k = 0; k < n; ++k)
+    label_w = std::max(label_w, column_label(k).size());
+  const std::size_t prefix_w = label_w + 2;  // "A  "
+  std::size_t name_w = 10;
   for (const std::string& c : controllers)
-    name_w = std::max(name_w, static_cast<int>(c.size()));
+    name_w = std::max(name_w, c.size());
+  name_w = std::min(name_w, kTerminalColumns - prefix_w - kStatsColumns);
+  const auto label_of = [&](const std::string& name) {
+    const auto k = static_cast<std::size_t>(
+        std::find(controllers.begin(), controllers.end(), name) - controllers.begin());
+    return k < n ? column_label(k) : std::string("?");
+  };
   std::ostringstream t;
   char line[512];
-  std::snprintf(line, sizeof line, "%-*s %4s %17s %8s %8s %9s %10s %8s %8s\n", name_w, "controller",
-                "n", "success [95% CI]", "collide", "timeout", "clear(m)", "path(m)", "x line",
+  std::snprintf(line, sizeof line, "%-*s%-*s %4s %17s %8s %8s %9s %10s %8s %8s\n",
+                static_cast<int>(prefix_w), "", static_cast<int>(name_w), "controller", "n",
+                "success [95% CI]", "collide", "timeout", "clear(m)", "path(m)", "x line",
                 "us/step");
   t << line;
   for (const ControllerStats& s : stats) {
-    const double n = std::max(1, s.episodes);
+    const double count = std::max(1, s.episodes);
     std::snprintf(line, sizeof line,
-                  "%-*s %4d %4.0f%% [%3.0f,%3.0f] %7.0f%% %7.0f%% %9.2f %10.1f %8.2f %8.1f\n",
-                  name_w, s.controller.c_str(), s.episodes, 100 * s.success_rate,
-                  100 * s.success_ci_low, 100 * s.success_ci_high, 100 * s.collisions / n,
-                  100 * s.timeouts / n, s.min_clearance.median, s.path_length.median,
-                  s.path_ratio.median, s.us_per_step.median);
+                  "%-*s%-*s %4d %4.0f%% [%3.0f,%3.0f] %7.0f%% %7.0f%% %9.2f %10.1f %8.2f %8.1f\n",
+                  static_cast<int>(prefix_w), label_of(s.controller).c_str(),
+                  static_cast<int>(name_w), shortened(s.controller, name_w).c_str(), s.episodes,
+                  100 * s.success_rate, 100 * s.success_ci_low, 100 * s.success_ci_high,
+                  100 * s.collisions / count, 100 * s.timeouts / count, s.min_clearance.median,
+                  s.path_length.median, s.path_ratio.median, s.us_per_step.median);
     t << line;
   }
-  // The paired view by number, so that ten controllers with parameters fit 120 columns.
-  const int number_w = static_cast<int>(std::to_string(controllers.size()).size()) + 1;
-  const int cell_w = std::max(number_w + 1, 5);
-  t << "paired: row succeeded where column did not (columns: the rows' numbers)\n"
-    << std::string(static_cast<std::size_t>(number_w + name_w + 2), ' ');
-  for (std::size_t b = 0; b < controllers.size(); ++b)
-    t << std::setw(cell_w) << b + 1;
+  // The paired view: columns by label, rows by label and name (shortened further if many
+  // columns leave it less room; left out if they leave none).
+  int most = 0;
+  for (const auto& row : paired)
+    for (const int v : row)
+      most = std::max(most, v);
+  const std::size_t cell_w =
+      std::max({std::size_t{5}, label_w + 2, std::to_string(most).size() + 2});
+  const std::size_t room = kTerminalColumns > prefix_w + n * cell_w + 1
+                               ? kTerminalColumns - prefix_w - n * cell_w - 1
+                               : 0;
+  const std::size_t row_name_w = room >= 6 ? std::min(name_w, room) : 0;
+  t << "paired: tasks on which the row succeeded and the column did not\n"
+    << std::string(prefix_w + row_name_w, ' ');
+  for (std::size_t b = 0; b < n; ++b)
+    t << std::setw(static_cast<int>(cell_w)) << column_label(b);
   t << '\n';
-  for (std::size_t a = 0; a < controllers.size(); ++a) {
-    t << std::setw(number_w) << a + 1 << ' ' << std::left << std::setw(name_w) << controllers[a]
-      << std::right << ' ';
-    for (std::size_t b = 0; b < controllers.size(); ++b)
-      t << std::setw(cell_w) << paired[a][b];
+  for (std::size_t a = 0; a < n; ++a) {
+    t << std::left << std::setw(static_cast<int>(prefix_w)) << column_label(a)
+      << std::setw(static_cast<int>(row_name_w)) << shortened(controllers[a], row_name_w)
+      << std::right;
+    for (std::size_t b = 0; b < n; ++b)
+      t << std::setw(static_cast<int>(cell_w)) << paired[a][b];
     t << '\n';
   }
+  // The legend: every label's full spec, as many to a line as fit.
+  const std::string head = "legend: ", indent(head.size(), ' ');
+  std::string row = head;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string entry = column_label(k) + " = " + controllers[k];
+    const std::string sep = row.size() > head.size() ? ", " : "";
+    if (!sep.empty() && row.size() + sep.size() + entry.size() + 1 > kTerminalColumns) {
+      t << row << ",\n";
+      row = indent + entry;
+    } else {
+      row += sep + entry;
+    }
+  }
+  t << row << '\n';
   return t.str();
 }
 

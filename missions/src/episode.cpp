@@ -42,6 +42,19 @@ const char* to_string(EpisodeStatus s) {
   return "unknown";
 }
 
+std::vector<std::string> episode_status_names() {
+  std::vector<std::string> names;
+  for (int k = 0; k < kEpisodeStatusCount; ++k)
+    names.emplace_back(to_string(static_cast<EpisodeStatus>(k)));
+  return names;
+}
+
+std::optional<EpisodeStatus> episode_status_from_string(const std::string& name) {
+  for (int k = 0; k < kEpisodeStatusCount; ++k)
+    if (name == to_string(static_cast<EpisodeStatus>(k))) return static_cast<EpisodeStatus>(k);
+  return std::nullopt;
+}
+
 Episode::Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> vehicle,
                  const maps::WorldMap& world, int nearest_obstacles)
     : mission_(&mission),

@@ -9,7 +9,11 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 "$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,los_pid --episodes 6 --shard 1/2 \
   --out "$OUT/s1.h5" > /dev/null
 "$AUVNAV" dataset merge "$OUT/s1.h5" "$OUT/s0.h5" --out "$OUT/merged.h5" > /dev/null
-"$AUVNAV" dataset info "$OUT/merged.h5" | grep -q "12 episodes"
+"$AUVNAV" dataset info "$OUT/merged.h5" | cat > "$OUT/info.txt"
+# Piped, the table is there once: one title, one header, one row per source.
+[ "$(grep -c "12 episodes" "$OUT/info.txt")" = 1 ] || { echo "dataset info:"; cat "$OUT/info.txt"; exit 1; }
+[ "$(grep -c "^  source " "$OUT/info.txt")" = 1 ] || { echo "dataset info:"; cat "$OUT/info.txt"; exit 1; }
+[ "$(wc -l < "$OUT/info.txt")" = 4 ] || { echo "dataset info:"; cat "$OUT/info.txt"; exit 1; }
 # One file twice, by two names, would double its episodes: refused, naming both.
 if "$AUVNAV" dataset merge "$OUT/s0.h5" "$OUT/../collect/s0.h5" --out "$OUT/twice.h5" 2> "$OUT/err"; then
   echo "a file merged with itself was accepted"; exit 1

@@ -20,8 +20,11 @@ db = sqlite3.connect(sys.argv[1])
 names = sorted(r[0] for r in db.execute("select name from plannerConfigs"))
 assert names == ["controller_los_pid", "controller_pid_apf"], names
 assert db.execute("select count(*) from runs").fetchone()[0] == 8
-statuses = [r[0] for r in db.execute("select description from enums where name = 'mission_status' order by value")]
-assert statuses[0] == "success" and len(statuses) == 5, statuses
+# EpisodeStatus's numbering, as datasets store it (docs/outputs.md): success is 1.
+statuses = [r[0] for r in db.execute("select description from enums where name = 'episode_status' order by value")]
+assert statuses == ["running", "success", "collision", "timeout", "diverged", "controller_error"], statuses
+solved = db.execute("select count(*) from runs where solved = 1").fetchone()[0]
+assert solved == db.execute("select count(*) from runs where episode_status = 1").fetchone()[0]
 PY
 # A spec naming a folder (a '/') records its track under a percent-encoded file name that the
 # figure script reads back as the spec.

@@ -39,6 +39,11 @@ same_h5 serial.h5 mpi.h5
 "${MPIRUN[@]}" "$AUVNAV" "${COLLECT[@]}" --parts 5 --out mpi5.h5 > /dev/null
 same_h5 serial.h5 mpi5.h5
 [ ! -e mpi5.h5.parts ]  # the parts are removed once merged
+# dataset info and merge are rank 0's alone: one table on the pipe, not one per rank.
+"${MPIRUN[@]}" "$AUVNAV" dataset info serial.h5 > info.log
+[ "$(grep -c "^  source " info.log)" = 1 ] || { echo "dataset info under mpirun:"; cat info.log; exit 1; }
+"${MPIRUN[@]}" "$AUVNAV" dataset merge serial.h5 --out info_merged.h5 > merge.log
+[ "$(grep -c "^  source " merge.log)" = 1 ] || { echo "dataset merge under mpirun:"; cat merge.log; exit 1; }
 
 # A part that cannot be written fails its rank's part; the others are kept, and --resume flies
 # only the missing one. A file cut short is flown again, never merged.

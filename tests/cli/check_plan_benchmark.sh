@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
 # `auvnav plan --benchmark` writes OMPL benchmark logs that ompl_benchmark_statistics (Debian's
 # ompl-demos) turns into a Planner Arena database, unchanged: every leg of two missions an
-# experiment of its own name, the OMPL version recorded.
+# experiment of its own name, the OMPL version recorded; progress on a terminal only.
 set -euo pipefail
 auvnav=$1 work=$2
 shift 2
 rm -rf "$work"
-"$auvnav" plan --benchmark "$@" --planners RRTConnect,RRTstar --runs 3 --time 0.2 --out "$work"
+mkdir -p "$work"
+"$auvnav" plan --benchmark "$@" --planners RRTConnect,RRTstar --runs 3 --time 0.2 --out "$work" \
+  2> "$work/stderr"
+# Quiet when piped; on a terminal a progress line with the rate and the time left.
+if grep -q "plan --benchmark" "$work/stderr"; then
+  echo "progress written to a pipe:"; cat "$work/stderr"; exit 1
+fi
+if command -v script > /dev/null && script -qec true /dev/null > /dev/null 2>&1; then  # a terminal to run on
+  script -qec "'$auvnav' plan --benchmark '$1' --planners RRTConnect --runs 2 --time 0.05 --out '$work/tty'" \
+    /dev/null > "$work/tty.txt"
+  grep -q "\[plan --benchmark\] 2/2 runs .* runs/s  ETA " "$work/tty.txt" ||
+    { echo "no progress on a terminal:"; cat "$work/tty.txt"; exit 1; }
+fi
 ompl_benchmark_statistics "$work"/*.log -d "$work/planners.db" >/dev/null
 version=$("$auvnav" version | sed -n 's/.*OMPL \([0-9.]*\).*/\1/p' | head -1)
 /usr/bin/python3 - "$work/planners.db" "$version" <<'PY'

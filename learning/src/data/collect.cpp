@@ -105,10 +105,7 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
   out.metadata["action_scale"] = {{"thrust_N", scale.thrust},
                                   {"stern_plane_rad", scale.stern_plane},
                                   {"rudder_rad", scale.rudder}};
-  nlohmann::json status_names = nlohmann::json::array();
-  for (int i = 0; i <= static_cast<int>(missions::EpisodeStatus::controller_error); ++i)
-    status_names.push_back(missions::to_string(static_cast<missions::EpisodeStatus>(i)));
-  out.metadata["status_names"] = status_names;
+  out.metadata["status_names"] = missions::episode_status_names();
   // Episodes that ended before a first step (the mission starts the hull in contact) hold no
   // transition; they are listed, not silently dropped.
   out.metadata["skipped_episodes"] = skipped;

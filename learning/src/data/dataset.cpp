@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <hdf5.h>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -178,6 +179,32 @@ void require_rows_match_episodes(const std::string& path, const Dataset& d) {
     }
 }
 
+// What each number of the file's episodes/status means, as EpisodeStatus's number: the file's
+// metadata 'status_names' lists the names by number (every file auvnav writes; a file without
+// them was numbered as EpisodeStatus, whose numbering has never changed). A file numbered
+// otherwise is read by name; a name this build does not know is refused.
+std::vector<std::int32_t> status_numbers(const nlohmann::json& meta, const std::string& path) {
+  std::vector<std::int32_t> ours;
+  if (!meta.contains("status_names")) {
+    for (std::int32_t k = 0; k < missions::kEpisodeStatusCount; ++k)
+      ours.push_back(k);
+    return ours;
+  }
+  for (const std::string& name : meta.at("status_names").get<std::vector<std::string>>()) {
+    const std::optional<missions::EpisodeStatus> status =
+        missions::episode_status_from_string(name);
+    if (!status) {
+      std::string known;
+      for (const std::string& n : missions::episode_status_names())
+        known += (known.empty() ? "" : ", ") + n;
+      throw std::runtime_error(path + ": metadata 'status_names' lists '" + name +
+                               "', a status this auvnav does not know (known: " + known + ")");
+    }
+    ours.push_back(static_cast<std::int32_t>(*status));
+  }
+  return ours;
+}
+
 }  // namespace
 
 void Dataset::append_episode(const Dataset& from, const DatasetEpisode& e) {
@@ -304,6 +331,7 @@ void write_dataset(const std::string& path, const Dataset& d) {
       meta["observation_version"] = kPaperLayout.version;
       meta["observation_width"] = kPaperLayout.width;
       meta["action_width"] = kActionWidth;
+      meta["status_names"] = missions::episode_status_names();  // episodes/status by number
       w.text("metadata/auvnav", meta.dump());
       w.text("metadata/observation_layout", kPaperLayout.name);
       w.text("metadata/observation_version", std::to_string(kPaperLayout.version));
@@ -331,6 +359,7 @@ Dataset read_dataset(const std::string& path) {
   if (!file.ok()) throw std::runtime_error(path + ": cannot open as HDF5");
   const Reader r(file, path);
   Dataset d;
+  std::vector<std::int32_t> statuses;  // the file's status numbers as EpisodeStatus's
   const nlohmann::json meta = [&] {
     try {
       return nlohmann::json::parse(r.text("metadata/auvnav"));
@@ -343,11 +372,13 @@ Dataset read_dataset(const std::string& path) {
                    meta.at("observation_version").get<int>(),
                    meta.at("observation_width").get<int>(), path);
     d.sources = meta.at("sources").get<std::vector<std::string>>();
+    statuses = status_numbers(meta, path);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": metadata/auvnav: " + e.what());
   }
   d.metadata = meta;
   d.metadata.erase("sources");
+  d.metadata["status_names"] = missions::episode_status_names();
   hsize_t n = 0, rows = 0;
   d.rewards = r.array<float>("rewards", H5T_NATIVE_FLOAT, 0, &n);
   d.observations = r.array<float>("observations", H5T_NATIVE_FLOAT, kObservationWidth, &rows);
@@ -400,9 +431,13 @@ Dataset read_dataset(const std::string& path) {
       throw std::runtime_error(path + ": key 'episodes/source' row " + std::to_string(i) + " is " +
                                std::to_string(source[i]) + ", expected a source index 0 to " +
                                std::to_string(d.sources.size() - 1) + " (metadata 'sources')");
+    if (status[i] < 0 || status[i] >= static_cast<std::int32_t>(statuses.size()))
+      throw std::runtime_error(path + ": key 'episodes/status' row " + std::to_string(i) + " is " +
+                               std::to_string(status[i]) + ", expected a status number 0 to " +
+                               std::to_string(statuses.size() - 1) + " (metadata 'status_names')");
     next_row += steps[i];
-    d.episodes.push_back(
-        {id[i], source[i], task[i], status[i], success[i] != 0, ret[i], first[i], steps[i]});
+    d.episodes.push_back({id[i], source[i], task[i], statuses[static_cast<std::size_t>(status[i])],
+                          success[i] != 0, ret[i], first[i], steps[i]});
   }
   if (next_row != static_cast<std::int64_t>(n))
     throw std::runtime_error(path + ": the episodes cover " + std::to_string(next_row) +

@@ -68,8 +68,9 @@ std::vector<ControllerStats> summarize(const std::vector<EpisodeRecord>& records
 std::vector<std::vector<int>> paired_wins(const std::vector<EpisodeRecord>& records,
                                           const std::vector<std::string>& controllers);
 
-// The comparison as an OMPL benchmark log (controllers as planners, tasks as runs, a
-// mission_status enum), which ompl_benchmark_statistics turns into a Planner Arena database.
+// The comparison as an OMPL benchmark log (controllers as planners, tasks as runs, an
+// episode_status enum numbered as EpisodeStatus), which ompl_benchmark_statistics turns into a
+// Planner Arena database.
 std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
                                const std::vector<std::string>& controllers,
                                const nlohmann::json& about);
@@ -87,7 +88,9 @@ std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dir
                                              std::vector<std::string>& controllers,
                                              nlohmann::json& about);
 
-// The terminal table.
+// The terminal tables, within 120 columns for ten controllers: the statistics and the paired view
+// (paired_wins), each controller labelled A, B, ... (the paired view's columns), a name too long
+// for its column shortened, and a legend giving every label's full spec.
 std::string comparison_table(const std::vector<ControllerStats>& stats,
                              const std::vector<std::vector<int>>& paired,
                              const std::vector<std::string>& controllers);

@@ -14,8 +14,18 @@
 
 namespace auvnav::missions {
 
+// How an episode ended. Its numbers (running 0, success 1, collision 2, timeout 3, diverged 4,
+// controller_error 5) are the one numbering of every output that stores a status as a number:
+// datasets' episodes/status and compare's comparison.log (docs/outputs.md). Files on disk hold
+// these numbers: append new statuses at the end, never reorder.
 enum class EpisodeStatus { running, success, collision, timeout, diverged, controller_error };
+inline constexpr int kEpisodeStatusCount = 6;
+static_assert(static_cast<int>(EpisodeStatus::controller_error) + 1 == kEpisodeStatusCount);
 const char* to_string(EpisodeStatus s);
+// Every status's name by its number ("running", "success", ...), as the outputs list them.
+std::vector<std::string> episode_status_names();
+// The status of that name (to_string's), or none.
+std::optional<EpisodeStatus> episode_status_from_string(const std::string& name);
 
 struct StepRecord {
   sim::VehicleState state;         // after the step

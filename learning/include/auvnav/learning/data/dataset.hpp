@@ -4,7 +4,8 @@
 //   terminals (N,) bool, timeouts (N,) bool
 //   infos/episode_id (N,) i64, infos/source (N,) i32 (an index into the source names)
 //   episodes/{id, source, task, status, success, return, first, steps}: one row per episode
-//   metadata/auvnav: the JSON metadata (layout, action scale, reward, suite, command)
+//   metadata/auvnav: the JSON metadata (layout, action scale, reward, suite, command, and
+//   status_names: episodes/status's names by number, missions::EpisodeStatus's numbering)
 //
 // Files are written under a temporary name and renamed, so a killed writer never leaves a file
 // that looks complete; reading validates every key, shape and value before anything trains.
@@ -25,7 +26,7 @@ struct DatasetEpisode {
   std::int64_t id = 0;      // unique in a collection: task * controllers + controller
   std::int32_t source = 0;  // index into Dataset::sources
   std::int32_t task = 0;    // mission index in the suite
-  std::int32_t status = 0;  // missions::EpisodeStatus
+  std::int32_t status = 0;  // missions::EpisodeStatus's number (success 1; docs/outputs.md)
   bool success = false;
   double episode_return = 0;
   std::int64_t first = 0;  // row of its first transition
@@ -58,7 +59,9 @@ void write_dataset(const std::string& path, const Dataset& data);
 // Reads and validates: every key present, consistent shapes, finite values, actions in [-1, 1],
 // episodes that cover the transitions in order, the observation layout this build encodes.
 // @throws std::runtime_error naming the file and the key: no such file, not HDF5, a key missing
-// or of another shape or type, metadata that is not JSON, another observation layout.
+// or of another shape or type, metadata that is not JSON, another observation layout, a status
+// number or name (metadata status_names) that is not a missions::EpisodeStatus. Statuses come
+// back in EpisodeStatus's numbering whatever numbering the file's status_names gives.
 Dataset read_dataset(const std::string& path);
 
 // Episodes of several files in one. Shards of one collection (same suite, seed, controllers,
