@@ -38,6 +38,7 @@ set_target_properties(auvnav PROPERTIES EXPORT_NAME auvnav)
 install(TARGETS auvnav EXPORT auvnavTargets)
 
 include(AuvnavPackage)
+include(AuvnavData)
 
 if(AUVNAV_BUILD_TESTS)
   enable_testing()

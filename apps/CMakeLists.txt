@@ -18,12 +18,11 @@ if(AUVNAV_WITH_MPI)
   endif()
 endif()
 
-add_executable(auvnav_cli src/main.cpp src/trials.cpp src/output.cpp src/run_command.cpp src/learning_commands.cpp src/plan_command.cpp src/compare_command.cpp
+add_executable(auvnav_cli src/main.cpp src/trials.cpp src/output.cpp src/run_command.cpp src/controllers_command.cpp src/learning_commands.cpp src/plan_command.cpp src/compare_command.cpp
   src/dataset_commands.cpp src/sweep_command.cpp src/map_commands.cpp src/scene.cpp)
 set_target_properties(auvnav_cli PROPERTIES OUTPUT_NAME auvnav RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(auvnav_cli PRIVATE auvnav::auvnav auvnav_scaleout CLI11::CLI11 nlohmann_json::nlohmann_json
                                          yaml-cpp)
-target_compile_definitions(auvnav_cli PRIVATE AUVNAV_OCTOMAP_VERSION="${octomap_VERSION}"
-                                              AUVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(auvnav_cli PRIVATE AUVNAV_OCTOMAP_VERSION="${octomap_VERSION}")
 auvnav_set_warnings(auvnav_cli)
 install(TARGETS auvnav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -28,7 +28,6 @@ auvnav_component(NAME learning
 # tree only, for the tests and benchmarks that check the kernels.
 target_include_directories(auvnav_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(AUVNAV_LEARNING_PRIVATE_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src CACHE INTERNAL "")
-target_compile_definitions(auvnav_learning PRIVATE AUVNAV_DATA_DIR="${PROJECT_SOURCE_DIR}")
 # LibTorch's headers are not ours to keep warning-free.
 target_compile_options(auvnav_learning PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
 # Adam's loop is only vectorized when sqrt need not set errno.

@@ -78,7 +78,8 @@ set_tests_properties(cli_refuses_negative_runs PROPERTIES
 # An outside project builds against the installed package with find_package(auvnav).
 add_test(NAME install_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer ${CMAKE_CURRENT_BINARY_DIR}/install_check
+                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 900)
 
 # A controller plugin built out of tree against the installed package, loaded with --plugin.

@@ -62,13 +62,20 @@ void register_all(controllers::Registry& r) {
   learning::register_learning_controllers(r);
 }
 
+bool single_actor(const std::string& name) {
+  for (const learning::ShippedPolicy& p : learning::shipped_policies())
+    if (name == p.name) return !p.switching;
+  return false;
+}
+
 class ControllerContract : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { register_all(registry_); }
   std::unique_ptr<controllers::Controller> make() {
     controllers::ControllerSpec spec = controllers::parse_controller_spec(GetParam());
     const std::string& name = spec.name;
-    if (name == "sac" || name == "cql" || name == "iql" || name == "policy" || name == "select")
+    // Single actors fly an untrained folder (quick); the switching shipped policies their own.
+    if (name == "policy" || name == "select" || single_actor(name))
       spec.parameters.set("model", untrained_policy());
     if (name == "torchscript") spec.parameters.set("model", untrained_policy() + "/policy.ts.pt");
     return registry_.create(name, spec.parameters);
@@ -144,7 +151,7 @@ std::vector<std::string> registered() {
   register_all(r);
   std::vector<std::string> specs = r.names();
   specs.push_back("policy:explore=true");
-  specs.push_back("cql:proposals=4");  // the critics choose among the actor's proposals
+  specs.push_back("cql_single:proposals=4");  // the critics choose among the actor's proposals
   specs.push_back("pid_apf:action_noise=0.3:noise_hold=5");  // exploration noise, any controller
   return specs;
 }

@@ -425,7 +425,7 @@ TEST(Select, BadMembersAreRefusedNamingTheParameter) {
            {m + "sac+pid_apf+", "two or more controller names"},
            {m + "sac+select", "'select' cannot choose among itself"},
            {m + "sac+warp_drive", "warp_drive"},
-           {m + "sac+no/such/folder", "no/such/folder\": no actor.json"},
+           {m + "sac+no/such/folder", "no/such/folder\": no policy folder (actor.json) found"},
            {m + "sac+pid_apf:critics=no/such/folder",
             "parameter 'critics': \"no/such/folder\" is no policy folder with critics.pt"},
            {m + "sac+pid_apf:critics=" AUVNAV_MODELS_DIR "/iql+",

@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/results.hpp>
+#include <auvnav/sim/data_files.hpp>
 #include <auvnav/sim/files.hpp>
 
 #include "all_controllers.hpp"
@@ -279,7 +281,18 @@ int run_plot_command(const std::string& dir) {
   // the scene, a comparison its tables' figures.
   namespace fs = std::filesystem;
   const fs::path d(dir);
-  const std::string scripts = AUVNAV_SOURCE_DIR "/apps/plot/";
+  const std::optional<fs::path> found = sim::find_data_file("plot/plot_compare.py");
+  if (!found) {
+    std::string looked;
+    for (const fs::path& f : sim::data_folders())
+      looked += (looked.empty() ? "" : ", ") + f.string();
+    std::fprintf(stderr,
+                 "auvnav plot: no data folder holds the plotting scripts plot/*.py (data folders: "
+                 "%s; see docs/controllers.md, \"Where models and data are found\")\n",
+                 looked.empty() ? "none found" : looked.c_str());
+    return 6;
+  }
+  const std::string scripts = found->parent_path().string() + "/";
   std::string cmd;
   if (fs::exists(d / "train.csv"))
     cmd = "/usr/bin/python3 '" + scripts + "plot_training.py' '" + dir + "'";

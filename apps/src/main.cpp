@@ -15,6 +15,7 @@
 
 #include "cli_checks.hpp"
 #include "compare_command.hpp"
+#include "controllers_command.hpp"
 #include "dataset_commands.hpp"
 #include "learning_commands.hpp"
 #include "map_commands.hpp"
@@ -132,6 +133,8 @@ int main(int argc, char** argv) {
   add_trial_command(app, trial_options, out_dir, current, current_sigma, disturbance);
   auvnav::apps::RunOptions run_options;
   auvnav::apps::add_run_command(app, run_options);
+  auvnav::apps::ControllersOptions controllers_options;
+  auvnav::apps::add_controllers_command(app, controllers_options);
   auvnav::apps::CompareOptions compare_options;
   auvnav::apps::add_compare_command(app, compare_options);
   auvnav::apps::MergeOptions merge_options;
@@ -162,6 +165,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (app.got_subcommand("run")) return auvnav::apps::run_mission_command(run_options);
+    if (app.got_subcommand("controllers"))
+      return auvnav::apps::run_controllers_command(controllers_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
     if (app.got_subcommand("plot")) return auvnav::apps::run_plot_command(plot_dir);
     if (const int rc = auvnav::apps::run_map_commands(app, map_options); rc >= 0) return rc;

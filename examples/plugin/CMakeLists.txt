@@ -5,6 +5,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(carrot_plugin LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(auvnav REQUIRED)
+find_package(auvnav REQUIRED COMPONENTS controllers)  # no LibTorch, HDF5 or YAML needed
 add_library(carrot_plugin MODULE carrot.cpp)
 target_link_libraries(carrot_plugin PRIVATE auvnav::controllers)

@@ -10,6 +10,7 @@
 #include <auvnav/learning/policies/policy_controller.hpp>
 #include <auvnav/learning/policies/policy_folder.hpp>
 #include <auvnav/learning/policies/selector_controller.hpp>
+#include <auvnav/sim/data_files.hpp>
 
 namespace auvnav::learning {
 namespace {
@@ -164,39 +165,59 @@ controllers::Factory policy_factory(const std::string& fallback) {
 
 std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback) {
   const std::string dir = p.text("model", fallback);
-  if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) return dir;
-  const std::filesystem::path installed = std::filesystem::path(AUVNAV_DATA_DIR) / dir;
-  if (std::filesystem::exists(installed / "actor.json")) return installed.string();
-  throw controllers::ConfigError("parameter 'model' = \"" + dir +
-                                 "\": no actor.json there (expected a policy folder, e.g. "
-                                 "models/sac, written by auvnav train-sac or auvnav export)");
+  std::string looked;
+  for (const std::filesystem::path& place : sim::model_candidates(dir)) {
+    if (std::filesystem::exists(place / "actor.json")) return place.string();
+    looked += (looked.empty() ? "" : ", ") + place.string();
+  }
+  throw controllers::ConfigError(
+      "parameter 'model' = \"" + dir + "\": no policy folder (actor.json) found" +
+      (looked.empty() ? std::string() : " in " + looked) +
+      "; expected a folder written by auvnav train-sac, train-offline or export, or a shipped "
+      "model's name (models/README.md); the search order is in docs/controllers.md");
+}
+
+const std::vector<ShippedPolicy>& shipped_policies() {
+  static const std::vector<ShippedPolicy> policies = {
+      {"cql", "cql_heads", true,
+       "the paper's method as auvnav ships it: CQL offline from pid_apf's and sac's logged "
+       "flights, one actor head per source, the critics choosing the head (seed 1)"},
+      {"cql_seed2", "cql_heads_seed2", true, "the same recipe as cql, training seed 2"},
+      {"cql_single", "cql", false,
+       "CQL with one Gaussian actor, offline on sac's flights (one Gaussian averages two ways "
+       "of flying: weaker than cql)"},
+      {"sac", "sac", false, "the paper's SAC: online RL on the paper's MDP (its sec. 4.1)"},
+      {"iql", "iql", false,
+       "IQL's actor, offline on pid_apf's and sac's flights; its critics drive select"},
+      {"offline_select", "offline_select", true,
+       "IQL's critics choosing, every decision, between behaviour clones of pid_apf and sac"},
+  };
+  return policies;
 }
 
 void register_learning_controllers(controllers::Registry& registry) {
-  registry.add("sac", "the shipped SAC policy (online RL, the paper's sec. 4.1)",
-               policy_factory("models/sac"));
-  registry.add("cql", "the shipped CQL policy (offline RL from logged data, the paper's method)",
-               policy_factory("models/cql"));
-  registry.add("iql",
-               "the shipped IQL policy (offline RL from pid_apf's and sac's flights; its critics "
-               "drive select)",
-               policy_factory("models/iql"));
+  for (const ShippedPolicy& s : shipped_policies()) {
+    const std::string folder = std::string("models/") + s.folder;
+    registry.add(s.name, std::string(s.description) + " (" + folder + ")",
+                 s.switching ? selector_factory(folder) : policy_factory(folder));
+  }
   registry.add("policy", "any trained actor folder (parameter model)",
                policy_factory("models/sac"));
   registry.add("torchscript",
                "a TorchScript policy from anywhere, observation -> action in [-1, 1]^3 "
                "(parameter model: the .pt file)",
                [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
-                 std::string path = p.text("model", "models/cql/policy.ts.pt");
+                 const std::string given = p.text("model", "");
                  p.require_all_used();
-                 if (!std::filesystem::exists(path) &&
-                     std::filesystem::exists(std::filesystem::path(AUVNAV_DATA_DIR) / path))
-                   path = (std::filesystem::path(AUVNAV_DATA_DIR) / path).string();
-                 if (!std::filesystem::exists(path))
-                   throw controllers::ConfigError("parameter 'model' = \"" + path +
+                 if (given.empty())
+                   throw controllers::ConfigError(
+                       "parameter 'model': expected the TorchScript file (.pt) to fly, e.g. "
+                       "written by auvnav export");
+                 if (!std::filesystem::exists(given))
+                   throw controllers::ConfigError("parameter 'model' = \"" + given +
                                                   "\": no such file (expected a TorchScript "
                                                   "policy, e.g. written by auvnav export)");
-                 return std::make_unique<TorchScriptController>(path);
+                 return std::make_unique<TorchScriptController>(given);
                });
   register_selector_controller(registry);
 }

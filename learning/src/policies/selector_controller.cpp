@@ -182,6 +182,52 @@ std::string member_folder(const std::string& name, const std::string& dir,
 
 }  // namespace
 
+controllers::Factory selector_factory(const std::string& default_model) {
+  return [default_model](
+             const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
+    const controllers::Registry& registry = controllers::Registry::creating();
+    const std::string dir = resolve_policy_folder(p, default_model);
+    // The folder's own list is read only when `among` does not replace it; paths in it are
+    // relative to the folder, as the folder travels with them.
+    const bool own_list = !p.has("among");
+    // An explicit `among` replaces the folder's switch, its margin too.
+    const FolderSwitch own_switch = own_list ? folder_switch(dir) : FolderSwitch{};
+    const std::string among = own_list ? own_switch.among : p.text("among", "");
+    const double margin = p.number_in("margin", own_switch.margin, 0.0, kMaxSwitchMargin);
+    // The model folder's own critics, unless `critics` names others (checked here, as the
+    // loader's message would name the model folder).
+    const bool other_critics = p.has("critics");
+    const std::vector<std::string> critic_dirs =
+        other_critics ? split_members(p.text("critics", "")) : std::vector{dir};
+    p.require_all_used();
+    if (other_critics) {
+      for (const std::string& c : critic_dirs)
+        if (c.empty() || !std::filesystem::exists(std::filesystem::path(c) / "critics.pt"))
+          throw controllers::ConfigError("parameter 'critics': \"" + c +
+                                         "\" is no policy folder with critics.pt");
+    }
+    const std::vector<std::string> names = split_members(among);
+    if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
+      throw controllers::ConfigError(
+          "parameter 'among' = \"" + among +
+          "\": expected two or more controller names joined by '+' (e.g. pid_apf+sac)");
+    std::vector<std::unique_ptr<controllers::Controller>> members;
+    for (const std::string& name : names) {
+      if (name == "select")
+        throw controllers::ConfigError("parameter 'among': 'select' cannot choose among itself");
+      const std::string folder = member_folder(own_list ? beside(dir, name) : name, dir, registry);
+      controllers::Parameters own;
+      if (!folder.empty()) own.set("model", folder);
+      members.push_back(registry.create(folder.empty() ? name : "policy", own));
+    }
+    try {
+      return std::make_unique<SelectorController>(critic_dirs, names, std::move(members), margin);
+    } catch (const std::exception& e) {
+      throw controllers::ConfigError("model " + dir + ": " + e.what());
+    }
+  };
+}
+
 void register_selector_controller(controllers::Registry& registry) {
   registry.add(
       "select",
@@ -190,51 +236,7 @@ void register_selector_controller(controllers::Registry& registry) {
       "and its margin; margin: how much more another must be worth to take over, default the "
       "folder's, else 1; "
       "critics: policy folders joined by '+' whose critics' values are averaged, default model)",
-      [](const controllers::Parameters& p) -> std::unique_ptr<controllers::Controller> {
-        const controllers::Registry& registry = controllers::Registry::creating();
-        const std::string dir = resolve_policy_folder(p, "models/iql");
-        // The folder's own list is read only when `among` does not replace it; paths in it are
-        // relative to the folder, as the folder travels with them.
-        const bool own_list = !p.has("among");
-        // An explicit `among` replaces the folder's switch, its margin too.
-        const FolderSwitch own_switch = own_list ? folder_switch(dir) : FolderSwitch{};
-        const std::string among = own_list ? own_switch.among : p.text("among", "");
-        const double margin = p.number_in("margin", own_switch.margin, 0.0, kMaxSwitchMargin);
-        // The model folder's own critics, unless `critics` names others (checked here, as the
-        // loader's message would name the model folder).
-        const bool other_critics = p.has("critics");
-        const std::vector<std::string> critic_dirs =
-            other_critics ? split_members(p.text("critics", "")) : std::vector{dir};
-        p.require_all_used();
-        if (other_critics) {
-          for (const std::string& c : critic_dirs)
-            if (c.empty() || !std::filesystem::exists(std::filesystem::path(c) / "critics.pt"))
-              throw controllers::ConfigError("parameter 'critics': \"" + c +
-                                             "\" is no policy folder with critics.pt");
-        }
-        const std::vector<std::string> names = split_members(among);
-        if (names.size() < 2 || std::count(names.begin(), names.end(), "") > 0)
-          throw controllers::ConfigError(
-              "parameter 'among' = \"" + among +
-              "\": expected two or more controller names joined by '+' (e.g. pid_apf+sac)");
-        std::vector<std::unique_ptr<controllers::Controller>> members;
-        for (const std::string& name : names) {
-          if (name == "select")
-            throw controllers::ConfigError(
-                "parameter 'among': 'select' cannot choose among itself");
-          const std::string folder =
-              member_folder(own_list ? beside(dir, name) : name, dir, registry);
-          controllers::Parameters own;
-          if (!folder.empty()) own.set("model", folder);
-          members.push_back(registry.create(folder.empty() ? name : "policy", own));
-        }
-        try {
-          return std::make_unique<SelectorController>(critic_dirs, names, std::move(members),
-                                                      margin);
-        } catch (const std::exception& e) {
-          throw controllers::ConfigError("model " + dir + ": " + e.what());
-        }
-      });
+      selector_factory("models/iql"));
 }
 
 }  // namespace auvnav::learning

@@ -2,6 +2,7 @@
 
 #include <auvnav/learning/training/offline.hpp>
 #include <auvnav/missions/scenario.hpp>
+#include <auvnav/sim/data_files.hpp>
 
 #include "config_reading.hpp"
 
@@ -118,7 +119,9 @@ std::string choose_algorithm(const YAML::Node& root, const std::string& path,
 TrainOfflineConfig load_train_offline_config(const std::string& path, const std::string& algorithm,
                                              const ConfigOverrides& overrides) {
   TrainOfflineConfig c;
-  c.validation_suite = AUVNAV_DATA_DIR "/examples/suites/validation.yaml";
+  c.validation_suite = sim::find_data_file("examples/suites/validation.yaml")
+                           .value_or("examples/suites/validation.yaml")
+                           .string();
   c.algorithm = algorithm.empty() ? "cql" : algorithm;
   if (path.empty()) {
     if (overrides.seed) c.seed = *overrides.seed;

@@ -38,4 +38,8 @@ inline constexpr double kMaxSwitchMargin = 1e9;
 // differing action repeats, a member that cannot be built.
 void register_selector_controller(controllers::Registry& registry);
 
+// The factory of `select` with another default model folder: the shipped switching policies
+// (`cql`, `cql_seed2`, `offline_select`) are select over their own folder.
+controllers::Factory selector_factory(const std::string& default_model);
+
 }  // namespace auvnav::learning
