@@ -2,8 +2,8 @@
 // steps per second and simulated seconds per wall-clock second, beside the Python reference.
 //
 // Reference: Fossen's PythonVehicleSimulator remus100 (full 6-DOF, Euler at 0.02 s) runs about
-// 10,400 of its steps/s on this machine kind with Debian's numpy (../shared/FACTS.md), i.e.
-// 208 simulated s/s. The Python code is not part of auvnav, so its figure is quoted, not rerun.
+// 10,400 of its steps/s on this machine kind with Debian's numpy, i.e. 208 simulated s/s. The
+// Python code is not part of auvnav, so its figure is quoted, not rerun.
 #include <chrono>
 #include <memory>
 

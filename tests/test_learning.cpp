@@ -154,8 +154,8 @@ TEST(Environment, StepsTheSameEpisodeLoopAsEveryController) {
   }
 }
 
-// At the rudder's stop (30 degrees, FACTS.md) a further increment applies nothing, one back
-// applies in full: what a dataset records, and what a switch values.
+// At the rudder's stop (30 degrees, sim::ActuatorLimits::fin_max) a further increment applies
+// nothing, one back applies in full: what a dataset records, and what a switch values.
 TEST(Environment, AppliedActionsStopAtTheActuatorLimits) {
   Environment env(std::make_shared<const sim::Remus100>());
   env.reset(small_mission());

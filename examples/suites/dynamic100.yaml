@@ -2,7 +2,7 @@
 # spheres (radius 2-4 m, moving back and forth at up to 1.2 m/s), one target, at most 800 steps.
 # Obstacles are placed to make the tasks hard: the three static spheres sit on the straight line
 # to the target (centred on it) and the three moving ones cross it. Every sphere begins clear of
-# the start (start_clear, session 16: before it, 4 of these 100 tasks and 39 of the first 1000
+# the start (start_clear, since 488e1cd: before it, 4 of these 100 tasks and 39 of the first 1000
 # began with a moving sphere on the start, 8 of them in contact at the first step).
 suite: dynamic100
 episodes: 100
