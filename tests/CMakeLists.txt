@@ -22,10 +22,13 @@ auvnav_test(test_sonar test_sonar.cpp LIBS auvnav::maps)
 auvnav_test(test_guidance test_guidance.cpp LIBS auvnav::controllers)
 auvnav_test(test_action_noise test_action_noise.cpp LIBS auvnav::controllers)
 add_library(test_bad_version_plugin MODULE plugin/bad_version_plugin.cpp)
+add_library(test_throwing_plugin MODULE plugin/throwing_plugin.cpp)
+target_link_libraries(test_throwing_plugin PRIVATE auvnav::controllers)
 auvnav_test(test_missions test_missions.cpp LIBS auvnav::missions)
-add_dependencies(test_missions test_bad_version_plugin)
+add_dependencies(test_missions test_bad_version_plugin test_throwing_plugin)
 target_compile_definitions(test_missions PRIVATE
   AUVNAV_BAD_VERSION_PLUGIN="$<TARGET_FILE:test_bad_version_plugin>"
+  AUVNAV_THROWING_PLUGIN="$<TARGET_FILE:test_throwing_plugin>"
   AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # The sonar in mission files, the episode loop and trajectory.csv.
 auvnav_test(test_sonar_missions test_sonar_missions.cpp LIBS auvnav::missions)

@@ -225,6 +225,36 @@ TEST(Registry, PluginsThatCannotLoadAreRefusedByName) {
   }
 }
 
+// What a plugin's factory or registration may do wrong: return no controller, or throw something
+// that is not a std::exception. Each is refused, naming the controller or the plugin.
+TEST(Registry, AFactoryReturningNothingOrThrowingAnythingIsRefusedByName) {
+  controllers::Registry r;
+  r.add("hollow", "returns nothing",
+        [](const controllers::Parameters&) { return std::unique_ptr<controllers::Controller>(); });
+  r.add(
+      "odd", "throws an int",
+      [](const controllers::Parameters&) -> std::unique_ptr<controllers::Controller> { throw 7; });
+  for (const auto& [name, want] : std::vector<std::pair<std::string, std::string>>{
+           {"hollow", "controller hollow: its factory returned no controller"},
+           {"odd", "controller odd: its factory threw something that is not a std::exception"}}) {
+    try {
+      r.create(name, {});
+      FAIL() << name;
+    } catch (const controllers::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
+  try {
+    r.load_plugin(AUVNAV_THROWING_PLUGIN);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(": its registration threw something that is not a "
+                                         "std::exception"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 struct Flown {
   EpisodeResult result;
   Mission mission;
@@ -308,6 +338,29 @@ TEST(Episode, AThrowingControllerEndsWithControllerError) {
   EXPECT_EQ(r.summary.status, EpisodeStatus::controller_error);
   EXPECT_NE(r.summary.detail.find("boom"), std::string::npos);
   EXPECT_EQ(r.summary.steps, 3);
+}
+
+// A controller throwing what is not a std::exception (a plugin's int, say) ends the same way.
+class ThrowingAnything : public controllers::Controller {
+ public:
+  void reset(const controllers::MissionContext&) override {}
+  sim::ActuatorCommand act(const controllers::Perception& p) override {
+    if (p.step == 2) throw 42;
+    return {4, 0, 0};
+  }
+  std::string episode_note() const override { throw 43; }
+};
+
+TEST(Episode, AControllerThrowingAnythingEndsWithControllerError) {
+  ThrowingAnything c;
+  const Mission m = open_water();
+  const EpisodeResult r =
+      run_episode(m, c, std::make_shared<const sim::Remus100>(), maps::WorldMap(m.world));
+  EXPECT_EQ(r.summary.status, EpisodeStatus::controller_error);
+  EXPECT_EQ(r.summary.detail, "act() threw something that is not a std::exception");
+  EXPECT_EQ(r.summary.steps, 2);
+  EXPECT_EQ(r.summary.controller_note,
+            "episode_note() threw something that is not a std::exception");
 }
 
 const char* kSuite = R"(

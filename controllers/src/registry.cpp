@@ -54,7 +54,17 @@ std::unique_ptr<Controller> Registry::create(const std::string& name, Parameters
     ~Creating() { g_creating.pop_back(); }
   } creating(this);
   const ActionNoise noise = ActionNoise::from(params);
-  std::unique_ptr<Controller> controller = it->second.factory(params);
+  std::unique_ptr<Controller> controller;
+  try {
+    controller = it->second.factory(params);
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw ConfigError("controller " + name +
+                      ": its factory threw something that is not a std::exception");
+  }
+  if (!controller)
+    throw ConfigError("controller " + name + ": its factory returned no controller (nullptr)");
   params.require_all_used();
   return with_action_noise(std::move(controller), noise);
 }
@@ -150,7 +160,14 @@ std::vector<std::string> Registry::load_plugin(const std::string& path) {
                              ": rebuild it against this installation");
   }
   const std::vector<std::string> before = names();
-  reg(this);
+  try {
+    reg(this);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("plugin " + path + ": its registration failed: " + e.what());
+  } catch (...) {
+    throw std::runtime_error("plugin " + path +
+                             ": its registration threw something that is not a std::exception");
+  }
   libraries_.push_back(library);
   std::vector<std::string> added;
   for (const std::string& n : names()) {

@@ -156,6 +156,25 @@ void Episode::end(EpisodeStatus status, std::string detail) {
   summary_.detail = std::move(detail);
 }
 
+namespace {
+
+// Runs one call into the controller; a throw of any kind (a plugin may throw anything) ends the
+// episode as controller_error, naming the call. False when it threw.
+template <class Call>
+bool call_controller(Episode& episode, const char* what, Call&& call) {
+  try {
+    call();
+    return true;
+  } catch (const std::exception& e) {
+    episode.fail_controller(std::string(what) + " threw: " + e.what());
+  } catch (...) {
+    episode.fail_controller(std::string(what) + " threw something that is not a std::exception");
+  }
+  return false;
+}
+
+}  // namespace
+
 EpisodeResult run_episode(const Mission& mission, controllers::Controller& controller,
                           std::shared_ptr<const sim::Remus100> vehicle, const maps::WorldMap& world,
                           const RunOptions& options) {
@@ -167,12 +186,10 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
     result.sonar_beams = static_cast<int>(scan->ranges.size());
   controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world(),
                                       mission.seed};
-  try {
+  call_controller(episode, "reset()", [&] {
     controller.reset(context);
     controller.on_target(0);
-  } catch (const std::exception& e) {
-    episode.fail_controller(std::string("reset failed: ") + e.what());
-  }
+  });
   using Clock = std::chrono::steady_clock;
   int target = 0;
   while (!episode.done()) {
@@ -180,12 +197,7 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
         caps.map_access ? Episode::MapView::kWithMap : Episode::MapView::kNearestOnly);
     sim::ActuatorCommand command;
     const auto t0 = Clock::now();
-    try {
-      command = controller.act(p);
-    } catch (const std::exception& e) {
-      episode.fail_controller(std::string("act() threw: ") + e.what());
-      break;
-    }
+    if (!call_controller(episode, "act()", [&] { command = controller.act(p); })) break;
     result.summary.controller_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     if (options.observer) options.observer->before_step(p);
     const StepRecord& rec = episode.step(command);
@@ -199,11 +211,7 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
     if (options.observer) options.observer->after_step(episode, rec);
     if (!episode.done() && episode.target_index() != target) {
       target = episode.target_index();
-      try {
-        controller.on_target(target);
-      } catch (const std::exception& e) {
-        episode.fail_controller(std::string("on_target() threw: ") + e.what());
-      }
+      call_controller(episode, "on_target()", [&] { controller.on_target(target); });
     }
   }
   const double controller_seconds = result.summary.controller_seconds;
@@ -213,6 +221,8 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
     result.summary.controller_note = controller.episode_note();
   } catch (const std::exception& e) {
     result.summary.controller_note = std::string("episode_note() threw: ") + e.what();
+  } catch (...) {
+    result.summary.controller_note = "episode_note() threw something that is not a std::exception";
   }
   return result;
 }
