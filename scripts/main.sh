@@ -13,4 +13,4 @@ build/release/bin/auvnav compare --suite examples/suites/dynamic100.yaml \
   --controllers pid_apf,sac,cql,cql_seed2,cql_single,iql,select,offline_select,ompl_los,los_pid \
   --plots --out out/main/compare "$@"
 build/release/bin/auvnav run examples/missions/fig10_dynamic.yaml --out out/main
-/usr/bin/python3 apps/plot/plot_trajectory.py out/main/trajectory.csv
+build/release/bin/auvnav plot out/main
