@@ -18,7 +18,7 @@ set(training src/training/config_reading.cpp src/training/trainer.cpp src/traini
              src/training/online.cpp src/training/online_config.cpp src/training/offline_data.cpp
              src/training/offline.cpp src/training/offline_config.cpp)
 set(policies src/policies/policy_folder.cpp src/policies/greedy_policy.cpp
-             src/policies/critic_choice.cpp src/policies/policy_controller.cpp
+             src/policies/critic_choice.cpp src/policies/folder_switch.cpp src/policies/policy_controller.cpp
              src/policies/selector_controller.cpp src/policies/torchscript.cpp)
 auvnav_component(NAME learning
   SOURCES ${mdp} ${nn} ${agents} ${data} ${training} ${policies}

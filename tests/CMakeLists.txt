@@ -162,6 +162,22 @@ target_include_directories(test_cql_heads PRIVATE ${AUVNAV_LEARNING_PRIVATE_INCL
 target_compile_definitions(test_cql_heads PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                   AUVNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(test_cql_heads PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+# A switching policy exported to TorchScript chooses as select flies it: select_decisions records
+# select:model=models/cql_heads' decisions over a mission and replays them through the module in
+# LibTorch, then Python's torch runs the module over the same observations; the torchscript
+# controller flies it as select.
+add_executable(select_decisions select_decisions.cpp)
+target_link_libraries(select_decisions PRIVATE auvnav::learning)
+auvnav_set_warnings(select_decisions)
+target_compile_options(select_decisions PRIVATE -Wno-old-style-cast -Wno-shadow -Wno-conversion)
+add_test(NAME cli_export_switching_policy
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_export_switching.sh $<TARGET_FILE:auvnav_cli>
+                 $<TARGET_FILE:select_decisions> ${PROJECT_SOURCE_DIR}/models/cql_heads
+                 ${PROJECT_SOURCE_DIR}/examples/missions/fig13_multi_target_a.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/export_switching)
+set_tests_properties(cli_export_switching_policy PROPERTIES LABELS cli
+                     ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
 add_test(NAME cli_plot_training_curves
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plot_training.sh $<TARGET_FILE:auvnav_cli>
                  ${PROJECT_SOURCE_DIR}/models/sac ${CMAKE_CURRENT_BINARY_DIR}/plot_training)

@@ -45,8 +45,20 @@ void add_learning_commands(CLI::App& app, TrainOptions& t, TrainOfflineOptions& 
                            EvaluateOptions& e) {
   auto* exp = app.add_subcommand(
       "export", "Write a policy as TorchScript (observation -> action), for Python's torch.jit");
-  exp->add_option("model", x.model, "Policy folder (actor.json, actor.pt)")->required();
+  exp->add_option("model", x.model,
+                  "Policy folder (actor.json, actor.pt), or a switching policy (actor.json with "
+                  "\"heads\", select.json, head-K/, critics.pt)")
+      ->required();
   exp->add_option("--out", x.out, "TorchScript file (default: MODEL/policy.ts.pt)");
+  exp->footer(
+      "An actor exports as forward(obs [B, 30]) -> action [B, 3]; one call is one decision, the\n"
+      "caller holds the action for the module's action_repeat steps.\n"
+      "A switching policy (e.g. models/cql_heads) exports as one module that chooses as\n"
+      "select:model=MODEL does: forward(obs [B, 30]) -> action [B, 3] keeps the head flying in\n"
+      "attribute `head` between calls (call reset() before each episode); decide(obs,\n"
+      "previous_head [B], -1 for none) -> (action, head, values [B, heads]) is the same choice\n"
+      "without state; proposals(obs) gives every head's action. The caller holds each action\n"
+      "for action_repeat steps (docs/learning.md, \"A switching policy as TorchScript\").");
   auto* train = app.add_subcommand("train-sac", "Train a SAC policy online over a scenario family");
   train->add_option("config", t.config, "Training config (YAML, docs/learning.md)")->required();
   add_overrides(train, t);
@@ -112,8 +124,22 @@ int run_train_offline(CLI::App& app, TrainOfflineOptions& o, const std::string& 
 }
 
 int run_export(const ExportOptions& o) {
-  learning::Actor actor = learning::load_actor(o.model);
   const std::string out = o.out.empty() ? o.model + "/policy.ts.pt" : o.out;
+  if (learning::is_switching_policy(o.model)) {
+    std::ifstream in(o.model + "/actor.json");
+    const nlohmann::json meta = nlohmann::json::parse(in);
+    learning::export_switching_torchscript(o.model, {{"source", o.model}, {"actor", meta}}, out);
+    std::printf(
+        "wrote %s: a switch of %s heads, as select:model=%s chooses: observation [B, %d] (%s "
+        "v%d) -> action [B, %d] in [-1, 1], the head kept between calls (reset() before each "
+        "episode); decide(obs, previous_head) -> (action, head, values) without state; one call "
+        "a decision, held for %d steps\n",
+        out.c_str(), meta.at("heads").dump().c_str(), o.model.c_str(), learning::kObservationWidth,
+        learning::kPaperLayout.name, learning::kPaperLayout.version, learning::kActionWidth,
+        learning::load_action_repeat(o.model));
+    return 0;
+  }
+  learning::Actor actor = learning::load_actor(o.model);
   std::ifstream in(o.model + "/actor.json");
   const nlohmann::json meta = nlohmann::json::parse(in);
   learning::export_torchscript(actor, learning::load_action_repeat(o.model),

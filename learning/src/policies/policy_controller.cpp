@@ -125,6 +125,13 @@ class TorchScriptController final : public LearnedController {
           c10::str(out.sizes()) + ", expected [1, " + std::to_string(kActionWidth) + "]");
   }
 
+  // A module that keeps state between decisions and says how to forget it (an exported
+  // switching policy keeps the head flying) starts each mission afresh, the trial pass forgotten.
+  void reset(const controllers::MissionContext& context) override {
+    LearnedController::reset(context);
+    if (module_.find_method("reset")) module_.run_method("reset");
+  }
+
  protected:
   Action decide(const Observation& observation) override {
     torch::NoGradGuard guard;

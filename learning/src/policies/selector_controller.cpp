@@ -13,6 +13,8 @@
 #include <auvnav/learning/policies/policy_folder.hpp>
 #include <auvnav/learning/policies/selector_controller.hpp>
 
+#include "folder_switch.hpp"
+
 namespace auvnav::learning {
 namespace {
 
@@ -122,63 +124,6 @@ class SelectorController final : public controllers::Controller {
   long steps_ = 0;
   std::size_t chosen_ = 0;
 };
-
-// Every piece between '+'s, empty ones included ("a+" is "a" and "").
-std::vector<std::string> split_members(const std::string& among) {
-  std::vector<std::string> names;
-  for (std::size_t begin = 0;;) {
-    const std::size_t end = among.find('+', begin);
-    names.push_back(among.substr(begin, end - begin));
-    if (end == std::string::npos) return names;
-    begin = end + 1;
-  }
-}
-
-// How a folder says it is flown (select.json: {"among": "a+b", "margin": m}, the margin
-// optional), else the defaults.
-struct FolderSwitch {
-  std::string among = "actor+pid_apf+sac";
-  double margin = kDefaultSwitchMargin;
-};
-
-FolderSwitch folder_switch(const std::string& dir) {
-  const std::filesystem::path file = std::filesystem::path(dir) / "select.json";
-  FolderSwitch s;
-  if (!std::filesystem::exists(file)) return s;
-  try {
-    std::ifstream in(file);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    s.among = j.at("among").get<std::string>();
-    s.margin = j.value("margin", kDefaultSwitchMargin);
-  } catch (const std::exception& e) {
-    throw controllers::ConfigError(
-        file.string() + ": expected {\"among\": \"member+member\", \"margin\": number} (" +
-        e.what() + ")");
-  }
-  if (!(s.margin >= 0 && s.margin <= kMaxSwitchMargin))
-    throw controllers::ConfigError(file.string() + ": margin " + nlohmann::json(s.margin).dump() +
-                                   ": expected a number in [0, 1e9], as the margin parameter");
-  return s;
-}
-
-// A relative path (a name with a '/') as seen from `dir`; other names as they are.
-std::string beside(const std::string& dir, const std::string& name) {
-  const std::filesystem::path path(name);
-  if (name.find('/') == std::string::npos || path.is_absolute()) return name;
-  return (std::filesystem::path(dir) / path).lexically_normal().string();
-}
-
-// A member is the folder's own actor ("actor"), another policy folder (a path with a '/', or a
-// sub-folder of `dir` that is no registered controller's name), or a registered controller;
-// returns the folder, empty for a controller.
-std::string member_folder(const std::string& name, const std::string& dir,
-                          const controllers::Registry& registry) {
-  if (name == "actor") return dir;
-  if (name.find('/') != std::string::npos) return name;
-  const std::filesystem::path own = std::filesystem::path(dir) / name;
-  if (!registry.contains(name) && std::filesystem::exists(own / "actor.json")) return own.string();
-  return "";
-}
 
 }  // namespace
 
