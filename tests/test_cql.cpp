@@ -591,6 +591,38 @@ TEST(TrainingExamples, OutOfRangeSettingsAreRefusedByKey) {
   EXPECT_NE(refusal("reward.collision_penalty=3000").find("collision_penalty = 3000"),
             std::string::npos);
   EXPECT_EQ(refusal("updates_per_step=0.5"), "(nothing thrown)");
+  // A section's setting is refused by its own key, at the --set that gave it.
+  EXPECT_NE(
+      refusal("sac.gamma=2").find("--set sac.gamma=2: sac.gamma = 2.0: expected 0 < gamma < 1"),
+      std::string::npos)
+      << refusal("sac.gamma=2");
+  EXPECT_NE(refusal("sac.batch=2.5").find("sac.batch = 2.5: expected a whole number"),
+            std::string::npos)
+      << refusal("sac.batch=2.5");
+}
+
+// In a file, the same refusals name the file and the line; a key given twice is refused (yaml-cpp
+// would keep the first silently).
+TEST(TrainingExamples, FileSettingsAreRefusedAtTheirLineAndKeysGivenTwice) {
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_keys_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string suite = AUVNAV_EXAMPLES_DIR "/suites/validation.yaml";
+  const auto refusal = [&](const std::string& body) {
+    const std::string file = (dir / "c.yaml").string();
+    std::ofstream(file) << "suite: " << suite << "\n" << body;
+    return message_of([&] { load_train_sac_config(file, {std::nullopt, {"sac.bfloat16=false"}}); });
+  };
+  const std::string file = (dir / "c.yaml").string();
+  EXPECT_NE(refusal("seed: 3\nsac: {hidden: 64,\n      tau: 0}\n")
+                .find(file + ":4: sac.tau = 0.0: expected 0 < tau <= 1"),
+            std::string::npos)
+      << refusal("seed: 3\nsac: {hidden: 64,\n      tau: 0}\n");
+  EXPECT_NE(refusal("seed: 3\nseed: 4\n").find(file + ":3: seed: given twice (first at line 2"),
+            std::string::npos)
+      << refusal("seed: 3\nseed: 4\n");
+  EXPECT_NE(refusal("sac: {hidden: 64, hidden: 32}\n").find("sac.hidden: given twice"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {

@@ -204,7 +204,7 @@ TEST(IqlConfig, BadSettingsAreRefusedNamingTheKey) {
            {{{"expectile", "high"}}, "iql.expectile: expected a number"},
            {{{"extraction", "awr"}}, "iql.extraction: expected weighted_cloning or max_q"},
            {{{"bc_weight", 0.5}}, "iql.bc_weight: only used with extraction: max_q"},
-           {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight: expected"},
+           {{{"extraction", "max_q"}, {"bc_weight", -1}}, "iql.bc_weight = -1: expected"},
            {{{"conservative_weight", 1}}, "iql.conservative_weight: unknown key"}}) {
     const std::string why = message_of([&] { IqlConfig::from_json(j); });
     EXPECT_NE(why.find(want), std::string::npos) << why;

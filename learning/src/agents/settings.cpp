@@ -1,11 +1,56 @@
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include <auvnav/learning/agents/settings.hpp>
 
 #include "nn/critic_pass.hpp"
 
 namespace auvnav::learning {
+namespace {
+
+// Settings' values by key, each refused naming "section.key", its value and what was expected.
+[[noreturn]] void refuse(const std::string& name, const nlohmann::json& v,
+                         const std::string& expected) {
+  throw std::runtime_error(name + " = " + v.dump() + ": expected " + expected);
+}
+
+int whole_in(const nlohmann::json& v, const std::string& name, int lo, int hi) {
+  const double x = v.get<double>();
+  if (!(x >= lo && x <= hi) || x != std::floor(x))
+    refuse(name, v, "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<int>(x);
+}
+
+double at_least_zero(const nlohmann::json& v, const std::string& name) {
+  const double x = v.get<double>();
+  if (!(x >= 0 && std::isfinite(x)))
+    refuse(name, v, "a finite " + name.substr(name.find('.') + 1) + " >= 0");
+  return x;
+}
+
+double positive(const nlohmann::json& v, const std::string& name) {
+  const double x = v.get<double>();
+  if (!(x > 0 && std::isfinite(x))) refuse(name, v, "a number > 0");
+  return x;
+}
+
+// lo < x < hi, or lo < x <= hi when `upper_closed`; lo <= x when `lower_closed`.
+double between(const nlohmann::json& v, const std::string& name, double lo, double hi,
+               bool lower_closed, bool upper_closed) {
+  const double x = v.get<double>();
+  const bool ok = (lower_closed ? x >= lo : x > lo) && (upper_closed ? x <= hi : x < hi);
+  if (!ok) {
+    std::ostringstream range;
+    range << lo << (lower_closed ? " <= " : " < ") << name.substr(name.find('.') + 1)
+          << (upper_closed ? " <= " : " < ") << hi;
+    refuse(name, v, range.str());
+  }
+  return x;
+}
+
+}  // namespace
 
 nlohmann::json SacConfig::to_json() const {
   return {{"hidden", hidden},
@@ -34,47 +79,41 @@ SacConfig SacConfig::from_json(const nlohmann::json& j) {
       continue;
     }
     if (!value.is_number()) throw std::runtime_error("sac." + key + ": expected a number");
+    const std::string name = "sac." + key;
     if (key == "hidden")
-      c.hidden = value.get<int>();
+      c.hidden = whole_in(value, name, 1, 65536);
     else if (key == "layers")
-      c.layers = value.get<int>();
+      c.layers = whole_in(value, name, 1, 64);
     else if (key == "actor_lr")
-      c.actor_lr = value.get<double>();
+      c.actor_lr = positive(value, name);
     else if (key == "critic_lr")
-      c.critic_lr = value.get<double>();
+      c.critic_lr = positive(value, name);
     else if (key == "alpha_lr")
-      c.alpha_lr = value.get<double>();
+      c.alpha_lr = positive(value, name);
     else if (key == "gamma")
-      c.gamma = value.get<double>();
+      c.gamma = between(value, name, 0, 1, false, false);
     else if (key == "tau")
-      c.tau = value.get<double>();
+      c.tau = between(value, name, 0, 1, false, true);
     else if (key == "target_entropy")
-      c.target_entropy = value.get<double>();
+      c.target_entropy = between(value, name, -1e6, 1e6, true, true);
     else if (key == "initial_alpha")
-      c.initial_alpha = value.get<double>();
+      c.initial_alpha = positive(value, name);
     else if (key == "batch")
-      c.batch = value.get<int>();
+      c.batch = whole_in(value, name, 1, 10000000);
     else if (key == "critics")
-      c.critics = value.get<int>();
+      c.critics = whole_in(value, name, 2, 64);
     else if (key == "action_repeat")
-      c.action_repeat = value.get<int>();
+      c.action_repeat = whole_in(value, name, 1, 1000);
     else if (key == "policy_average")
-      c.policy_average = value.get<double>();
+      c.policy_average = between(value, name, 0, 1, true, true);
     else if (key == "batch_shards")
-      c.batch_shards = value.get<int>();
+      c.batch_shards = whole_in(value, name, 1, 16);
     else
       throw std::runtime_error("sac." + key + ": unknown key");
   }
-  if (c.critics < 2) throw std::runtime_error("sac.critics: expected at least 2 (the twins)");
-  if (c.hidden < 1 || c.layers < 1 || c.batch < 1 || c.action_repeat < 1 || c.gamma <= 0 ||
-      c.gamma >= 1 || c.tau <= 0 || c.tau > 1 || c.actor_lr <= 0 || c.critic_lr <= 0 ||
-      c.alpha_lr <= 0 || c.initial_alpha <= 0 || c.policy_average < 0 || c.policy_average > 1) {
-    throw std::runtime_error(
-        "sac: sizes must be >= 1, 0 < gamma < 1, 0 < tau <= 1, rates and alpha > 0, "
-        "0 <= policy_average <= 1");
-  }
-  if (c.batch_shards < 1 || c.batch_shards > 16 || c.batch_shards > c.batch)
-    throw std::runtime_error("sac.batch_shards: expected 1 to 16, and at most sac.batch");
+  if (c.batch_shards > c.batch)
+    throw std::runtime_error("sac.batch_shards = " + std::to_string(c.batch_shards) +
+                             ": expected at most sac.batch (" + std::to_string(c.batch) + ")");
   if (c.bfloat16 && !cpu_has_bf16_matmul())
     throw std::runtime_error(
         "sac.bfloat16: this CPU has no bfloat16 matrix instructions (AMX-BF16 or "
@@ -95,27 +134,24 @@ CqlConfig CqlConfig::from_json(const nlohmann::json& j) {
     if (flag ? !value.is_boolean() : !value.is_number())
       throw std::runtime_error("cql." + key +
                                (flag ? ": expected true or false" : ": expected a number"));
+    const std::string name = "cql." + key;
     if (key == "weight")
-      c.weight = value.get<double>();
+      c.weight = positive(value, name);
     else if (key == "sampled_actions")
-      c.sampled_actions = value.get<int>();
+      c.sampled_actions = whole_in(value, name, 1, 1024);
     else if (key == "lagrange")
       c.lagrange = value.get<bool>();
     else if (key == "target_gap")
-      c.target_gap = value.get<double>();
+      c.target_gap = between(value, name, -1e9, 1e9, true, true);
     else if (key == "backup_entropy")
       c.backup_entropy = value.get<bool>();
     else if (key == "bc_steps")
-      c.bc_steps = static_cast<long>(value.get<double>());
+      c.bc_steps = whole_in(value, name, 0, 2000000000);
     else if (key == "bc_weight")
-      c.bc_weight = value.get<double>();
+      c.bc_weight = at_least_zero(value, name);
     else
       throw std::runtime_error("cql." + key + ": unknown key");
   }
-  if (!(c.weight > 0) || c.sampled_actions < 1 || !(c.bc_weight >= 0) || c.bc_steps < 0)
-    throw std::runtime_error(
-        "cql: weight must be > 0, sampled_actions >= 1, bc_weight >= 0, "
-        "bc_steps >= 0");
   return c;
 }
 
@@ -145,24 +181,19 @@ IqlConfig IqlConfig::from_json(const nlohmann::json& j) {
       continue;
     }
     if (!value.is_number()) throw std::runtime_error("iql." + key + ": expected a number");
+    const std::string name = "iql." + key;
     if (key == "bc_weight") {
-      c.bc_weight = value.get<double>();
+      c.bc_weight = at_least_zero(value, name);
       bc_weight_set = true;
     } else if (key == "expectile")
-      c.expectile = value.get<double>();
+      c.expectile = between(value, name, 0, 1, false, false);
     else if (key == "temperature")
-      c.temperature = value.get<double>();
+      c.temperature = at_least_zero(value, name);
     else if (key == "max_weight")
-      c.max_weight = value.get<double>();
+      c.max_weight = positive(value, name);
     else
       throw std::runtime_error("iql." + key + ": unknown key");
   }
-  if (!(c.expectile > 0 && c.expectile < 1) || !(c.temperature >= 0) || !(c.max_weight > 0) ||
-      !std::isfinite(c.temperature) || !std::isfinite(c.max_weight))
-    throw std::runtime_error(
-        "iql: expected 0 < expectile < 1, a finite temperature >= 0 and max_weight > 0");
-  if (!(c.bc_weight >= 0) || !std::isfinite(c.bc_weight))
-    throw std::runtime_error("iql.bc_weight: expected a finite number >= 0");
   if (bc_weight_set && c.extraction != Extraction::kMaxQ)
     throw std::runtime_error("iql.bc_weight: only used with extraction: max_q");
   return c;

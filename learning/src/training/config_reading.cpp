@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <dlfcn.h>
+#include <map>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -15,15 +17,53 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The values --set gave, by identity (merging shares nodes, so they stay the same nodes).
+thread_local std::vector<std::pair<YAML::Node, std::string>> t_set_values;
+
+void remember_set_value(const YAML::Node& value, const std::string& assignment) {
+  t_set_values.emplace_back(value, assignment);
+  if (value.IsMap())
+    for (const auto& kv : value) {
+      t_set_values.emplace_back(kv.first, assignment);
+      remember_set_value(kv.second, assignment);
+    }
+  if (value.IsSequence())
+    for (const auto& item : value)
+      remember_set_value(item, assignment);
+}
+
+// A key given twice in one mapping, anywhere in the file: yaml-cpp keeps the first silently.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path,
+                           const std::string& section) {
+  if (node.IsSequence())
+    for (const auto& item : node)
+      refuse_duplicate_keys(item, path, section);
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>("");
+    const std::string name = section.empty() ? key : section + "." + key;
+    const auto [it, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
+    if (!fresh)
+      throw std::runtime_error(path + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + name +
+                               ": given twice (first at line " + std::to_string(it->second) +
+                               "; only one value may be given)");
+    refuse_duplicate_keys(kv.second, path, name);
+  }
+}
+
 YAML::Node parse_file(const std::string& path) {
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot open the training config");
   } catch (const YAML::ParserException& e) {
     throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
                              ": not valid YAML: " + e.msg);
   }
+  refuse_duplicate_keys(root, path, "");
+  return root;
 }
 
 // `over` onto `under`: mappings merge key by key, `key: null` removes, anything else replaces.
@@ -48,7 +88,7 @@ YAML::Node with_bases(const std::string& path, int depth) {
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a mapping of settings");
   const YAML::Node base = root["base"];
   if (!base.IsDefined()) return root;
-  const std::string where = path + ":" + std::to_string(base.Mark().line + 1) + ": base: ";
+  const std::string where = place(path, base) + ": base: ";
   if (!base.IsScalar() || base.Scalar().empty())
     throw std::runtime_error(where + "expected the file name of another config");
   if (depth >= 8) throw std::runtime_error(where + "a chain of more than 8 bases (a cycle?)");
@@ -79,6 +119,7 @@ void apply_set(YAML::Node& root, const std::string& assignment) {
         node.remove(key);  // key=null removes it
       else
         node[key] = value;
+      remember_set_value(value, assignment);
       return;
     }
     if (node[key].IsDefined() && !node[key].IsMap())
@@ -92,7 +133,14 @@ void apply_set(YAML::Node& root, const std::string& assignment) {
 
 }  // namespace
 
+std::string place(const std::string& path, const YAML::Node& at) {
+  for (const auto& [node, assignment] : t_set_values)
+    if (node.is(at)) return "--set " + assignment;
+  return path + ":" + std::to_string(at.Mark().line + 1);
+}
+
 YAML::Node load_config_file(const std::string& path, const ConfigOverrides& overrides) {
+  t_set_values.clear();
   YAML::Node root = merged(YAML::Node(YAML::NodeType::Map), with_bases(path, 0));
   for (const std::string& s : overrides.sets)
     apply_set(root, s);
@@ -108,8 +156,7 @@ nlohmann::json read_section(const YAML::Node& root, const char* name, const std:
   if (!section.IsMap()) throw std::runtime_error(path + ": " + name + ": expected a mapping");
   for (const auto& kv : section) {
     const std::string key = kv.first.as<std::string>();
-    const std::string where =
-        path + ":" + std::to_string(kv.second.Mark().line + 1) + ": " + name + "." + key + ": ";
+    const std::string where = place(path, kv.second) + ": " + name + "." + key + ": ";
     if (!kv.second.IsScalar()) throw std::runtime_error(where + "expected a number");
     const std::string text = kv.second.Scalar();
     if (word_keys.count(key))

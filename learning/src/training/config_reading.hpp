@@ -16,6 +16,10 @@
 
 namespace auvnav::learning::detail {
 
+// Where a value of the config came from, for messages: "FILE:LINE", or "--set KEY=VALUE" for a
+// value given on the command line (its YAML marks count lines of the --set text, not the file's).
+std::string place(const std::string& path, const YAML::Node& at);
+
 // Reads `key` into `out` if present; throws naming the file, line and key on a bad value.
 template <class T>
 inline void read(const YAML::Node& n, const char* key, T& out, const std::string& where) {
@@ -24,7 +28,7 @@ inline void read(const YAML::Node& n, const char* key, T& out, const std::string
   try {
     out = v.as<T>();
   } catch (const YAML::Exception&) {
-    throw std::runtime_error(where + ":" + std::to_string(v.Mark().line + 1) + ": " + key + ": '" +
+    throw std::runtime_error(place(where, v) + ": " + key + ": '" +
                              (v.IsScalar() ? v.Scalar() : "") + "' has the wrong type");
   }
 }
@@ -39,8 +43,8 @@ inline void read_in(const YAML::Node& n, const char* key, T& out, const std::str
   const double x = static_cast<double>(out);
   if (v.IsDefined() && !(x >= lo && x <= hi)) {
     std::ostringstream m;
-    m << where << ":" << v.Mark().line + 1 << ": " << key << " = " << v.Scalar() << ": expected "
-      << lo << " to " << hi;
+    m << place(where, v) << ": " << key << " = " << v.Scalar() << ": expected " << lo << " to "
+      << hi;
     throw std::runtime_error(m.str());
   }
 }
@@ -51,7 +55,7 @@ inline void check_keys(const YAML::Node& n, const std::set<std::string>& known,
   for (const auto& kv : n) {
     const std::string k = kv.first.as<std::string>();
     if (!known.count(k)) {
-      throw std::runtime_error(where + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
+      throw std::runtime_error(place(where, kv.first) + ": " +
                                (section.empty() ? "" : section + ".") + k + ": unknown key");
     }
   }
@@ -71,6 +75,26 @@ YAML::Node load_config_file(const std::string& path, const ConfigOverrides& over
 nlohmann::json read_section(const YAML::Node& root, const char* name, const std::string& path,
                             const std::set<std::string>& word_keys = {});
 
+// `parse` (a settings' from_json) over section `name`; its complaint about "name.key" is given
+// the place of that key (the section's when the key is not in it).
+template <class Parse>
+auto read_section_settings(const YAML::Node& root, const char* name, const std::string& path,
+                           Parse parse, const std::set<std::string>& word_keys = {}) {
+  const nlohmann::json section = read_section(root, name, path, word_keys);
+  try {
+    return parse(section);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what(), prefix = std::string(name) + ".";
+    YAML::Node at = root[name];
+    if (what.rfind(prefix, 0) == 0) {
+      const std::size_t end = what.find_first_of(" :=", prefix.size());
+      const YAML::Node key = at[what.substr(prefix.size(), end - prefix.size())];
+      if (key.IsDefined()) at.reset(key);
+    }
+    throw std::runtime_error(place(path, at) + ": " + what);
+  }
+}
+
 // validation: {suite, episodes}, the suite relative to the config's folder.
 inline void read_validation(const YAML::Node& root, const std::string& path, std::string& suite,
                             int& episodes) {
@@ -82,9 +106,8 @@ inline void read_validation(const YAML::Node& root, const std::string& path, std
   if (!file.empty()) suite = (std::filesystem::path(path).parent_path() / file).string();
   read(v, "episodes", episodes, path);
   if (episodes < 1)
-    throw std::runtime_error(path + ":" + std::to_string(v["episodes"].Mark().line + 1) +
-                             ": validation.episodes: " + std::to_string(episodes) +
-                             ", expected a whole number >= 1");
+    throw std::runtime_error(place(path, v["episodes"]) + ": validation.episodes: " +
+                             std::to_string(episodes) + ", expected a whole number >= 1");
 }
 
 }  // namespace auvnav::learning::detail

@@ -15,8 +15,7 @@ namespace {
 // clone_sources: [names] and heads: [[names], [names], ...].
 void read_sources(const YAML::Node& root, const std::string& path, TrainOfflineConfig& c) {
   if (const YAML::Node names = root["clone_sources"]; names.IsDefined()) {
-    const std::string where =
-        path + ":" + std::to_string(names.Mark().line + 1) + ": clone_sources: ";
+    const std::string where = place(path, names) + ": clone_sources: ";
     if (!names.IsSequence() || names.size() == 0)
       throw std::runtime_error(where + "expected a list of the dataset's source names");
     for (const auto& n : names) {
@@ -27,7 +26,7 @@ void read_sources(const YAML::Node& root, const std::string& path, TrainOfflineC
   }
   const YAML::Node list = root["heads"];
   if (!list.IsDefined()) return;
-  const std::string where = path + ":" + std::to_string(list.Mark().line + 1) + ": heads: ";
+  const std::string where = place(path, list) + ": heads: ";
   const std::string expected =
       "expected a list of two or more heads, each a list of the dataset's source names (e.g. "
       "[[pid_apf], [sac, \"sac:explore=true\"]])";
@@ -53,7 +52,7 @@ void read_sources(const YAML::Node& root, const std::string& path, TrainOfflineC
 // {kind: cosine, final_factor: F}.
 LearningRateSchedule read_schedule(const YAML::Node& n, const std::string& path) {
   check_keys(n, {"kind", "at", "actor_lr", "critic_lr", "final_factor"}, path, "lr_schedule");
-  const std::string where = path + ":" + std::to_string(n.Mark().line + 1) + ": lr_schedule: ";
+  const std::string where = place(path, n) + ": lr_schedule: ";
   LearningRateSchedule s;
   std::string kind;
   read(n, "kind", kind, path);
@@ -80,17 +79,19 @@ LearningRateSchedule read_schedule(const YAML::Node& n, const std::string& path)
 // The algorithm's sections: only the named algorithm's may be given.
 void read_settings(const YAML::Node& root, const std::string& path, TrainOfflineConfig& c) {
   try {
-    if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(read_section(root, "sac", path));
+    if (root["sac"].IsDefined())
+      c.sac = read_section_settings(root, "sac", path, SacConfig::from_json);
     for (const char* section : {"cql", "iql"})
       if (root[section].IsDefined() && c.algorithm != section)
         throw std::runtime_error(std::string(section) + ": a section of " + section +
                                  ", which this run (" + c.algorithm + ") does not train");
     if (c.algorithm == "cql")
-      c.settings.cql = CqlConfig::from_json(read_section(root, "cql", path));
+      c.settings.cql = read_section_settings(root, "cql", path, CqlConfig::from_json);
     if (c.algorithm == "iql")
-      c.settings.iql = IqlConfig::from_json(read_section(root, "iql", path, {"extraction"}));
+      c.settings.iql =
+          read_section_settings(root, "iql", path, IqlConfig::from_json, {"extraction"});
     if (root["dataset"].IsDefined())
-      c.dataset = DatasetHandling::from_json(read_section(root, "dataset", path));
+      c.dataset = read_section_settings(root, "dataset", path, DatasetHandling::from_json);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   } catch (const std::runtime_error& e) {
@@ -149,7 +150,7 @@ TrainOfflineConfig load_train_offline_config(const std::string& path, const std:
   if (const YAML::Node s = root["lr_schedule"]; s.IsDefined())
     c.lr_schedule = read_schedule(s, path);
   if (const YAML::Node m = root["switch_margin"]; m.IsDefined()) {
-    const std::string where = path + ":" + std::to_string(m.Mark().line + 1) + ": switch_margin: ";
+    const std::string where = place(path, m) + ": switch_margin: ";
     if (c.heads.empty())
       throw std::runtime_error(where + "given without heads (only a switching policy has one)");
     if (!(c.switch_margin >= 0 && c.switch_margin <= kMaxSwitchMargin))

@@ -53,11 +53,8 @@ TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverri
   read_in(root, "checkpoint_every", c.checkpoint_every, path, 1, 1e12);
   read_in(root, "replay_capacity", c.replay_capacity, path, 1, 1e9);
   read_in(root, "threads", c.threads, path, 1, 256);
-  try {
-    if (root["sac"].IsDefined()) c.sac = SacConfig::from_json(read_section(root, "sac", path));
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  if (root["sac"].IsDefined())
+    c.sac = read_section_settings(root, "sac", path, SacConfig::from_json);
   if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);
   missions::load_suite(c.suite);  // fail now, not an hour in
   missions::load_suite(c.validation_suite);
