@@ -4,9 +4,12 @@
 #pragma once
 
 #include <charconv>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include <auvnav/missions/compare.hpp>
 
 namespace auvnav::apps {
 
@@ -33,6 +36,17 @@ inline CLI::Validator seed_value() {
 // A count of tasks: 1 to kMaxTasks.
 inline CLI::Range task_count() {
   return CLI::Range(1, kMaxTasks);
+}
+
+// --shard K/N over `episodes` tasks, refused when no task falls to shard K: a part that flies
+// nothing would write an empty result that looks complete.
+inline missions::Shard task_shard(const std::string& text, int episodes) {
+  const missions::Shard s = missions::parse_shard(text, "--shard");
+  if (s.index >= episodes)
+    throw std::runtime_error("--shard " + text + ": no task of the " + std::to_string(episodes) +
+                             " falls to it (it flies tasks t with t % " +
+                             std::to_string(s.count) + " == " + std::to_string(s.index) + ")");
+  return s;
 }
 
 }  // namespace auvnav::apps

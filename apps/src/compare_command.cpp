@@ -231,7 +231,7 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
   s.controllers = o.controllers;
   s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
   s.threads = o.threads;
-  s.shard = missions::parse_shard(o.shard, "--shard");
+  s.shard = task_shard(o.shard, s.episodes);
   for (const std::string& name : s.controllers)
     job.registry.create_from_spec(name);  // fail before flying
   if (o.parts > 0 || o.resume || group.size() > 1)

@@ -86,7 +86,7 @@ CollectJob prepare_collect(const CollectOptions& o, const std::string& command_l
   s.controllers = o.controllers;
   s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
   s.threads = o.threads;
-  s.shard = missions::parse_shard(o.shard, "--shard");
+  s.shard = task_shard(o.shard, s.episodes);
   if (!o.reward.empty()) s.reward = learning::load_reward_config(o.reward);
   learning::set_compute_threads(1);  // one LibTorch thread per episode thread
   for (const std::string& name : s.controllers)

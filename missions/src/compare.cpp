@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -138,19 +139,54 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// A merge of some of a run's shards would report part of the run as the whole: every shard K/N
+// (0 <= K < N) of one N must be there, and every task of every controller.
+void check_complete(const std::map<std::string, std::string>& shards, std::size_t records,
+                    std::size_t controllers, const nlohmann::json& about) {
+  if (!shards.empty()) {
+    const std::string first = shards.begin()->first;
+    const std::string n = first.substr(first.find('/') + 1);
+    std::string missing;
+    for (int k = 0; k < std::atoi(n.c_str()); ++k)
+      if (!shards.count(std::to_string(k) + "/" + n))
+        missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + n;
+    for (const auto& [shard, dir] : shards)
+      if (shard.substr(shard.find('/') + 1) != n)
+        throw std::runtime_error(dir + ": shard " + shard + " of another split than " + first);
+    if (!missing.empty())
+      throw std::runtime_error("compare-merge: shard " + missing +
+                               " missing (merge every shard of the run)");
+  }
+  const long episodes = about.value("episodes", 0L);
+  if (episodes > 0 && records != static_cast<std::size_t>(episodes) * controllers)
+    throw std::runtime_error("compare-merge: " + std::to_string(records) + " episodes, where " +
+                             std::to_string(episodes) + " tasks x " + std::to_string(controllers) +
+                             " controllers were flown (a part is missing or incomplete)");
+}
+
+}  // namespace
+
 std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dirs,
                                              std::vector<std::string>& controllers,
                                              nlohmann::json& about) {
   std::vector<EpisodeRecord> all;
   std::map<std::pair<int, std::string>, std::string> seen;
+  std::map<std::string, std::string> shards;  // "K/N" -> its folder
   for (const std::string& dir : dirs) {
     const std::string summary = (std::filesystem::path(dir) / "summary.json").string();
     std::ifstream in(summary);
     if (!in) throw std::runtime_error(summary + ": cannot open (expected auvnav compare results)");
-    const nlohmann::json j = nlohmann::json::parse(in);
+    nlohmann::json j;
     std::vector<std::string> names;
-    for (const auto& c : j.at("controllers"))
-      names.push_back(c.at("controller").get<std::string>());
+    try {
+      j = nlohmann::json::parse(in);
+      for (const auto& c : j.at("controllers"))
+        names.push_back(c.at("controller").get<std::string>());
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(summary + ": not a compare summary (" + e.what() + ")");
+    }
     if (controllers.empty()) {
       controllers = names;
       about = j;
@@ -161,6 +197,9 @@ std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dir
                j.value("seed", nlohmann::json()) != about.value("seed", nlohmann::json())) {
       throw std::runtime_error(summary + ": another suite or seed than " + dirs.front());
     }
+    const std::string shard = j.value("shard", "");
+    if (shard.find('/') != std::string::npos && !shards.emplace(shard, dir).second)
+      throw std::runtime_error(dir + ": shard " + shard + " is also in " + shards[shard]);
     for (EpisodeRecord& r :
          read_episodes_csv((std::filesystem::path(dir) / "episodes.csv").string())) {
       if (!seen.emplace(std::make_pair(r.task, r.controller), dir).second)
@@ -169,6 +208,7 @@ std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dir
       all.push_back(std::move(r));
     }
   }
+  check_complete(shards, all.size(), controllers.size(), about);
   auto rank = [&](const std::string& name) {
     return std::find(controllers.begin(), controllers.end(), name) - controllers.begin();
   };

@@ -9,6 +9,13 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 "$AUVNAV" collect --suite "$SUITE" --controllers pid_apf,los_pid --episodes 6 --shard 1/2 \
   --out "$OUT/s1.h5" > /dev/null
 "$AUVNAV" dataset merge "$OUT/s1.h5" "$OUT/s0.h5" --out "$OUT/merged.h5" > /dev/null
+# A shard that no task falls to is refused before anything is written.
+if "$AUVNAV" collect --suite "$SUITE" --controllers los_pid --episodes 1 --shard 1/2 \
+    --out "$OUT/empty.h5" 2> "$OUT/empty.err"; then
+  echo "a shard of no task was collected"; exit 1
+fi
+grep -q -- "--shard 1/2: no task of the 1 falls to it" "$OUT/empty.err"
+[ ! -e "$OUT/empty.h5" ]
 "$AUVNAV" dataset info "$OUT/merged.h5" | cat > "$OUT/info.txt"
 # Piped, the table is there once: one title, one header, one row per source.
 [ "$(grep -c "12 episodes" "$OUT/info.txt")" = 1 ] || { echo "dataset info:"; cat "$OUT/info.txt"; exit 1; }

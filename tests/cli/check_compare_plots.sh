@@ -48,6 +48,21 @@ if "$auvnav" compare-merge "$work/s0" "$work/s0" --out "$work/twice" 2> "$work/t
   echo "the same shard merged twice was accepted"; exit 1
 fi
 grep -q "is also in" "$work/twice.err"
+# One shard of two, or a shard whose episodes were cut short, is not the whole run.
+if "$auvnav" compare-merge "$work/s1" --out "$work/half" 2> "$work/half.err"; then
+  echo "one shard of two was merged as the whole run"; exit 1
+fi
+grep -q "shard 0/2 missing" "$work/half.err"
+if "$auvnav" compare --suite "$suite" --controllers los_pid --episodes 1 --shard 1/2 \
+    --out "$work/none" 2> "$work/none.err"; then
+  echo "a shard of no task was flown"; exit 1
+fi
+grep -q -- "--shard 1/2: no task of the 1 falls to it" "$work/none.err"
+cp -r "$work/s0" "$work/s0cut" && sed -i '$d' "$work/s0cut/episodes.csv"
+if "$auvnav" compare-merge "$work/s0cut" "$work/s1" --out "$work/cut" 2> "$work/cut.err"; then
+  echo "a shard with a missing episode was merged"; exit 1
+fi
+grep -q "7 episodes, where 4 tasks x 2 controllers were flown" "$work/cut.err"
 # A controller's episode note (select's decisions per member) has a column of its own, kept by a
 # merge.
 select="select:model=$models/offline_select"
