@@ -1,8 +1,10 @@
 // The MDP (observation layout, reward terms, actions through the shared episode loop), SAC
 // updates and files, and resume giving the same result as an uninterrupted run.
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include <auvnav/learning/policies/policy_folder.hpp>
 #include <auvnav/learning/training/online.hpp>
 
+#include "error_of.hpp"
 #include "nn/actor_pass.hpp"
 #include "nn/flat_adam.hpp"
 
@@ -198,6 +201,43 @@ TEST(Replay, AnEmptyBufferOrRowListIsRefused) {
   add_random_transitions(replay, 3, rng);
   EXPECT_EQ(replay.sample(4, rng).obs.size(0), 4);
   EXPECT_EQ(replay.sample_among({0, 2}, 4, rng).obs.size(0), 4);
+}
+
+// A replay file cut short or holding a NaN is refused, and the buffer loading it keeps what it
+// held (it took the new size before reading: a half-read buffer; a NaN trained a NaN policy).
+TEST(Replay, ADamagedFileIsRefusedAndTheBufferKeepsWhatItHeld) {
+  sim::Rng rng(4);
+  ReplayBuffer saved(64), loading(64);
+  add_random_transitions(saved, 20, rng);
+  add_random_transitions(loading, 5, rng);
+  const std::string file =
+      (fs::temp_directory_path() / ("auvnav_replay_" + std::to_string(::getpid()) + ".bin"))
+          .string();
+  saved.save(file);
+  const auto size = fs::file_size(file);
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(file, std::ios::binary) << bytes.substr(0, size - 100);
+  EXPECT_NE(test_support::error_of([&] { loading.load(file); }).find("cut short"),
+            std::string::npos);
+  EXPECT_EQ(loading.size(), 5u);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::string poisoned = bytes;
+  std::memcpy(poisoned.data() + 40 + 7 * sizeof(float), &nan, sizeof(float));  // a row-0 value
+  std::ofstream(file, std::ios::binary) << poisoned;
+  EXPECT_NE(test_support::error_of([&] {
+              loading.load(file);
+            }).find("row 0 of observations is not finite"),
+            std::string::npos)
+      << test_support::error_of([&] { loading.load(file); });
+  EXPECT_EQ(loading.size(), 5u);
+  std::ofstream(file, std::ios::binary) << bytes;
+  loading.load(file);
+  EXPECT_EQ(loading.size(), 20u);
+  fs::remove(file);
 }
 
 TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -121,14 +122,27 @@ void ReplayBuffer::load(const std::string& path) {
     throw std::runtime_error(path + ": replay capacity " + std::to_string(capacity) +
                              " differs from the configured " + std::to_string(capacity_));
   }
-  size_ = size, next_ = next;
-  auto read = [&](std::vector<float>& v, std::size_t per) {
+  // Read whole and checked before anything changes: a file cut short or holding NaN leaves the
+  // buffer as it was (a NaN in a resumed buffer trained a NaN policy).
+  std::vector<float> obs, act, reward, next_obs, done;
+  auto read = [&](std::vector<float>& v, std::size_t per, const char* what) {
+    v.resize(size * per);
     if (!in.read(reinterpret_cast<char*>(v.data()),
-                 static_cast<std::streamsize>(size_ * per * sizeof(float)))) {
+                 static_cast<std::streamsize>(v.size() * sizeof(float))))
       throw std::runtime_error(path + ": replay file cut short");
-    }
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        throw std::runtime_error(path + ": row " + std::to_string(i / per) + " of " + what +
+                                 " is not finite (a damaged replay file)");
   };
-  read(obs_, kObs), read(act_, kAct), read(reward_, 1), read(next_obs_, kObs), read(done_, 1);
+  read(obs, kObs, "observations"), read(act, kAct, "actions"), read(reward, 1, "rewards"),
+      read(next_obs, kObs, "next observations"), read(done, 1, "done flags");
+  std::copy(obs.begin(), obs.end(), obs_.begin());
+  std::copy(act.begin(), act.end(), act_.begin());
+  std::copy(reward.begin(), reward.end(), reward_.begin());
+  std::copy(next_obs.begin(), next_obs.end(), next_obs_.begin());
+  std::copy(done.begin(), done.end(), done_.begin());
+  size_ = size, next_ = next;
   std::fill(clonable_.begin(), clonable_.end(), 1);
   marks_rows_ = false;
 }
