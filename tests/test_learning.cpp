@@ -203,6 +203,18 @@ TEST(Replay, AnEmptyBufferOrRowListIsRefused) {
   EXPECT_EQ(replay.sample_among({0, 2}, 4, rng).obs.size(0), 4);
 }
 
+// A dataset's reward constants read back as they were written (offline training's evaluation
+// prices its returns with them, as the data was priced; it used the defaults).
+TEST(Reward, SettingsReadBackFromTheirJson) {
+  RewardSettings w;
+  w.scale = 0.5, w.k3 = 7, w.tau1 = 9, w.collision_penalty = -10, w.k_progress = 0;
+  const RewardSettings back = reward_settings_from_json(to_json(w));
+  EXPECT_EQ(to_json(back), to_json(w));
+  EXPECT_EQ(back.tau1, 9);
+  EXPECT_EQ(to_json(reward_settings_from_json(nlohmann::json())), to_json(RewardSettings{}));
+  EXPECT_EQ(reward_settings_from_json({{"k3", 2.5}}).k3, 2.5);
+}
+
 // A replay file cut short or holding a NaN is refused, and the buffer loading it keeps what it
 // held (it took the new size before reading: a half-read buffer; a NaN trained a NaN policy).
 TEST(Replay, ADamagedFileIsRefusedAndTheBufferKeepsWhatItHeld) {

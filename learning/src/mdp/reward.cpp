@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <auvnav/controllers/guidance.hpp>
 #include <auvnav/learning/mdp/reward.hpp>
@@ -16,25 +17,34 @@ double rate_term(double error, double rate, double k, double k_turn, double larg
 
 }  // namespace
 
+namespace {
+
+// Every constant with its name, once, for writing and reading alike.
+template <class Settings, class Visit>
+void each_constant(Settings& s, Visit visit) {
+  visit("scale", s.scale), visit("goal_bonus", s.goal_bonus), visit("k1", s.k1);
+  visit("k21", s.k21), visit("k22", s.k22), visit("k3", s.k3), visit("rho_o", s.rho_o);
+  visit("obstacle_floor", s.obstacle_floor), visit("k41", s.k41), visit("k42", s.k42);
+  visit("k_turn", s.k_turn), visit("turn_error", s.turn_error), visit("k51", s.k51);
+  visit("k52", s.k52), visit("k53", s.k53), visit("tau1", s.tau1);
+  visit("collision_penalty", s.collision_penalty), visit("k_progress", s.k_progress);
+}
+
+}  // namespace
+
 nlohmann::json to_json(const RewardSettings& s) {
-  return {{"scale", s.scale},
-          {"goal_bonus", s.goal_bonus},
-          {"k1", s.k1},
-          {"k21", s.k21},
-          {"k22", s.k22},
-          {"k3", s.k3},
-          {"rho_o", s.rho_o},
-          {"obstacle_floor", s.obstacle_floor},
-          {"k41", s.k41},
-          {"k42", s.k42},
-          {"k_turn", s.k_turn},
-          {"turn_error", s.turn_error},
-          {"k51", s.k51},
-          {"k52", s.k52},
-          {"k53", s.k53},
-          {"tau1", s.tau1},
-          {"collision_penalty", s.collision_penalty},
-          {"k_progress", s.k_progress}};
+  nlohmann::json j = nlohmann::json::object();
+  each_constant(s, [&j](const char* key, const auto& value) { j[key] = value; });
+  return j;
+}
+
+RewardSettings reward_settings_from_json(const nlohmann::json& j) {
+  RewardSettings s;
+  if (!j.is_object()) return s;
+  each_constant(s, [&j](const char* key, auto& value) {
+    if (j.contains(key)) value = j.at(key).get<std::decay_t<decltype(value)>>();
+  });
+  return s;
 }
 
 RewardTerms RewardFunction::operator()(const controllers::Perception& p, bool reached,

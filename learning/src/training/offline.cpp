@@ -84,7 +84,8 @@ class OfflineTask : public TrainingTask {
         [&](const torch::Tensor& obs, const AppliedActions& applied) {
           return model.switch_greedy(obs, &flying, c_.switch_margin, applied);
         },
-        c_.validation_suite, c_.validation_episodes, {}, c_.sac.action_repeat);
+        c_.validation_suite, c_.validation_episodes, reward_settings_from_json(data_.rewards),
+        c_.sac.action_repeat);
   }
 
   void export_policy(const EvalResult& eval, double wall_seconds) override {

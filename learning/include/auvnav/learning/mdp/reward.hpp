@@ -39,6 +39,9 @@ struct RewardSettings {
 
 // Every constant by name, as configs spell them (for datasets' and policies' metadata).
 nlohmann::json to_json(const RewardSettings& s);
+// Back from to_json (a dataset's "reward" metadata); a constant not named keeps its default.
+// @throws nlohmann::json::exception when a named constant is not a number.
+RewardSettings reward_settings_from_json(const nlohmann::json& j);
 
 // One step's reward term by term, each raw (before the scale k), and their scaled sum.
 struct RewardTerms {
