@@ -238,3 +238,14 @@ set_tests_properties(cli_run_scene_figures PROPERTIES LABELS cli)
 # files and as the suite generator's family (examples/suites/seabed100.yaml).
 auvnav_test(test_seabed test_seabed.cpp LIBS auvnav::missions)
 target_compile_definitions(test_seabed PRIVATE AUVNAV_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# Every command of README.md, docs/*.md and models/**/README.md runs as written: the short ones
+# from the source folder (outputs to a scratch folder, placeholders given values), the long ones
+# (training, MPI, 1000-task compares) checked for their subcommand, options, controllers and files
+# (tests/docs/check_doc_commands.py). Not in the sanitizer build, where they would take too long.
+if(NOT AUVNAV_SANITIZE)
+  add_test(NAME docs_commands_run
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_commands.py
+                   $<TARGET_FILE:auvnav_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_commands
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_commands_run PROPERTIES LABELS cli TIMEOUT 300 PROCESSORS 2)
+endif()
