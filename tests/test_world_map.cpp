@@ -196,6 +196,38 @@ TEST(WorldMap, NearestReportsAnglesSizesAndVelocities) {
   EXPECT_NEAR(near[2].bearing, -kPi / 2, 1e-12);
 }
 
+// The nearest points on the obstacles themselves, worked out by hand: a wall's is on the wall,
+// not on its equivalent sphere.
+TEST(WorldMap, NearestGivesEachObstaclesOwnSurfacePoint) {
+  WorldSpec spec = cube_world();
+  spec.shapes.push_back(Sphere{Vec3(10, 0, 0), 1.0});                // surface at (9, 0, 0)
+  spec.shapes.push_back(Box{Vec3(3, -6, 2), Vec3(0.5, 0.5, 4), 0});  // face y = -5.5, x 2.5-3.5
+  spec.shapes.push_back(Cylinder{Vec3(0, 7, 0), Vec3::UnitZ(), 1.0, 8.0});  // side at y = 6
+  spec.moving.push_back(
+      {1.5, std::make_shared<BackAndForth>(Vec3(0, 0, 8), Vec3(0, 0, 9), 0.1, 0)});
+  const WorldMap map(spec);
+  const auto near = map.nearest(Vec3::Zero(), 4);
+  ASSERT_EQ(near.size(), 4u);
+  const auto find = [&](NearbyObstacle::Source source, int index) {
+    for (const NearbyObstacle& o : near)
+      if (o.source == source && o.index == index) return o.surface;
+    ADD_FAILURE() << "no obstacle " << index;
+    return Vec3(Vec3::Zero());
+  };
+  EXPECT_NEAR((find(NearbyObstacle::Source::shape, 0) - Vec3(9, 0, 0)).norm(), 0, 1e-12);
+  // The box's nearest point: the corner region x = 2.5 of the face y = -5.5, at z = 0.
+  EXPECT_NEAR((find(NearbyObstacle::Source::shape, 1) - Vec3(2.5, -5.5, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR((find(NearbyObstacle::Source::shape, 2) - Vec3(0, 6, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR((find(NearbyObstacle::Source::moving, 0) - Vec3(0, 0, 6.5)).norm(), 0, 1e-9);
+  // A flat seabed 20 m down: straight below.
+  WorldSpec bottom = cube_world();
+  bottom.bounds = {Vec3(-30, -30, -30), Vec3(30, 30, 30)};
+  bottom.seabed = Seabed{20.0, {}, {}};
+  const auto floor = WorldMap(bottom).nearest(Vec3(1, 2, 10), 1);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_NEAR((floor[0].surface - Vec3(1, 2, 20)).norm(), 0, 1e-6);
+}
+
 TEST(WorldMap, MovingObstaclesCollideWhenTheyArrive) {
   WorldSpec spec = cube_world();
   spec.moving.push_back(

@@ -577,6 +577,14 @@ Vec3 tangent_centre(const Vec3& surface, const Vec3& point, double distance, dou
   return surface + radius * inward;
 }
 
+// The point of the sphere (centre, radius) nearest to `point`; straight above the centre when the
+// point is at the centre.
+Vec3 on_sphere(const Vec3& centre, double radius, const Vec3& point) {
+  const Vec3 d = point - centre;
+  const double n = d.norm();
+  return centre + radius * (n > 1e-12 ? Vec3(d / n) : Vec3(-Vec3::UnitZ()));
+}
+
 }  // namespace
 
 std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) const {
@@ -597,11 +605,12 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
       o.center = sphere->center;
       o.radius = sphere->radius;
       o.distance = signed_distance(point, *sphere);
+      o.surface = on_sphere(o.center, o.radius, point);
     } else {
       o.distance = signed_distance(s.shapes[i], point);
       o.radius = equivalent_radius(s.shapes[i]);
-      o.center = tangent_centre(nearest_surface_point(s.shapes[i], point), point, o.distance,
-                                o.radius, Vec3::UnitX());
+      o.surface = nearest_surface_point(s.shapes[i], point);
+      o.center = tangent_centre(o.surface, point, o.distance, o.radius, Vec3::UnitX());
     }
     add(o);
   }
@@ -613,6 +622,7 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
     o.radius = moving_now_[i].radius;
     o.velocity = moving_[i].motion->velocity(time_);
     o.distance = signed_distance(point, moving_now_[i]);
+    o.surface = on_sphere(o.center, o.radius, point);
     add(o);
   }
   if (s.seabed) {
@@ -624,6 +634,7 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
     o.distance = point.z() > s.seabed->depth_at(point.x(), point.y()) ? -gap : gap;
     o.radius = kSeabedRadius;
     o.center = tangent_centre(surface, point, o.distance, o.radius, Vec3::UnitZ());
+    o.surface = surface;
     add(o);
   }
   if (s.field) {
@@ -637,6 +648,7 @@ std::vector<NearbyObstacle> WorldMap::nearest(const Vec3& point, std::size_t k) 
       o.center = to_vec(cell);
       o.radius = 0.5 * s.resolution;
       o.distance = (point - o.center).norm() - o.radius;
+      o.surface = on_sphere(o.center, o.radius, point);
       add(o);
     }
   }

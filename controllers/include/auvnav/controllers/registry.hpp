@@ -11,8 +11,9 @@
 #include <auvnav/controllers/parameters.hpp>
 
 // Bumped whenever Controller, Perception, MissionContext or Registry change in a way that breaks
-// binary compatibility; a plugin built against another version is refused. 3: episode_note.
-#define AUVNAV_CONTROLLER_INTERFACE_VERSION 3
+// binary compatibility; a plugin built against another version is refused. 3: episode_note;
+// 4: NearbyObstacle::surface.
+#define AUVNAV_CONTROLLER_INTERFACE_VERSION 4
 
 namespace auvnav::controllers {
 

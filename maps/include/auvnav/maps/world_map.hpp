@@ -42,6 +42,11 @@ struct NearbyObstacle {
   double distance = 0.0;         // from the query point to the surface, m (negative inside)
   double bearing = 0.0;          // atan2(east, north) of the centre from the point, rad
   double elevation = 0.0;        // angle above the horizontal (up positive), rad
+  // The obstacle's surface point nearest to the query point: exact for shapes, spheres and the
+  // seabed (a wall's is on the wall, not on its equivalent sphere), on the cell's inscribed
+  // sphere for map cells (within half a cell's diagonal of the cell's faces). What a controller
+  // steers by when it treats obstacles as surfaces.
+  Vec3 surface = Vec3::Zero();
 };
 
 class WorldMap {
