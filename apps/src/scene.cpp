@@ -126,6 +126,14 @@ json scene_json(const missions::Mission& m, double duration, std::size_t max_vox
   if (const auto& bed = m.world.seabed)  // scene_drawing.py draws it as a surface
     j["seabed"] =
         seabed_json(m.world.bounds, [&](double x, double y) { return bed->depth_at(x, y); });
+  if (const auto& sonar = m.sonar)  // the fan that trajectory.csv's sonar_* ranges were cast in
+    j["sonar"] = {{"horizontal_beams", sonar->horizontal_beams},
+                  {"vertical_beams", sonar->vertical_beams},
+                  {"horizontal_fov_deg", sonar->horizontal_fov_deg},
+                  {"vertical_fov_deg", sonar->vertical_fov_deg},
+                  {"max_range", sonar->max_range},
+                  {"range_noise", sonar->range_noise},
+                  {"update_rate", sonar->update_rate}};
   return j;
 }
 

@@ -110,4 +110,19 @@ print("scene: %d voxels for %d cells" % (len(v), scene["voxel_cells"]))
 PY
 "$AUVNAV" plot "$OUT/mapped" > /dev/null
 is_png "$OUT/mapped/trajectory.png"
+# A mission with a sonar records its fan, the geometry of trajectory.csv's sonar_* ranges.
+sonar_mission="$(dirname "$MISSION")/wall_window_sonar.yaml"
+"$AUVNAV" run "$sonar_mission" --controller los_pid --out "$OUT/sonar" > /dev/null || true
+/usr/bin/python3 - "$OUT/sonar" <<'PY'
+import csv, json, sys
+scene = json.load(open(sys.argv[1] + "/scene.json"))
+fan = scene["sonar"]
+assert (fan["horizontal_beams"], fan["vertical_beams"]) == (16, 8), fan
+assert (fan["horizontal_fov_deg"], fan["vertical_fov_deg"], fan["max_range"]) == (120, 30, 40), fan
+header = next(csv.reader(open(sys.argv[1] + "/trajectory.csv")))
+assert sum(c.startswith("sonar_") for c in header) == 16 * 8, header
+PY
+"$AUVNAV" run "$MISSION" --out "$OUT/no_sonar" > /dev/null || true
+/usr/bin/python3 -c "import json, sys; assert 'sonar' not in json.load(open(sys.argv[1]))" \
+  "$OUT/no_sonar/scene.json"
 echo "scene figures: checked"
