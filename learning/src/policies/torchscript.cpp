@@ -121,17 +121,14 @@ bool is_switching_policy(const std::string& dir) {
   return load_policy_meta(dir).contains("heads");
 }
 
-void export_switching_torchscript(const std::string& dir, const nlohmann::json& provenance,
-                                  const std::string& path) {
-  if (!is_switching_policy(dir))
-    throw std::runtime_error(dir + "/actor.json: no switching policy (no \"heads\")");
-  torch::NoGradGuard guard;
-  const Switch sw = read_switch(dir);
-  const int repeat = load_action_repeat(dir);
-  torch::jit::Module m("AuvnavSwitchingPolicy");
-  const long k_heads = static_cast<long>(sw.folders.size());
-  const std::string w = std::to_string(kObservationWidth), aw = std::to_string(kActionWidth);
+namespace {
 
+// The module's methods, each registering the tensors it reads and returning its TorchScript.
+
+std::string proposals_method(torch::jit::Module& m, const Switch& sw, const std::string& dir,
+                             int repeat) {
+  const long k_heads = static_cast<long>(sw.folders.size());
+  const std::string aw = std::to_string(kActionWidth);
   // Each head's greedy action tanh(mean), as the `policy` member select builds for it computes
   // it. A member decides at its own action repeat: only when that is the critics' is every
   // decision of select a fresh proposal of every head, which one call of the module computes.
@@ -161,6 +158,11 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
   }
   proposals += "    return torch.stack([" + stacked + "], dim=1)\n";
 
+  return proposals;
+}
+
+std::string values_method(torch::jit::Module& m, const std::string& dir) {
+  const std::string w = std::to_string(kObservationWidth), aw = std::to_string(kActionWidth);
   // The critics as critic_forward runs them: the state half of the first layer once per state.
   EnsembleMlp critics = load_critics(dir);
   const std::size_t critic_layers = critics->weights().size();
@@ -186,6 +188,10 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
   }
   values += "    return torch.min(x.view(e, n, k), dim=0)[0]\n";
 
+  return values;
+}
+
+std::string applied_method(torch::jit::Module& m) {
   // The increment the vehicle would apply (apply_action, then Remus100::apply_limits, then
   // action_between), in float64 from the held command the observation encodes:
   // [(T - 4.5) / 1.5, delta_s / 30 deg, delta_r / 30 deg] (encode_observation).
@@ -197,11 +203,10 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
   m.register_buffer("rate", per_channel(limits.thrust_rate, limits.fin_rate, limits.fin_rate));
   m.register_buffer("low", per_channel(limits.thrust_min, -limits.fin_max, -limits.fin_max));
   m.register_buffer("high", per_channel(limits.thrust_max, limits.fin_max, limits.fin_max));
-  const std::string applied =
-      R"(def applied(self, obs: Tensor, actions: Tensor) -> Tensor:
+  return R"(def applied(self, obs: Tensor, actions: Tensor) -> Tensor:
     held = (obs[:, )" +
-      std::to_string(kObservationWidth - kActionWidth) +
-      R"(:].double() * self.held_scale + self.held_offset).unsqueeze(1)
+         std::to_string(kObservationWidth - kActionWidth) +
+         R"(:].double() * self.held_scale + self.held_offset).unsqueeze(1)
     a = actions.double()
     a = torch.where(torch.isfinite(a), a.clamp(-1.0, 1.0), torch.zeros_like(a))
     requested = held + a * self.action_scale
@@ -209,11 +214,12 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
     moved = torch.minimum(torch.maximum(moved, self.low), self.high)
     return ((moved - held) / self.action_scale).clamp(-1.0, 1.0).float()
 )";
+}
 
-  // select's rule: the best is the first of the highest values; the previous head keeps the
-  // vehicle unless the best is worth `margin` more, compared in float64 as select does.
-  const std::string decide =
-      R"(def decide(self, obs: Tensor, previous_head: Tensor) -> Tuple[Tensor, Tensor, Tensor]:
+// select's rule: the best is the first of the highest values; the previous head keeps the
+// vehicle unless the best is worth `margin` more, compared in float64 as select does.
+constexpr const char* kDecideMethod =
+    R"(def decide(self, obs: Tensor, previous_head: Tensor) -> Tuple[Tensor, Tensor, Tensor]:
     s = obs.float()
     assert s.dim() == 2 and s.size(1) == self.observation_width, "expected obs [B, 30]"
     n = s.size(0)
@@ -236,7 +242,7 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
     index = head.view(n, 1, 1).expand(n, 1, proposals.size(2))
     return proposals.gather(1, index).squeeze(1), head, values
 )";
-  const std::string forward = R"(def forward(self, obs: Tensor) -> Tensor:
+constexpr const char* kForwardMethod = R"(def forward(self, obs: Tensor) -> Tensor:
     n = obs.size(0)
     previous = torch.full([n], -1.0).long()
     if self.head.numel() > 0:
@@ -246,10 +252,24 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
     self.head = head
     return action
 )";
-  const std::string reset = R"(def reset(self) -> None:
+constexpr const char* kResetMethod = R"(def reset(self) -> None:
     self.head = torch.zeros([0]).long()
 )";
 
+}  // namespace
+
+void export_switching_torchscript(const std::string& dir, const nlohmann::json& provenance,
+                                  const std::string& path) {
+  if (!is_switching_policy(dir))
+    throw std::runtime_error(dir + "/actor.json: no switching policy (no \"heads\")");
+  torch::NoGradGuard guard;
+  const Switch sw = read_switch(dir);
+  const int repeat = load_action_repeat(dir);
+  torch::jit::Module m("AuvnavSwitchingPolicy");
+  const long k_heads = static_cast<long>(sw.folders.size());
+  const std::string proposals = proposals_method(m, sw, dir, repeat);
+  const std::string values = values_method(m, dir);
+  const std::string applied = applied_method(m);
   nlohmann::json meta = provenance;
   meta["select"] = {{"among", among_of(sw)}, {"margin", sw.margin}};
   register_layout(m, repeat, meta);
@@ -257,8 +277,8 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
   m.register_attribute("among", c10::StringType::get(), among_of(sw));
   m.register_attribute("margin", c10::FloatType::get(), sw.margin);
   m.register_attribute("head", c10::TensorType::get(), torch::zeros({0}, torch::kLong));
-  m.define(proposals + "\n" + applied + "\n" + values + "\n" + decide + "\n" + forward + "\n" +
-           reset);
+  m.define(proposals + "\n" + applied + "\n" + values + "\n" + kDecideMethod + "\n" +
+           kForwardMethod + "\n" + kResetMethod);
   save_module(m, path);
 }
 
