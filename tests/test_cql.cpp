@@ -622,6 +622,14 @@ TEST(TrainingExamples, FileSettingsAreRefusedAtTheirLineAndKeysGivenTwice) {
       << refusal("seed: 3\nseed: 4\n");
   EXPECT_NE(refusal("sac: {hidden: 64, hidden: 32}\n").find("sac.hidden: given twice"),
             std::string::npos);
+  // Aliases of aliases, 4^15 values: refused at once (every walk over it took for ever).
+  std::string bomb = "a: &x0 [1]\n";
+  for (int n = 0; n < 15; ++n)
+    bomb += "b" + std::to_string(n) + ": &x" + std::to_string(n + 1) + " [*x" + std::to_string(n) +
+            ", *x" + std::to_string(n) + ", *x" + std::to_string(n) + ", *x" + std::to_string(n) +
+            "]\n";
+  EXPECT_NE(refusal(bomb).find("more than 1000000 values (aliases expanding?)"), std::string::npos)
+      << refusal(bomb);
   fs::remove_all(dir);
 }
 

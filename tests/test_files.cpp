@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +40,32 @@ TEST(Files, AWriteReplacesTheFileAndLeavesNoTemporary) {
 }
 
 // `collect --out /dev/full` renamed its result over the device node.
+// An input that is no regular file is refused before reading: a FIFO waited for ever, /dev/zero
+// filled memory.
+TEST(Files, AnInputThatIsNoRegularFileOrTooLargeIsRefused) {
+  const fs::path dir = scratch("input");
+  const fs::path file = dir / "mission.yaml";
+  write_file_atomically(file, "name: x\n");
+  EXPECT_NO_THROW(check_input_file(file, "a mission file"));
+  const fs::path fifo = dir / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& p : {fifo, fs::path("/dev/zero"), dir})
+    EXPECT_NE(test_support::error_of([&] {
+                check_input_file(p, "a mission file");
+              }).find(p.string() + ": is not a regular file (expected a mission file"),
+              std::string::npos)
+        << p;
+  EXPECT_NE(test_support::error_of([&] {
+              check_input_file(dir / "none", "a mission file");
+            }).find("none: no such file (expected a mission file)"),
+            std::string::npos);
+  EXPECT_NE(test_support::error_of([&] {
+              check_input_file(file, "a mission file", 4);
+            }).find("8 bytes, more than 4 for a mission file"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Files, AFolderOrADeviceIsNeverReplaced) {
   const fs::path dir = scratch("never");
   fs::create_directories(dir / "results");

@@ -126,6 +126,18 @@ TEST(OmplPlanner, MisuseIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("unknown parameter 'rnage' (known: "), std::string::npos)
         << e.what();
   }
+  // A Dubins radius of nanometres aborted the process inside OMPL.
+  OmplPlannerSettings tiny;
+  tiny.turning_radius = 5e-9;
+  try {
+    make_ompl_planner(world, tiny);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("turning_radius = 5e-09 m: expected 0 (straight "
+                                         "segments) or 0.1 to 1000 m"),
+              std::string::npos)
+        << e.what();
+  }
   OmplPlannerSettings ok;
   ok.parameters["range"] = "5";
   EXPECT_NO_THROW(make_ompl_planner(world, ok));

@@ -111,9 +111,9 @@ TEST(SurveyImport, BadFilesAreRefusedNamingTheLine) {
   EXPECT_PRED_FORMAT2(testing::IsSubstring, "no point in the file", test_support::error_of([&] {
                         read_survey_points(empty, VerticalAxis::down);
                       }));
-  EXPECT_PRED_FORMAT2(testing::IsSubstring, "cannot read", test_support::error_of([&] {
-                        read_survey_points(scratch("missing.xyz"), VerticalAxis::down);
-                      }));
+  EXPECT_PRED_FORMAT2(testing::IsSubstring, "missing.xyz: no such file (expected a survey file)",
+                      test_support::error_of(
+                          [&] { read_survey_points(scratch("missing.xyz"), VerticalAxis::down); }));
 }
 
 TEST(SurveyImport, AGridWithAHoleADuplicateOrAStrayPointIsRefused) {

@@ -31,7 +31,15 @@ void add_plan_command(CLI::App& app, PlanOptions& o) {
                    "Plan Dubins curves of this radius (m) from the start heading; 0: straight "
                    "segments")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(CLI::Range(0.0, 100.0))
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            const double r = std::stod(text);
+            return r == 0 || r >= planners::kMinTurningRadius
+                       ? std::string()
+                       : "expected 0 (straight segments) or 0.1 to 100 m";
+          },
+          "0 or 0.1-100"));
   plan->add_option("--attempts", o.attempts,
                    "With --turning-radius: plans drawn, the shortest kept (ompl_los: 8)")
       ->capture_default_str()

@@ -22,6 +22,15 @@
 namespace auvnav::controllers {
 namespace {
 
+// A Dubins radius parameter: 0 (straight segments) or one the planner takes.
+double turning_radius(const Parameters& p, const char* key, double fallback) {
+  const double r = p.number_in(key, fallback, 0.0, 100.0);
+  if (r > 0 && r < planners::kMinTurningRadius)
+    throw ConfigError(std::string("parameter '") + key + "' = " + std::to_string(r) +
+                      ": expected 0 (straight segments) or 0.1 to 100 m");
+  return r;
+}
+
 class OmplLos final : public Controller {
  public:
   explicit OmplLos(const Parameters& p)
@@ -51,9 +60,9 @@ class OmplLos final : public Controller {
         p.number_in("waypoint_spacing", settings_.waypoint_spacing, 0.1, 100.0);
     // 5.5 m: the full-rudder turning circle is 9.0 m across at 1.5 m/s (auvnav trial turn), and
     // the autopilot turns at less than full rudder.
-    settings_.turning_radius = p.number_in("turning_radius", 5.5, 0.0, 100.0);
+    settings_.turning_radius = turning_radius(p, "turning_radius", 5.5);
     // Then the same margins with wider curves, followed more tightly.
-    const double wide = p.number_in("wide_turning_radius", 7.5, 0.0, 100.0);
+    const double wide = turning_radius(p, "wide_turning_radius", 7.5);
     const double tight = p.number_in("tight_lookahead", 5.0, 0.5, 100.0);
     for (const auto& [radius, lookahead] :
          {std::pair{settings_.turning_radius, lookahead_}, std::pair{wide, tight}}) {

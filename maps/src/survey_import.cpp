@@ -1,11 +1,13 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include <auvnav/maps/survey_import.hpp>
+#include <auvnav/sim/files.hpp>
 
 namespace auvnav::maps {
 namespace {
@@ -74,6 +76,7 @@ Axis lattice_axis(const SurveyPoints& s, int coordinate, const char* name) {
 SurveyPoints read_survey_points(const std::filesystem::path& file, VerticalAxis z) {
   SurveyPoints out;
   out.source = file.string();
+  sim::check_input_file(file, "a survey file", UINTMAX_MAX);
   std::ifstream in(file);
   if (!in) throw std::runtime_error(out.source + ": cannot read the survey file");
   std::string text;

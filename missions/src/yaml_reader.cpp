@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <auvnav/missions/mission.hpp>
+#include <auvnav/sim/files.hpp>
 
 namespace auvnav::missions::detail {
 
@@ -23,6 +24,11 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
+  try {
+    sim::check_input_file(path, "a " + what, std::uintmax_t(256) << 20);
+  } catch (const std::runtime_error& e) {
+    throw MissionError({e.what()});
+  }
   std::ifstream in(path);
   if (!in) throw MissionError({path + ": cannot open the " + what});
   std::stringstream text;

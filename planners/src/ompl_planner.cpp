@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 #include <ompl/base/DiscreteMotionValidator.h>
@@ -54,11 +55,18 @@ class OmplPlanner final : public Planner {
                                   "': expected length or clearance");
     }
     if (!(s.max_flight_path_angle > 0 && s.max_flight_path_angle < 1.5) ||
-        !(s.waypoint_spacing > 0) || !(s.safety_margin >= 0) || !(s.turning_radius >= 0) ||
-        s.attempts < 1) {
+        !(s.waypoint_spacing > 0) || !(s.safety_margin >= 0) || s.attempts < 1) {
       throw std::invalid_argument(
           "planner settings: expected 0 < max_flight_path_angle < 1.5 rad, "
-          "waypoint_spacing > 0 m, safety_margin >= 0 m, turning_radius >= 0 m, attempts >= 1");
+          "waypoint_spacing > 0 m, safety_margin >= 0 m, attempts >= 1");
+    }
+    if (!(s.turning_radius == 0 ||
+          (s.turning_radius >= kMinTurningRadius && s.turning_radius <= kMaxTurningRadius))) {
+      std::ostringstream m;
+      m << "planner settings: turning_radius = " << s.turning_radius
+        << " m: expected 0 (straight segments) or " << kMinTurningRadius << " to "
+        << kMaxTurningRadius << " m";
+      throw std::invalid_argument(m.str());
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // Validate the planner's parameters once, now.

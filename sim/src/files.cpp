@@ -18,6 +18,21 @@ void check_replaceable(const std::filesystem::path& path) {
                            "is never replaced by a result)");
 }
 
+void check_input_file(const std::filesystem::path& path, const std::string& what,
+                      std::uintmax_t max_bytes) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st))
+    throw std::runtime_error(path.string() + ": no such file (expected " + what + ")");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::runtime_error(path.string() + ": is not a regular file (expected " + what +
+                             "; a device, FIFO or folder is not read)");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw std::runtime_error(path.string() + ": " + std::to_string(size) + " bytes, more than " +
+                             std::to_string(max_bytes) + " for " + what);
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   check_replaceable(path);
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());

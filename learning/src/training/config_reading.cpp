@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include <auvnav/learning/agents/actor_critic.hpp>
+#include <auvnav/sim/files.hpp>
 
 namespace auvnav::learning {
 
@@ -33,11 +34,18 @@ void remember_set_value(const YAML::Node& value, const std::string& assignment) 
 }
 
 // A key given twice in one mapping, anywhere in the file: yaml-cpp keeps the first silently.
+// Also bounds the values a file may expand to: aliases of aliases ("billion laughs") would make
+// every later walk over the config take for ever.
+constexpr long kMaxConfigValues = 1'000'000;
+
 void refuse_duplicate_keys(const YAML::Node& node, const std::string& path,
-                           const std::string& section) {
+                           const std::string& section, long& values) {
+  if (++values > kMaxConfigValues)
+    throw std::runtime_error(path + ": more than " + std::to_string(kMaxConfigValues) +
+                             " values (aliases expanding?); a training config holds a few dozen");
   if (node.IsSequence())
     for (const auto& item : node)
-      refuse_duplicate_keys(item, path, section);
+      refuse_duplicate_keys(item, path, section, values);
   if (!node.IsMap()) return;
   std::map<std::string, int> first_line;
   for (const auto& kv : node) {
@@ -48,11 +56,12 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& path,
       throw std::runtime_error(path + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + name +
                                ": given twice (first at line " + std::to_string(it->second) +
                                "; only one value may be given)");
-    refuse_duplicate_keys(kv.second, path, name);
+    refuse_duplicate_keys(kv.second, path, name, values);
   }
 }
 
 YAML::Node parse_file(const std::string& path) {
+  sim::check_input_file(path, "a training config", std::uintmax_t(64) << 20);
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -62,7 +71,8 @@ YAML::Node parse_file(const std::string& path) {
     throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
                              ": not valid YAML: " + e.msg);
   }
-  refuse_duplicate_keys(root, path, "");
+  long values = 0;
+  refuse_duplicate_keys(root, path, "", values);
   return root;
 }
 

@@ -53,6 +53,12 @@ class Planner {
   virtual PlanResult plan(const PlanRequest& request) = 0;
 };
 
+// Dubins curves tighter than this are no vehicle's and break OMPL's Dubins space (an assertion
+// aborts the process at about 1e-8 m); wider ones than the max are straight lines in any
+// workspace.
+inline constexpr double kMinTurningRadius = 0.1;   // m
+inline constexpr double kMaxTurningRadius = 1000;  // m
+
 struct OmplPlannerSettings {
   std::string planner =
       "RRTConnect";  // RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, PRMstar
@@ -63,7 +69,7 @@ struct OmplPlannerSettings {
   // > 0: plan Dubins curves of this radius in plan view, with depth changing linearly along them
   // (OMPL's DubinsStateSpace x R), from the request's start heading to any heading at the goal,
   // so that the path is one the vehicle can turn along. 0: straight segments in R^3.
-  double turning_radius = 0.0;  // m
+  double turning_radius = 0.0;  // m: 0, or kMinTurningRadius to kMaxTurningRadius
   // With turning_radius > 0: plans drawn with seeds seed, mix_seed(seed, 1), ...; the shortest
   // after string pulling is made flyable (one RRTConnect plan's detours persist in its pulling).
   int attempts = 1;

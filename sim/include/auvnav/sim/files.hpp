@@ -2,6 +2,7 @@
 // missions, learning, apps) writes results the same way.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,5 +17,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // device such as /dev/full, a folder, a socket): replacing it by rename would destroy it. Called
 // before a result is written, and before long work whose result goes there.
 void check_replaceable(const std::filesystem::path& path);
+
+// Throws std::runtime_error naming `path` and `what` ("the mission file") unless it is a
+// regular file of at most `max_bytes`: reading a FIFO waits for ever, /dev/zero never ends.
+void check_input_file(const std::filesystem::path& path, const std::string& what,
+                      std::uintmax_t max_bytes = std::uintmax_t(1) << 30);
 
 }  // namespace auvnav::sim
