@@ -24,6 +24,7 @@
 #include <auvnav/learning/training/online.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "error_of.hpp"
 #include "nn/critic_pass.hpp"
 #include "offline_fixtures.hpp"
 
@@ -396,6 +397,31 @@ TrainOfflineConfig ten_updates() {
   c.settings.cql.sampled_actions = 2;
   c.total_updates = c.eval_every = c.checkpoint_every = 10;
   return c;
+}
+
+// checkpoints/latest names a checkpoint of this run or nothing: one naming another run's folder
+// resumed from it and then deleted it there; an empty one beside a checkpoint started afresh and
+// deleted the checkpoint.
+TEST(TrainCql, ALatestNamingNoCheckpointOfTheRunIsRefused) {
+  const TrainOfflineConfig c = ten_updates();
+  const fs::path out =
+      fs::temp_directory_path() / ("auvnav_cql_latest_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
+  ASSERT_TRUE(fs::exists(out / "checkpoints" / "update-10" / "state.json"));
+  const auto resume_with = [&](const std::string& latest) {
+    std::ofstream(out / "checkpoints" / "latest") << latest;
+    return test_support::error_of(
+        [&] { train_offline(c, small_dataset(), out.string(), Start::kFromCheckpoint, "test"); });
+  };
+  for (const std::string& elsewhere : {"../../other/checkpoints/update-40\n", "/tmp\n"})
+    EXPECT_NE(resume_with(elsewhere).find("expected the name of a checkpoint of this run"),
+              std::string::npos)
+        << resume_with(elsewhere);
+  EXPECT_NE(resume_with("").find("missing or empty, but "), std::string::npos) << resume_with("");
+  EXPECT_TRUE(fs::exists(out / "checkpoints" / "update-10" / "state.json"));
+  EXPECT_EQ(resume_with("update-10\n"), "(no error)");
+  fs::remove_all(out);
 }
 
 // A steps schedule is the same run as one stopped at the step and resumed with the new rates

@@ -122,11 +122,41 @@ void drop_rows_after(const fs::path& file, long count) {
   if (kept.size() != text.size()) sim::write_file_atomically(file, kept);
 }
 
+// A checkpoint's own name, "update-N" or "step-N": nothing else is read or removed (a `latest`
+// naming another run's folder resumed from it, then deleted it there).
+bool checkpoint_name(const std::string& name) {
+  for (const char* unit : {"update-", "step-"}) {
+    const std::string prefix = unit;
+    if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+        name.find_first_not_of("0123456789", prefix.size()) == std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+// The name checkpoints/latest holds, empty when there is none. @throws std::runtime_error
+// naming the file when it holds anything but a checkpoint's name.
 std::string latest_checkpoint(const fs::path& out) {
-  std::ifstream in(out / "checkpoints" / "latest");
+  const fs::path file = out / "checkpoints" / "latest";
+  std::ifstream in(file);
   std::string name;
   std::getline(in, name);
+  if (!name.empty() && !checkpoint_name(name))
+    throw std::runtime_error(file.string() + ": \"" + name +
+                             "\": expected the name of a checkpoint of this run (update-N or "
+                             "step-N)");
   return name;
+}
+
+// --resume with no latest but checkpoint folders there: starting again would delete them.
+void refuse_unnamed_checkpoints(const fs::path& out) {
+  if (!fs::is_directory(out / "checkpoints")) return;
+  for (const auto& entry : fs::directory_iterator(out / "checkpoints"))
+    if (entry.is_directory() && checkpoint_name(entry.path().filename().string()))
+      throw std::runtime_error((out / "checkpoints" / "latest").string() +
+                               ": missing or empty, but " + entry.path().string() +
+                               " is there: write its name into it to resume from it, or train "
+                               "into another --out");
 }
 
 // What run_training keeps between steps.
@@ -160,8 +190,14 @@ struct Run {
 
   bool resume() {
     const std::string name = latest_checkpoint(out);
-    if (name.empty()) return false;
+    if (name.empty()) {
+      refuse_unnamed_checkpoints(out);
+      return false;
+    }
     const fs::path dir = out / "checkpoints" / name;
+    if (!fs::exists(dir / "state.json"))
+      throw std::runtime_error((dir / "state.json").string() +
+                               ": missing (checkpoints/latest names an incomplete checkpoint)");
     std::ifstream in(dir / "state.json");
     nlohmann::json state;
     try {
