@@ -1,8 +1,11 @@
 // Mission files (schema, errors with line and column), controller parameters and the registry,
 // scenario suites, and the episode loop's statuses.
+#include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -244,6 +247,24 @@ TEST(Registry, AFactoryReturningNothingOrThrowingAnythingIsRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
     }
   }
+  // A library cut short is refused before dlopen, which died of SIGBUS mapping it.
+  const std::string cut = (std::filesystem::temp_directory_path() /
+                           ("auvnav_cut_" + std::to_string(::getpid()) + ".so"))
+                              .string();
+  {
+    std::ifstream whole(AUVNAV_THROWING_PLUGIN, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(whole)), {});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 3000);
+  }
+  try {
+    r.load_plugin(cut);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the library file is cut short (3000 bytes)"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(cut);
   try {
     r.load_plugin(AUVNAV_THROWING_PLUGIN);
     FAIL();

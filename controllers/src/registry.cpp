@@ -1,6 +1,10 @@
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <dlfcn.h>
+#include <elf.h>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -139,7 +143,42 @@ std::unique_ptr<Controller> Registry::create_from_spec(const std::string& spec) 
   return create(s.name, std::move(s.parameters));
 }
 
+namespace {
+
+// dlopen maps a shared library cut short and dies of SIGBUS touching the missing pages: check
+// that every segment it would map, and the section table, lie within the file.
+void check_library_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // dlopen names why
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  Elf64_Ehdr h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h) ||
+      std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0 || h.e_ident[EI_CLASS] != ELFCLASS64)
+    return;  // not a 64-bit ELF file: dlopen refuses it by itself
+  const auto cut = [&](std::uint64_t offset, std::uint64_t length) {
+    return offset > size || length > size - offset;
+  };
+  bool short_file = cut(h.e_phoff, std::uint64_t(h.e_phnum) * h.e_phentsize) ||
+                    cut(h.e_shoff, std::uint64_t(h.e_shnum) * h.e_shentsize);
+  for (int i = 0; !short_file && i < h.e_phnum && h.e_phentsize == sizeof(Elf64_Phdr); ++i) {
+    Elf64_Phdr ph{};
+    in.seekg(static_cast<std::streamoff>(h.e_phoff + std::uint64_t(i) * sizeof ph));
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph))
+      short_file = true;
+    else if (ph.p_type == PT_LOAD && cut(ph.p_offset, ph.p_filesz))
+      short_file = true;
+  }
+  if (short_file)
+    throw std::runtime_error("plugin " + path + ": the library file is cut short (" +
+                             std::to_string(size) + " bytes); rebuild or copy it again");
+}
+
+}  // namespace
+
 std::vector<std::string> Registry::load_plugin(const std::string& path) {
+  check_library_file(path);
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw std::runtime_error("plugin " + path + ": cannot be loaded: " + ::dlerror());
   std::shared_ptr<void> library(handle, [](void* h) { ::dlclose(h); });
