@@ -319,6 +319,41 @@ TEST(PolicyFolder, AnOlderFormatIsConvertedAndANewerOneRefusedByName) {
   fs::remove_all(dir);
 }
 
+// A policy folder whose actor.json does not describe its weights is refused naming the file and
+// the field: counts that are no whole number (2.5 was flown as 2), heads out of range, another
+// action width, or weights of more layers than it says (their first layers were loaded).
+TEST(PolicyFolder, SizesThatDoNotDescribeTheWeightsAreRefusedByField) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav_policy_sizes_" + std::to_string(::getpid()));
+  Actor actor(kObservationWidth, kActionWidth, 16, 3);
+  SacConfig c = tiny();
+  c.hidden = 16, c.layers = 3;
+  save_actor(actor, c, {{"test", true}}, dir.string());
+  const fs::path meta_file = dir / "actor.json";
+  const nlohmann::json good = nlohmann::json::parse(std::ifstream(meta_file));
+  const auto refusal = [&](const char* key, const nlohmann::json& value) {
+    nlohmann::json meta = good;
+    meta[key] = value;
+    std::ofstream(meta_file) << meta.dump();
+    return test_support::error_of([&] { load_actor(dir.string()); });
+  };
+  EXPECT_NE(refusal("action_repeat", 2.5)
+                .find("actor.json: action_repeat 2.5, expected a whole "
+                      "number 1 to 1000"),
+            std::string::npos);
+  EXPECT_NE(refusal("action_width", 2).find("action_width 2, expected"), std::string::npos);
+  EXPECT_NE(refusal("observation_width", 30.5).find("observation_width 30.5"), std::string::npos);
+  EXPECT_NE(refusal("heads", -1).find("heads -1, expected a whole number 2 to 64"),
+            std::string::npos);
+  EXPECT_NE(refusal("layers", 2)
+                .find("actor.pt: 8 tensors, where actor.json's hidden and layers "
+                      "make 6"),
+            std::string::npos)
+      << refusal("layers", 2);
+  EXPECT_EQ(refusal("layers", 3), "(no error)");
+  fs::remove_all(dir);
+}
+
 // Rows added unclonable are marked 0 in every batch that draws them; a buffer without such rows
 // gives batches without marks. The marks change nothing about which rows are drawn.
 TEST(ReplayBuffer, MarksTheRowsThatMayNotBeCloned) {

@@ -105,6 +105,25 @@ void save_module_file(const torch::nn::Module& module, const std::string& path) 
 
 // torch::load itself swaps in whatever shapes the file holds and the mismatch surfaces later,
 // far from its cause: the sizes are compared here.
+namespace {
+
+// The tensors an archive holds, its nested archives (submodules) included.
+std::size_t tensors_in(torch::serialize::InputArchive& archive) {
+  std::size_t n = 0;
+  for (const std::string& key : archive.keys()) {
+    c10::IValue value;
+    if (archive.try_read(key, value) && value.isTensor()) {
+      ++n;
+      continue;
+    }
+    torch::serialize::InputArchive nested;
+    if (archive.try_read(key, nested)) n += tensors_in(nested);
+  }
+  return n;
+}
+
+}  // namespace
+
 void load_module_file(torch::nn::Module& module, const std::string& path,
                       const std::string& sizes) {
   std::vector<std::vector<std::int64_t>> built;
@@ -117,7 +136,19 @@ void load_module_file(torch::nn::Module& module, const std::string& path,
     throw std::runtime_error(path + ": not a LibTorch archive of a network (" +
                              e.what_without_backtrace() + ")");
   }
-  module.load(archive);
+  try {
+    module.load(archive);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(path + ": not the network " + sizes + " describe (" +
+                             e.what_without_backtrace() + ")");
+  }
+  // Loading reads the tensors the module has: a file of more layers loaded their first ones.
+  const std::size_t held = tensors_in(archive);
+  const std::size_t wanted = module.parameters().size() + module.buffers().size();
+  if (held != wanted)
+    throw std::runtime_error(path + ": " + std::to_string(held) + " tensors, where " + sizes +
+                             " make " + std::to_string(wanted) +
+                             " (they must be those it was written with)");
   const auto loaded = module.parameters();
   for (std::size_t i = 0; i < loaded.size(); ++i)
     if (i >= built.size() || loaded[i].sizes().vec() != built[i])

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -38,6 +39,16 @@ void upgrade(nlohmann::json& meta, const std::string& file) {
   }
 }
 
+// A count of actor.json: a whole number in [lo, hi] (2.5 was flown as 2, heads -1 as a switch).
+void require_count(const nlohmann::json& meta, const char* key, long lo, long hi,
+                   const std::string& file) {
+  const nlohmann::json& v = meta.at(key);
+  const double x = v.is_number() ? v.get<double>() : std::nan("");
+  if (!(x >= lo && x <= hi) || x != std::floor(x))
+    throw std::runtime_error(file + ": " + key + " " + v.dump() + ", expected a whole number " +
+                             std::to_string(lo) + " to " + std::to_string(hi));
+}
+
 }  // namespace
 
 nlohmann::json load_policy_meta(const std::string& dir) {
@@ -51,14 +62,19 @@ nlohmann::json load_policy_meta(const std::string& dir) {
   try {
     meta = nlohmann::json::parse(in);
     upgrade(meta, file);
+    require_count(meta, "observation_version", 1, 1000000, file);
+    require_count(meta, "observation_width", 1, 1000000, file);
+    if (meta.contains("action_width"))
+      require_count(meta, "action_width", kActionWidth, kActionWidth, file);
     require_layout(meta.at("observation_layout").get<std::string>(),
                    meta.at("observation_version").get<int>(),
                    meta.at("observation_width").get<int>(), file);
     // Read here so that a missing or mistyped size is reported with the file's name.
-    for (const char* key : {"hidden", "layers", "critics", "action_repeat"})
-      if (meta.at(key).get<int>() < 1)
-        throw std::runtime_error(file + ": " + key + " " + meta.at(key).dump() +
-                                 ", expected a whole number >= 1");
+    require_count(meta, "hidden", 1, 65536, file);
+    require_count(meta, "layers", 1, 64, file);
+    require_count(meta, "critics", 1, 64, file);
+    require_count(meta, "action_repeat", 1, 1000, file);
+    if (meta.contains("heads")) require_count(meta, "heads", 2, 64, file);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file + ": " + e.what());
   }
