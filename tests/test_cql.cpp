@@ -414,13 +414,21 @@ TEST(TrainCql, ALatestNamingNoCheckpointOfTheRunIsRefused) {
     return test_support::error_of(
         [&] { train_offline(c, small_dataset(), out.string(), Start::kFromCheckpoint, "test"); });
   };
-  for (const std::string& elsewhere : {"../../other/checkpoints/update-40\n", "/tmp\n"})
+  for (const char* elsewhere : {"../../other/checkpoints/update-40\n", "/tmp\n"})
     EXPECT_NE(resume_with(elsewhere).find("expected the name of a checkpoint of this run"),
               std::string::npos)
         << resume_with(elsewhere);
   EXPECT_NE(resume_with("").find("missing or empty, but "), std::string::npos) << resume_with("");
   EXPECT_TRUE(fs::exists(out / "checkpoints" / "update-10" / "state.json"));
   EXPECT_EQ(resume_with("update-10\n"), "(no error)");
+  // A checkpoint's tensor file cut short or missing is named (LibTorch's message named none).
+  const fs::path adam = out / "checkpoints" / "update-10" / "critic_adam.pt";
+  fs::resize_file(adam, 300);
+  EXPECT_NE(resume_with("update-10\n").find("critic_adam.pt: cannot be read as an optimizer state"),
+            std::string::npos)
+      << resume_with("update-10\n");
+  fs::remove(adam);
+  EXPECT_NE(resume_with("update-10\n").find("critic_adam.pt: missing"), std::string::npos);
   fs::remove_all(out);
 }
 

@@ -11,6 +11,7 @@
 #include "nn/batch_shards.hpp"
 #include "nn/critic_pass.hpp"
 #include "nn/flat_adam.hpp"
+#include "nn/torch_files.hpp"
 
 namespace auvnav::learning {
 
@@ -477,7 +478,7 @@ void ActorCritic::load(const std::string& dir) {
   load_module_file(*critics_.online, (fs::path(dir) / "critics.pt").string(), sizes);
   load_module_file(*critics_.target, (fs::path(dir) / "critics_target.pt").string(), sizes);
   torch::Tensor la;
-  torch::load(la, (fs::path(dir) / "log_alpha.pt").string());
+  detail::load_torch_file(la, (fs::path(dir) / "log_alpha.pt").string(), "a temperature");
   {
     torch::NoGradGuard guard;
     log_alpha_.copy_(la);

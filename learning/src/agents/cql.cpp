@@ -4,6 +4,8 @@
 #include <auvnav/learning/agents/cql.hpp>
 #include <auvnav/learning/mdp/observation.hpp>
 
+#include "nn/torch_files.hpp"
+
 namespace auvnav::learning {
 
 namespace fs = std::filesystem;
@@ -186,7 +188,7 @@ void Cql::save(const std::string& dir) const {
 void Cql::load(const std::string& dir) {
   Algorithm::load(dir);
   torch::Tensor w;
-  torch::load(w, (fs::path(dir) / "log_cql_weight.pt").string());
+  detail::load_torch_file(w, (fs::path(dir) / "log_cql_weight.pt").string(), "a CQL weight");
   torch::NoGradGuard guard;
   log_weight_.copy_(w);
   weight_opt_->load_optimizer((fs::path(dir) / "cql_weight_adam.pt").string());

@@ -7,6 +7,8 @@
 #include <auvnav/learning/nn/networks.hpp>
 #include <auvnav/sim/files.hpp>
 
+#include "torch_files.hpp"
+
 namespace auvnav::learning {
 
 FlatParameters::FlatParameters(std::vector<torch::Tensor> params) : params_(std::move(params)) {
@@ -96,7 +98,7 @@ void FlatAdam::save(const std::string& path) const {
 
 void FlatAdam::load(const std::string& path) {
   std::vector<torch::Tensor> state;
-  torch::load(state, path);
+  detail::load_torch_file(state, path, "an optimizer state");
   if (state.size() != 3 || state[0].numel() != first_.numel() ||
       state[1].numel() != second_.numel())
     throw std::runtime_error(path + ": not an optimizer state of this network (expected " +
