@@ -72,6 +72,11 @@ foreach(bad "seed_overflow;compare;--seed;99999999999999999999;is beyond 9223372
                    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_refuses)
   set_tests_properties(cli_refuses_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}" LABELS cli)
 endforeach()
+add_test(NAME cli_refuses_nan_planning_time
+         COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
+                 --time=nan)
+set_tests_properties(cli_refuses_nan_planning_time PROPERTIES
+  PASS_REGULAR_EXPRESSION "--time: Value nan not in range" LABELS cli TIMEOUT 30)
 add_test(NAME cli_refuses_negative_runs
          COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
                  --benchmark --runs=-3)

@@ -625,6 +625,10 @@ TEST(TrainingExamples, OutOfRangeSettingsAreRefusedByKey) {
   EXPECT_NE(refusal("reward.collision_penalty=3000").find("collision_penalty = 3000"),
             std::string::npos);
   EXPECT_EQ(refusal("updates_per_step=0.5"), "(nothing thrown)");
+  // A buffer smaller than a batch trained nothing and still wrote a policy.
+  EXPECT_NE(refusal("replay_capacity=16").find("replay_capacity 16: expected at least sac.batch"),
+            std::string::npos)
+      << refusal("replay_capacity=16");
   // A section's setting is refused by its own key, at the --set that gave it.
   EXPECT_NE(
       refusal("sac.gamma=2").find("--set sac.gamma=2: sac.gamma = 2.0: expected 0 < gamma < 1"),

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <charconv>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -44,9 +46,33 @@ inline missions::Shard task_shard(const std::string& text, int episodes) {
   const missions::Shard s = missions::parse_shard(text, "--shard");
   if (s.index >= episodes)
     throw std::runtime_error("--shard " + text + ": no task of the " + std::to_string(episodes) +
-                             " falls to it (it flies tasks t with t % " +
-                             std::to_string(s.count) + " == " + std::to_string(s.index) + ")");
+                             " falls to it (it flies tasks t with t % " + std::to_string(s.count) +
+                             " == " + std::to_string(s.index) + ")");
   return s;
+}
+
+// A number in [lo, hi]: CLI::Range lets NaN through (every comparison with it is false).
+inline CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        char* end = nullptr;
+        const double x = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(x >= lo && x <= hi))
+          return "Value " + text + " not in range " + CLI::detail::to_string(lo) + " to " +
+                 CLI::detail::to_string(hi);
+        return std::string();
+      },
+      "FLOAT in [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
+}
+
+// --controllers with each spec once: a spec given twice flew every task twice under one name,
+// and its row counted both.
+inline void require_distinct(const std::vector<std::string>& specs) {
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (specs[i] == specs[j])
+        throw std::runtime_error("--controllers: '" + specs[i] +
+                                 "' given twice (give a variant a parameter of its own)");
 }
 
 }  // namespace auvnav::apps

@@ -53,7 +53,8 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   c->add_flag("--plots", o.plots,
               "Draw the figures when done (implies --trajectories 0 unless given)");
   c->add_option("--trajectories", o.trajectory_task,
-                "Also record task K of every controller (trajectories/) for the figures");
+                "Also record task K of every controller (trajectories/) for the figures")
+      ->check(CLI::Range(0, kMaxTasks - 1));
 }
 
 namespace {
@@ -232,6 +233,11 @@ int run_compare_command(const CompareOptions& o, const std::string& command_line
   s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
   s.threads = o.threads;
   s.shard = task_shard(o.shard, s.episodes);
+  require_distinct(s.controllers);
+  if (o.trajectory_task >= s.episodes)
+    throw std::runtime_error("--trajectories " + std::to_string(o.trajectory_task) + ": task " +
+                             std::to_string(o.trajectory_task) + " is not one of the " +
+                             std::to_string(s.episodes) + " compared");
   for (const std::string& name : s.controllers)
     job.registry.create_from_spec(name);  // fail before flying
   if (o.parts > 0 || o.resume || group.size() > 1)

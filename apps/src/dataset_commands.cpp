@@ -87,6 +87,7 @@ CollectJob prepare_collect(const CollectOptions& o, const std::string& command_l
   s.episodes = o.episodes > 0 ? o.episodes : job.suite.episodes;
   s.threads = o.threads;
   s.shard = task_shard(o.shard, s.episodes);
+  require_distinct(s.controllers);
   if (!o.reward.empty()) s.reward = learning::load_reward_config(o.reward);
   learning::set_compute_threads(1);  // one LibTorch thread per episode thread
   for (const std::string& name : s.controllers)

@@ -25,7 +25,9 @@ void add_plan_command(CLI::App& app, PlanOptions& o) {
   plan->add_option("--planner", o.planner,
                    "RRTConnect, RRT, RRTstar, InformedRRTstar, BITstar, PRMstar")
       ->capture_default_str();
-  plan->add_option("--time", o.time, "Planning time per leg, s")->capture_default_str();
+  plan->add_option("--time", o.time, "Planning time per leg, s")
+      ->capture_default_str()
+      ->check(finite_in(1e-3, 3600.0));
   plan->add_option("--margin", o.margin, "Safety margin around the hull, m")->capture_default_str();
   plan->add_option("--turning-radius", o.turning_radius,
                    "Plan Dubins curves of this radius (m) from the start heading; 0: straight "

@@ -58,6 +58,17 @@ if "$auvnav" compare --suite "$suite" --controllers los_pid --episodes 1 --shard
   echo "a shard of no task was flown"; exit 1
 fi
 grep -q -- "--shard 1/2: no task of the 1 falls to it" "$work/none.err"
+# A spec given twice, or a recorded task that is not compared, is refused.
+if "$auvnav" compare --suite "$suite" --controllers los_pid,los_pid --episodes 1 \
+    --out "$work/twice_spec" 2> "$work/twice_spec.err"; then
+  echo "a controller given twice was flown"; exit 1
+fi
+grep -q -- "--controllers: 'los_pid' given twice" "$work/twice_spec.err"
+if "$auvnav" compare --suite "$suite" --controllers los_pid --episodes 2 --trajectories 5 \
+    --out "$work/far_task" 2> "$work/far_task.err"; then
+  echo "a task beyond those compared was recorded"; exit 1
+fi
+grep -q -- "--trajectories 5: task 5 is not one of the 2 compared" "$work/far_task.err"
 cp -r "$work/s0" "$work/s0cut" && sed -i '$d' "$work/s0cut/episodes.csv"
 if "$auvnav" compare-merge "$work/s0cut" "$work/s1" --out "$work/cut" 2> "$work/cut.err"; then
   echo "a shard with a missing episode was merged"; exit 1

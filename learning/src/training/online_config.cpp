@@ -56,6 +56,15 @@ TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverri
   if (root["sac"].IsDefined())
     c.sac = read_section_settings(root, "sac", path, SacConfig::from_json);
   if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);
+  // A buffer smaller than a batch, or a run that ends within its random start, trains nothing
+  // and would still write a policy.
+  if (c.replay_capacity < static_cast<std::size_t>(c.sac.batch))
+    throw std::runtime_error(path + ": replay_capacity " + std::to_string(c.replay_capacity) +
+                             ": expected at least sac.batch (" + std::to_string(c.sac.batch) + ")");
+  if (c.start_steps >= c.total_env_steps)
+    throw std::runtime_error(path + ": start_steps " + std::to_string(c.start_steps) +
+                             ": expected fewer than total_env_steps (" +
+                             std::to_string(c.total_env_steps) + "), or nothing is trained");
   missions::load_suite(c.suite);  // fail now, not an hour in
   missions::load_suite(c.validation_suite);
   return c;
