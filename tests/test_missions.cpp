@@ -470,6 +470,32 @@ TEST(Suite, BadSuitesAreRefusedWithTheKey) {
   } catch (const MissionError& e) {
     EXPECT_TRUE(mentions(e.problems(), "episodes: 0 is out of range"));
   }
+  // Settings no generator can meet were generated anyway (legs of 16 m for 1000 m asked).
+  try {
+    parse_suite(
+        "suite: x\nepisodes: 2\ngenerate:\n  start: {position: [0, 0, 0]}\n"
+        "  targets: {count: 2, min: [-30, -30, -10], max: [30, 30, 10], "
+        "min_leg_length: 1000}\n"
+        "  static_spheres: {count: 3, on_path: 9}\n"
+        "  moving_spheres: {count: 1, across_path: 2}\n",
+        "s.yaml");
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_TRUE(mentions(e.problems(),
+                         "min_leg_length: 1000 m cannot be met: no two points of "
+                         "the legs are farther apart than 43.589 m"));
+    EXPECT_TRUE(mentions(e.problems(), "static_spheres.on_path: more on the path than count (3)"));
+    EXPECT_TRUE(mentions(e.problems(), "across_path: more across the path than count (1)"));
+  }
+  try {
+    parse_suite(
+        "suite: x\nepisodes: 2\ngenerate: {targets: {count: 1, min: [5, 0, 0], "
+        "max: [-5, 10, 10]}}\n",
+        "s.yaml");
+    FAIL();
+  } catch (const MissionError& e) {
+    EXPECT_TRUE(mentions(e.problems(), "min must not exceed max on any axis"));
+  }
 }
 
 }  // namespace

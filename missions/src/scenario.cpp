@@ -194,6 +194,32 @@ int count_blocked_lines(const ScenarioFamily& family) {
   return n;
 }
 
+namespace {
+
+// Settings a generator cannot meet, refused rather than generated anyway: a target box upside
+// down, legs longer than the box allows (min_leg_length 1000 in a 60 m box gave 16 m legs), more
+// spheres on the path than there are.
+void check_targets_and_counts(detail::YamlReader& r, const YAML::Node& g, const ScenarioFamily& f) {
+  const YAML::Node t = g["targets"];
+  const Vec3 lo = f.target_box.min, hi = f.target_box.max;
+  if ((lo.array() > hi.array()).any())
+    r.problem(t, "generate.targets", "min must not exceed max on any axis");
+  const Vec3 far = (f.start_position - lo).cwiseAbs().cwiseMax((f.start_position - hi).cwiseAbs());
+  const double reach = f.target_count > 1 ? std::min(far.norm(), (hi - lo).norm()) : far.norm();
+  if (!f.families.harbour.enabled && f.min_leg_length > reach)
+    r.problem(t["min_leg_length"], "generate.targets.min_leg_length",
+              number_text(f.min_leg_length) + " m cannot be met: no two points of the legs are " +
+                  "farther apart than " + number_text(reach) + " m (the target box and the start)");
+  if (f.static_on_path > f.static_spheres)
+    r.problem(g["static_spheres"], "generate.static_spheres.on_path",
+              "more on the path than count (" + std::to_string(f.static_spheres) + ")");
+  if (f.moving_across_path > f.moving_spheres)
+    r.problem(g["moving_spheres"], "generate.moving_spheres.across_path",
+              "more across the path than count (" + std::to_string(f.moving_spheres) + ")");
+}
+
+}  // namespace
+
 ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& source_name,
                            const std::string& base_dir) {
   YamlReader r(source_name);
@@ -298,6 +324,7 @@ ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& sour
       range(c, "speed", "generate.current", f.current_speed);
     }
     detail::parse_world_families(r, g, f.base.world.bounds, f.families);
+    check_targets_and_counts(r, g, f);
     const SeabedFamily& bed = f.families.seabed;
     if (bed.enabled && bed.target_altitude.lo < f.capture_radius + 0.5) {
       r.problem(g["seabed"], "generate.seabed.target_altitude",
