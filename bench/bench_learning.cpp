@@ -30,7 +30,7 @@ using namespace auvnav;
 // A batch of 256 random transitions (the update's cost does not depend on the values).
 learning::Batch random_batch(sim::Rng& rng) {
   learning::ReplayBuffer replay(4096);
-  learning::Observation o{}, n{};
+  learning::Observation o(learning::kPaperObservationWidth), n(learning::kPaperObservationWidth);
   for (int i = 0; i < 4096; ++i) {
     for (float& x : o)
       x = static_cast<float>(rng.normal());
@@ -155,9 +155,9 @@ BENCHMARK(BM_PeakMatmul)
 
 void BM_ActorInferenceBatch1(benchmark::State& state) {
   learning::set_compute_threads(1);
-  learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, 128, 4);
+  learning::Actor actor(learning::kPaperObservationWidth, learning::kActionWidth, 128, 4);
   torch::NoGradGuard guard;
-  const torch::Tensor obs = torch::randn({1, learning::kObservationWidth});
+  const torch::Tensor obs = torch::randn({1, learning::kPaperObservationWidth});
   for (auto _ : state)
     benchmark::DoNotOptimize(actor->greedy(obs));
 }
@@ -166,9 +166,9 @@ BENCHMARK(BM_ActorInferenceBatch1)->Unit(benchmark::kMicrosecond);
 // What the sac, cql and policy controllers run each decision: the same actor, by plain
 // matrix-vector products (learning/greedy_policy.hpp).
 void BM_GreedyPolicyBatch1(benchmark::State& state) {
-  learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, 128, 4);
+  learning::Actor actor(learning::kPaperObservationWidth, learning::kActionWidth, 128, 4);
   learning::GreedyPolicy policy(actor);
-  learning::Observation o{};
+  learning::Observation o(learning::kPaperObservationWidth);
   for (std::size_t i = 0; i < o.size(); ++i)
     o[i] = 0.1f * static_cast<float>(i);
   for (auto _ : state)

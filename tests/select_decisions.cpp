@@ -42,7 +42,7 @@ struct Decision {
   int head = 0;
   learning::Action action{};
   std::vector<float> values;  // one per head
-  learning::Observation observation{};
+  learning::Observation observation = learning::Observation(learning::kPaperObservationWidth);
 };
 
 // The decisions each member has flown, from select's note "head-0=N head-1=M switches=S".
@@ -123,7 +123,7 @@ void write_csv(const std::vector<Decision>& decisions, std::size_t heads, const 
   out << "step,head,a0,a1,a2";
   for (std::size_t k = 0; k < heads; ++k)
     out << ",q" << k;
-  for (int i = 0; i < learning::kObservationWidth; ++i)
+  for (int i = 0; i < learning::kPaperObservationWidth; ++i)
     out << ",o" << i;
   out << "\n";
   char buf[32];
@@ -157,7 +157,7 @@ Differences replay(torch::jit::Module& m, const std::vector<Decision>& decisions
   long previous = -1;
   for (const Decision& d : decisions) {
     const torch::Tensor obs = torch::from_blob(const_cast<float*>(d.observation.data()),
-                                               {1, learning::kObservationWidth}, torch::kFloat)
+                                               {1, learning::kPaperObservationWidth}, torch::kFloat)
                                   .clone();
     const torch::Tensor action = m.forward({obs}).toTensor();
     const long head = m.attr("head").toTensor()[0].item<long>();

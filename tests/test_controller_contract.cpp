@@ -46,12 +46,14 @@ const std::string& untrained_policy() {
                            ("auvnav_contract_policy_" + std::to_string(::getpid())))
                               .string();
     learning::SacConfig c;
-    learning::Actor actor(learning::kObservationWidth, learning::kActionWidth, c.hidden, c.layers);
+    learning::Actor actor(learning::kPaperObservationWidth, learning::kActionWidth, c.hidden,
+                          c.layers);
     learning::save_actor(actor, c, {{"purpose", "contract test"}}, d);
-    learning::Critics critics(learning::kObservationWidth, learning::kActionWidth, c.hidden,
+    learning::Critics critics(learning::kPaperObservationWidth, learning::kActionWidth, c.hidden,
                               c.layers);
     learning::save_critics(critics.online, d);
-    learning::export_torchscript(actor, 1, {{"purpose", "contract test"}}, d + "/policy.ts.pt");
+    learning::export_torchscript(actor, learning::kPaperLayout, 1, {{"purpose", "contract test"}},
+                                 d + "/policy.ts.pt");
     return d;
   }();
   return dir;

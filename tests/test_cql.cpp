@@ -41,8 +41,8 @@ TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
   const Dataset d = read_dataset(small_dataset());
   ReplayBuffer replay(d.size());
   for (std::size_t i = 0; i < d.size(); ++i)
-    replay.add(&d.observations[i * kObservationWidth], &d.actions[i * kActionWidth], d.rewards[i],
-               &d.next_observations[i * kObservationWidth], d.terminals[i] != 0);
+    replay.add(&d.observations[i * kPaperObservationWidth], &d.actions[i * kActionWidth],
+               d.rewards[i], &d.next_observations[i * kPaperObservationWidth], d.terminals[i] != 0);
   CqlConfig cql;
   cql.sampled_actions = 4;
   Cql agent(tiny(), cql, 5);
@@ -61,8 +61,8 @@ TEST(Cql, ThePenaltyPushesQOfUnseenActionsBelowQOfLoggedOnes) {
 ReplayBuffer replay_of(const Dataset& d) {
   ReplayBuffer replay(d.size());
   for (std::size_t i = 0; i < d.size(); ++i)
-    replay.add(&d.observations[i * kObservationWidth], &d.actions[i * kActionWidth], d.rewards[i],
-               &d.next_observations[i * kObservationWidth], d.terminals[i] != 0);
+    replay.add(&d.observations[i * kPaperObservationWidth], &d.actions[i * kActionWidth],
+               d.rewards[i], &d.next_observations[i * kPaperObservationWidth], d.terminals[i] != 0);
   return replay;
 }
 
@@ -165,15 +165,15 @@ TEST(TrainOffline, AValidationOfNoEpisodesIsRefusedNamingTheLine) {
 TEST(CriticPass, ForwardAndBackwardEqualAutograd) {
   torch::manual_seed(3);
   const long b = 7, m = 5;
-  EnsembleMlp net(2, kObservationWidth + kActionWidth, 16, 3, 1);
-  const torch::Tensor states = torch::randn({b, kObservationWidth});
+  EnsembleMlp net(2, kPaperObservationWidth + kActionWidth, 16, 3, 1);
+  const torch::Tensor states = torch::randn({b, kPaperObservationWidth});
   const torch::Tensor actions = torch::rand({b, m, kActionWidth}) * 2 - 1;
   const torch::Tensor weights = torch::randn({2, b, m});
 
   // Autograd: every (state, action) row written out.
   torch::Tensor act = actions.clone().requires_grad_(true);
   const torch::Tensor rows =
-      torch::cat({states.unsqueeze(1).expand({b, m, kObservationWidth}), act}, 2)
+      torch::cat({states.unsqueeze(1).expand({b, m, kPaperObservationWidth}), act}, 2)
           .reshape({b * m, -1});
   const torch::Tensor q_ref = net->forward(rows).view({2, b, m});
   (q_ref * weights).sum().backward();
@@ -197,14 +197,14 @@ TEST(CriticPass, ForwardAndBackwardEqualAutograd) {
 // The controllers' matrix-vector path gives the actor's greedy action to float rounding.
 TEST(GreedyPolicy, ActsAsTheActorsGreedyForward) {
   torch::manual_seed(4);
-  Actor actor(kObservationWidth, kActionWidth, 128, 4);
+  Actor actor(kPaperObservationWidth, kActionWidth, 128, 4);
   GreedyPolicy policy(actor);
   sim::Rng rng(2);
   for (int trial = 0; trial < 20; ++trial) {
-    Observation o;
+    Observation o(kPaperObservationWidth);
     for (float& x : o)
       x = static_cast<float>(3 * rng.normal());
-    const torch::Tensor in = torch::from_blob(o.data(), {1, kObservationWidth}).clone();
+    const torch::Tensor in = torch::from_blob(o.data(), {1, kPaperObservationWidth}).clone();
     const torch::Tensor ref = actor->greedy(in).detach();
     const Action a = policy.act(o);
     for (int i = 0; i < kActionWidth; ++i)
@@ -213,7 +213,7 @@ TEST(GreedyPolicy, ActsAsTheActorsGreedyForward) {
 }
 
 Observation test_observation(int trial) {
-  Observation o;
+  Observation o(kPaperObservationWidth);
   for (float& x : o)
     x = static_cast<float>(3 * std::sin(trial + 0.37 * (&x - o.data())));
   return o;
@@ -222,12 +222,12 @@ Observation test_observation(int trial) {
 // Exploring draws tanh(mean + std * n) from the actor's own Gaussian, n from the given generator.
 TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
   torch::manual_seed(5);
-  Actor actor(kObservationWidth, kActionWidth, 128, 4);
+  Actor actor(kPaperObservationWidth, kActionWidth, 128, 4);
   GreedyPolicy policy(actor);
   sim::Rng rng(3), noise(3);
   for (int trial = 0; trial < 20; ++trial) {
     Observation o = test_observation(trial);
-    const torch::Tensor in = torch::from_blob(o.data(), {1, kObservationWidth}).clone();
+    const torch::Tensor in = torch::from_blob(o.data(), {1, kPaperObservationWidth}).clone();
     const auto [mean, log_std] = actor->forward(in);
     const Action a = policy.sample(o, rng);
     for (int i = 0; i < kActionWidth; ++i) {
@@ -243,7 +243,7 @@ TEST(GreedyPolicy, SamplesFromTheActorsGaussian) {
 // generator.
 TEST(GreedyPolicy, ProposalsAreTheMeanThenTheActorsDraws) {
   torch::manual_seed(6);
-  Actor actor(kObservationWidth, kActionWidth, 32, 2);
+  Actor actor(kPaperObservationWidth, kActionWidth, 32, 2);
   GreedyPolicy policy(actor), reference(actor);
   sim::Rng rng(9), same(9);
   const Observation o = test_observation(1);
@@ -257,7 +257,7 @@ TEST(GreedyPolicy, ProposalsAreTheMeanThenTheActorsDraws) {
 // A policy folder with its critics: actor.json, actor.pt and critics.pt.
 fs::path policy_with_critics(EnsembleMlp& critics) {
   const fs::path dir = fs::temp_directory_path() / ("auvnav_choice_" + std::to_string(::getpid()));
-  Actor actor(kObservationWidth, kActionWidth, 32, 2);
+  Actor actor(kPaperObservationWidth, kActionWidth, 32, 2);
   save_actor(actor, tiny(), {{"purpose", "test"}}, dir.string());
   save_critics(critics, dir.string());
   return dir;
@@ -267,7 +267,7 @@ fs::path policy_with_critics(EnsembleMlp& critics) {
 // own forward on [s, a] (not the hand-written pass CriticChoice uses); the choice is its argmax.
 TEST(CriticChoice, TakesTheProposalOfHighestValueByTheSmallerTwin) {
   torch::manual_seed(8);
-  EnsembleMlp critics(2, kObservationWidth + kActionWidth, 32, 2, 1);
+  EnsembleMlp critics(2, kPaperObservationWidth + kActionWidth, 32, 2, 1);
   const fs::path dir = policy_with_critics(critics);
   CriticChoice choice(dir.string());
   const Observation o = test_observation(2);
@@ -275,8 +275,9 @@ TEST(CriticChoice, TakesTheProposalOfHighestValueByTheSmallerTwin) {
   for (int k = 0; k < 6; ++k)
     proposals.push_back({0.3f * k - 0.8f, std::sin(1.0f * k), 0.5f - 0.2f * k});
   torch::NoGradGuard guard;
-  const torch::Tensor s = torch::from_blob(const_cast<float*>(o.data()), {1, kObservationWidth})
-                              .expand({6, kObservationWidth});
+  const torch::Tensor s =
+      torch::from_blob(const_cast<float*>(o.data()), {1, kPaperObservationWidth})
+          .expand({6, kPaperObservationWidth});
   const torch::Tensor a =
       torch::from_blob(proposals.data(), {6, kActionWidth}, torch::kFloat).clone();
   const torch::Tensor want = std::get<0>(critics->forward(torch::cat({s, a}, 1)).min(0)).view({6});
@@ -293,7 +294,7 @@ TEST(CriticChoice, TakesTheProposalOfHighestValueByTheSmallerTwin) {
 // fractional count, and proposals without critics (naming the missing file).
 TEST(CriticChoice, BadProposalsAreRefusedNamingWhatIsWrong) {
   torch::manual_seed(8);
-  EnsembleMlp critics(2, kObservationWidth + kActionWidth, 32, 2, 1);
+  EnsembleMlp critics(2, kPaperObservationWidth + kActionWidth, 32, 2, 1);
   const fs::path dir = policy_with_critics(critics);
   controllers::Registry registry;
   register_learning_controllers(registry);
@@ -507,7 +508,8 @@ TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
   fs::remove_all(out);
   train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
   EnsembleMlp critics = load_critics((out / "policy").string());
-  const torch::Tensor q = critics->forward(torch::zeros({1, kObservationWidth + kActionWidth}));
+  const torch::Tensor q =
+      critics->forward(torch::zeros({1, kPaperObservationWidth + kActionWidth}));
   EXPECT_EQ(q.size(0), 4);
   EXPECT_TRUE(torch::isfinite(q).all().item<bool>());
   EXPECT_THROW(SacConfig::from_json({{"critics", 1}}), std::runtime_error);
@@ -673,15 +675,15 @@ TEST(TrainingExamples, FileSettingsAreRefusedAtTheirLineAndKeysGivenTwice) {
 
 TEST(TorchScript, TheExportedPolicyComputesWhatTheActorComputes) {
   torch::manual_seed(3);
-  Actor actor(kObservationWidth, kActionWidth, 32, 3);
+  Actor actor(kPaperObservationWidth, kActionWidth, 32, 3);
   const std::string path =
       (fs::temp_directory_path() / ("auvnav_ts_" + std::to_string(::getpid()) + ".pt")).string();
-  export_torchscript(actor, 5, {{"purpose", "test"}}, path);
+  export_torchscript(actor, kPaperLayout, 5, {{"purpose", "test"}}, path);
   torch::jit::Module m = torch::jit::load(path);
   EXPECT_EQ(m.attr("observation_layout").toStringRef(), "auvnav-paper");
   EXPECT_EQ(m.attr("action_repeat").toInt(), 5);
   torch::NoGradGuard guard;
-  const torch::Tensor obs = torch::randn({7, kObservationWidth});
+  const torch::Tensor obs = torch::randn({7, kPaperObservationWidth});
   const torch::Tensor want = actor->greedy(obs);
   const torch::Tensor got = m.forward({obs}).toTensor();
   EXPECT_TRUE(torch::allclose(want, got, 1e-6, 1e-6));

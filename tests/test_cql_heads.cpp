@@ -91,7 +91,8 @@ TEST(CqlHeads, EachHeadLearnsTheActionsOfItsOwnSources) {
   // (A and B differ by 0.7 or more in every channel).
   const Dataset d = read_dataset(two_source_dataset());
   const torch::Tensor obs =
-      torch::from_blob(const_cast<float*>(d.observations.data()), {50, kObservationWidth}).clone();
+      torch::from_blob(const_cast<float*>(d.observations.data()), {50, kPaperObservationWidth})
+          .clone();
   const torch::Tensor a = load_actor((out / "policy" / "head-0").string())->greedy(obs).mean(0);
   const torch::Tensor b = load_actor((out / "policy" / "head-1").string())->greedy(obs).mean(0);
   for (int j = 0; j < 3; ++j) {
@@ -106,7 +107,7 @@ TEST(CqlHeads, TheSwitchFliesEachRowsHeadOfHighestValue) {
   ActorCritic& agent = cql.model();
   ASSERT_EQ(agent.heads(), 3);
   torch::manual_seed(9);
-  const torch::Tensor obs = torch::randn({64, kObservationWidth});
+  const torch::Tensor obs = torch::randn({64, kPaperObservationWidth});
   const torch::Tensor chosen = agent.switch_greedy(obs);
   std::vector<torch::Tensor> proposals;
   for (int k = 0; k < 3; ++k)
@@ -133,8 +134,8 @@ TEST(CqlHeads, TheSwitchKeepsEachRowsHeadUnlessAnotherIsWorthTheMargin) {
   Cql cql(tiny(), {}, 5, 3);
   ActorCritic& agent = cql.model();
   torch::manual_seed(11);
-  const torch::Tensor first = torch::randn({64, kObservationWidth});
-  const torch::Tensor then = torch::randn({64, kObservationWidth});
+  const torch::Tensor first = torch::randn({64, kPaperObservationWidth});
+  const torch::Tensor then = torch::randn({64, kPaperObservationWidth});
   std::vector<std::int64_t> flying;
   // No head flies yet: each row takes its best, as without a margin.
   EXPECT_TRUE(torch::equal(agent.switch_greedy(first, &flying, 1e9), agent.switch_greedy(first)));

@@ -1,9 +1,13 @@
 // Offline datasets: the HDF5 round trip, shards that merge back into the unsharded collection,
 // and bad files refused with a message that names the key.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <hdf5.h>
+#include <iterator>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -11,8 +15,11 @@
 
 #include <auvnav/controllers/registry.hpp>
 #include <auvnav/learning/data/collect.hpp>
+#include <auvnav/learning/data/replay.hpp>
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/scenario.hpp>
+
+#include "error_of.hpp"
 
 namespace auvnav::learning {
 namespace {
@@ -71,13 +78,13 @@ TEST(Collect, TransitionsChainWithinEpisodesAndActionsAreTheAppliedIncrements) {
     const auto last = first + static_cast<std::size_t>(e.steps) - 1;
     for (std::size_t i = first; i < last; ++i) {
       // next_observation of one step is the observation of the next.
-      for (int k = 0; k < kObservationWidth; ++k)
-        ASSERT_EQ(d.next_observations[i * kObservationWidth + k],
-                  d.observations[(i + 1) * kObservationWidth + k]);
+      for (int k = 0; k < kPaperObservationWidth; ++k)
+        ASSERT_EQ(d.next_observations[i * kPaperObservationWidth + k],
+                  d.observations[(i + 1) * kPaperObservationWidth + k]);
       ASSERT_FALSE(d.terminals[i] || d.timeouts[i]);
       // The previous-command part of the observation moves by exactly the recorded action.
-      const float rudder_before = d.observations[i * kObservationWidth + 29];
-      const float rudder_after = d.next_observations[i * kObservationWidth + 29];
+      const float rudder_before = d.observations[i * kPaperObservationWidth + 29];
+      const float rudder_after = d.next_observations[i * kPaperObservationWidth + 29];
       ASSERT_NEAR((rudder_after - rudder_before) * 30.0f, d.actions[i * kActionWidth + 2], 1e-4);
     }
     EXPECT_TRUE(d.terminals[last] || d.timeouts[last]);
@@ -225,7 +232,7 @@ TEST(Dataset, GroupsStepsIntoDecisionsWithinEpisodes) {
   Dataset d;
   d.sources = {"a", "b"};
   for (int i = 0; i < 10; ++i) {
-    for (std::size_t k = 0; k < kObservationWidth; ++k) {
+    for (std::size_t k = 0; k < kPaperObservationWidth; ++k) {
       d.observations.push_back(static_cast<float>(i));
       d.next_observations.push_back(static_cast<float>(i + 1));
     }
@@ -240,10 +247,10 @@ TEST(Dataset, GroupsStepsIntoDecisionsWithinEpisodes) {
   const Dataset g = group_decisions(d, 3);
   ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g.rewards, (std::vector<float>{0 + 1 + 2, 3 + 4 + 5, 6, 7 + 8 + 9}));
-  EXPECT_EQ(g.observations[1 * kObservationWidth], 3.0f);
-  EXPECT_EQ(g.next_observations[1 * kObservationWidth], 6.0f);  // after row 5
-  EXPECT_EQ(g.next_observations[2 * kObservationWidth], 7.0f);  // the episode's last step
-  EXPECT_EQ(g.observations[3 * kObservationWidth], 7.0f);       // the next episode starts afresh
+  EXPECT_EQ(g.observations[1 * kPaperObservationWidth], 3.0f);
+  EXPECT_EQ(g.next_observations[1 * kPaperObservationWidth], 6.0f);  // after row 5
+  EXPECT_EQ(g.next_observations[2 * kPaperObservationWidth], 7.0f);  // the episode's last step
+  EXPECT_EQ(g.observations[3 * kPaperObservationWidth], 7.0f);  // the next episode starts afresh
   EXPECT_NEAR(g.actions[0], 0.1f, 1e-6);                        // mean of 0, 0.1, 0.2
   EXPECT_NEAR(g.actions[1], -0.1f, 1e-6);
   EXPECT_NEAR(g.actions[3 * 2], 0.6f, 1e-6);  // block of row 6 alone
@@ -329,8 +336,8 @@ Dataset one_step_episodes(const std::vector<missions::EpisodeStatus>& statuses) 
   Dataset d;
   d.sources = {"x"};
   for (std::size_t i = 0; i < statuses.size(); ++i) {
-    d.observations.insert(d.observations.end(), kObservationWidth, 0.5f);
-    d.next_observations.insert(d.next_observations.end(), kObservationWidth, 0.25f);
+    d.observations.insert(d.observations.end(), kPaperObservationWidth, 0.5f);
+    d.next_observations.insert(d.next_observations.end(), kPaperObservationWidth, 0.25f);
     d.actions.insert(d.actions.end(), kActionWidth, 0.0f);
     d.rewards.push_back(1.0f);
     d.terminals.push_back(statuses[i] != missions::EpisodeStatus::timeout);
@@ -449,6 +456,221 @@ TEST(StatusNumbering, DatasetsAndTheComparisonLogNumberStatusesAlike) {
   meta["status_names"] = {"success", "collision", "lost", "diverged", "controller_error"};
   restate(path, {0, 1, 2, 3, 4}, meta);
   expect_refused(path, "metadata 'status_names' lists 'lost'");
+  fs::remove(path);
+}
+
+// pid_apf over the first `episodes` tasks of dynamic100, observed in `layout`.
+Dataset collect_in(const ObservationLayout& layout, int episodes) {
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  CollectSettings s;
+  s.controllers = {"pid_apf"};
+  s.episodes = episodes;
+  s.progress = false;
+  s.layout = &layout;
+  return collect_dataset(small_suite(), s,
+                         [&](const std::string& n) { return registry.create(n, {}); },
+                         {{"suite", "dynamic100.yaml"}});
+}
+
+TEST(Dataset, SonarObservationsAreCollectedAndRoundTripWithTheirLayout) {
+  const Dataset d = collect_in(kSonarLayout, 2);
+  constexpr std::size_t w = 170;
+  ASSERT_EQ(d.layout, &kSonarLayout);
+  ASSERT_EQ(d.observation_width(), w);
+  ASSERT_EQ(d.episodes.size(), 2u);
+  ASSERT_GT(d.size(), 10u);
+  ASSERT_EQ(d.observations.size(), d.size() * w);
+  ASSERT_EQ(d.next_observations.size(), d.size() * w);
+  // Every sonar number is a fraction of the range (1: no return), and the fan saw something.
+  long returns = 0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t b = 21; b < 149; ++b)
+      for (const std::vector<float>* o : {&d.observations, &d.next_observations}) {
+        const float x = (*o)[i * w + b];
+        ASSERT_GE(x, 0.f) << "row " << i << " beam " << b - 21;
+        ASSERT_LE(x, 1.f) << "row " << i << " beam " << b - 21;
+        returns += x < 1.f;
+      }
+  EXPECT_GT(returns, 0);
+  for (const DatasetEpisode& e : d.episodes) {
+    const auto first = static_cast<std::size_t>(e.first);
+    for (std::size_t i = first; i + 1 < first + static_cast<std::size_t>(e.steps); ++i) {
+      for (std::size_t k = 0; k < w; ++k)
+        ASSERT_EQ(d.next_observations[i * w + k], d.observations[(i + 1) * w + k]) << i;
+      // The rudder of the previous command (18 + 2) moves by the recorded action.
+      ASSERT_NEAR((d.next_observations[i * w + 20] - d.observations[i * w + 20]) * 30.0f,
+                  d.actions[i * kActionWidth + 2], 1e-4);
+    }
+  }
+  const std::string path = temp_file("sonar.h5");
+  write_dataset(path, d);
+  const Dataset back = read_dataset(path);
+  EXPECT_EQ(back.layout, &kSonarLayout);
+  EXPECT_EQ(back.observation_width(), w);
+  EXPECT_EQ(back.metadata.at("observation_layout"), "auvnav-sonar");
+  EXPECT_EQ(back.metadata.at("observation_version"), 1);
+  EXPECT_EQ(back.metadata.at("observation_width"), 170);
+  expect_same(d, back);
+  fs::remove(path);
+}
+
+TEST(Dataset, DatasetsOfTwoLayoutsAreNotMerged) {
+  const Dataset sonar = collect_in(kSonarLayout, 1), paper = collect_in(kPaperLayout, 1);
+  ASSERT_EQ(paper.layout, &kPaperLayout);
+  EXPECT_EQ(paper.observations.size(), paper.size() * 30);
+  for (const auto& [parts, names] :
+       {std::make_pair(std::vector<Dataset>{sonar, paper},
+                       std::vector<std::string>{"sonar.h5", "paper.h5"}),
+        std::make_pair(std::vector<Dataset>{paper, sonar},
+                       std::vector<std::string>{"paper.h5", "sonar.h5"})}) {
+    const std::string refused = test_support::error_of([&] { merge_datasets(parts, names); });
+    for (const char* words : {"sonar.h5", "paper.h5", "auvnav-sonar", "auvnav-paper"})
+      EXPECT_NE(refused.find(words), std::string::npos) << words << " in: " << refused;
+  }
+  EXPECT_NO_THROW(merge_datasets({sonar, sonar}, {"a.h5", "b.h5"}));
+  Dataset into = paper;
+  EXPECT_THROW(into.append_episode(sonar, sonar.episodes[0]), std::invalid_argument);
+  EXPECT_EQ(into.size(), paper.size());
+}
+
+// Rows whose every number says where it is: row r's observation k is r * 1000 + k.
+void add_known_rows(ReplayBuffer& replay, int rows) {
+  const auto w = static_cast<std::size_t>(replay.layout().width);
+  std::vector<float> obs(w), next(w);
+  for (int r = 0; r < rows; ++r) {
+    for (std::size_t k = 0; k < w; ++k) {
+      obs[k] = static_cast<float>(r * 1000 + static_cast<int>(k));
+      next[k] = obs[k] + 0.5f;
+    }
+    const float act[3] = {static_cast<float>(r) / 100, -0.5f, 0.25f};
+    replay.add(obs.data(), act, static_cast<float>(r) * 2, next.data(), r % 4 == 3);
+  }
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Replay, SonarRowsRoundTripAndAnotherLayoutIsRefusedNamingBoth) {
+  ReplayBuffer saved(32, kSonarLayout);
+  EXPECT_EQ(&saved.layout(), &kSonarLayout);
+  add_known_rows(saved, 20);
+  const std::string path = temp_file("sonar_replay.bin");
+  saved.save(path);
+  // The header: format 2's magic, the layout's name NUL-padded to 32 bytes, version, width,
+  // capacity, size, position, then the rows.
+  const std::string bytes = bytes_of(path);
+  ASSERT_EQ(bytes.size(), 8 + 32 + 4 + 4 + 3 * 8 + 20 * (170 + 3 + 1 + 170 + 1) * sizeof(float));
+  EXPECT_EQ(bytes.substr(0, 8), "AUVRPLY2");
+  EXPECT_EQ(bytes.substr(8, 32), std::string("auvnav-sonar") + std::string(20, '\0'));
+  std::int32_t version = 0, width = 0;
+  std::uint64_t capacity = 0, size = 0, position = 0;
+  std::memcpy(&version, bytes.data() + 40, 4);
+  std::memcpy(&width, bytes.data() + 44, 4);
+  std::memcpy(&capacity, bytes.data() + 48, 8);
+  std::memcpy(&size, bytes.data() + 56, 8);
+  std::memcpy(&position, bytes.data() + 64, 8);
+  EXPECT_EQ(version, 1);
+  EXPECT_EQ(width, 170);
+  EXPECT_EQ(capacity, 32u);
+  EXPECT_EQ(size, 20u);
+  EXPECT_EQ(position, 20u);
+
+  ReplayBuffer loaded(32, kSonarLayout);
+  loaded.load(path);
+  EXPECT_EQ(loaded.size(), 20u);
+  sim::Rng r1(7), r2(7);
+  const Batch a = saved.sample(64, r1), b = loaded.sample(64, r2);
+  ASSERT_EQ(a.obs.size(1), 170);
+  EXPECT_TRUE(torch::equal(a.obs, b.obs));
+  EXPECT_TRUE(torch::equal(a.act, b.act));
+  EXPECT_TRUE(torch::equal(a.reward, b.reward));
+  EXPECT_TRUE(torch::equal(a.next_obs, b.next_obs));
+  EXPECT_TRUE(torch::equal(a.done, b.done));
+  for (long k = 0; k < 64; ++k) {  // each drawn row whole, at the full width
+    const float row = std::floor(b.obs[k][0].item<float>() / 1000);
+    EXPECT_EQ(b.obs[k][169].item<float>(), row * 1000 + 169);
+    EXPECT_EQ(b.next_obs[k][169].item<float>(), row * 1000 + 169.5f);
+    EXPECT_EQ(b.reward[k][0].item<float>(), row * 2);
+  }
+  // Further rows after a load go where the saved buffer's would.
+  add_known_rows(saved, 3);
+  add_known_rows(loaded, 3);
+  sim::Rng r3(8), r4(8);
+  EXPECT_TRUE(torch::equal(saved.sample(64, r3).obs, loaded.sample(64, r4).obs));
+
+  ReplayBuffer paper(32);
+  add_known_rows(paper, 2);
+  const std::string refused = test_support::error_of([&] { paper.load(path); });
+  for (const std::string& words : {path, std::string("auvnav-sonar v1 (170 numbers)"),
+                                   std::string("auvnav-paper v1 (30 numbers)")})
+    EXPECT_NE(refused.find(words), std::string::npos) << words << " in: " << refused;
+  EXPECT_EQ(paper.size(), 2u);  // kept what it held
+  fs::remove(path);
+}
+
+template <class T>
+void put_raw(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+// A file of the first format (no layout name), written here byte by byte, holds auvnav-paper
+// observations: it loads into a paper buffer, and a sonar buffer refuses it naming both.
+TEST(Replay, AFirstFormatFileLoadsAsThePaperLayout) {
+  constexpr int rows = 3;
+  std::string file = "AUVRPLY1";
+  put_raw(file, std::int32_t{1});
+  put_raw(file, std::int32_t{30});
+  put_raw(file, std::uint64_t{16});
+  put_raw(file, std::uint64_t{rows});
+  put_raw(file, std::uint64_t{rows});
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < 30; ++k)
+      put_raw(file, static_cast<float>(r * 1000 + k));
+  for (int r = 0; r < rows; ++r)
+    for (float a : {0.1f * static_cast<float>(r), -0.5f, 0.25f})
+      put_raw(file, a);
+  for (int r = 0; r < rows; ++r)
+    put_raw(file, static_cast<float>(r) * 2);
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < 30; ++k)
+      put_raw(file, static_cast<float>(r * 1000 + k) + 0.5f);
+  for (int r = 0; r < rows; ++r)
+    put_raw(file, r == rows - 1 ? 1.f : 0.f);
+  const std::string path = temp_file("format1_replay.bin");
+  std::ofstream(path, std::ios::binary) << file;
+
+  ReplayBuffer paper(16);
+  paper.load(path);
+  ASSERT_EQ(paper.size(), 3u);
+  sim::Rng rng(3);
+  const Batch b = paper.sample(40, rng);
+  ASSERT_EQ(b.obs.size(1), 30);
+  std::set<int> seen;
+  for (long k = 0; k < 40; ++k) {
+    const int r = static_cast<int>(b.obs[k][0].item<float>()) / 1000;
+    ASSERT_GE(r, 0);
+    ASSERT_LT(r, rows);
+    seen.insert(r);
+    for (long j = 0; j < 30; ++j) {
+      ASSERT_EQ(b.obs[k][j].item<float>(), static_cast<float>(r * 1000 + j));
+      ASSERT_EQ(b.next_obs[k][j].item<float>(), static_cast<float>(r * 1000 + j) + 0.5f);
+    }
+    EXPECT_EQ(b.act[k][0].item<float>(), 0.1f * static_cast<float>(r));
+    EXPECT_EQ(b.act[k][1].item<float>(), -0.5f);
+    EXPECT_EQ(b.act[k][2].item<float>(), 0.25f);
+    EXPECT_EQ(b.reward[k][0].item<float>(), static_cast<float>(r) * 2);
+    EXPECT_EQ(b.done[k][0].item<float>(), r == rows - 1 ? 1.f : 0.f);
+  }
+  EXPECT_EQ(seen.size(), 3u);
+
+  ReplayBuffer sonar(16, kSonarLayout);
+  const std::string refused = test_support::error_of([&] { sonar.load(path); });
+  for (const char* words : {"auvnav-paper v1 (30 numbers)", "auvnav-sonar v1 (170 numbers)"})
+    EXPECT_NE(refused.find(words), std::string::npos) << words << " in: " << refused;
+  EXPECT_EQ(sonar.size(), 0u);
   fs::remove(path);
 }
 

@@ -40,9 +40,9 @@ IqlConfig iql(double temperature) {
 
 TEST(ActorPass, WeightedRegressionMatchesAutograd) {
   torch::manual_seed(21);
-  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  Actor actor(kPaperObservationWidth, kActionWidth, 16, 2);
   const long n = 9;
-  const torch::Tensor obs = torch::randn({n, kObservationWidth});
+  const torch::Tensor obs = torch::randn({n, kPaperObservationWidth});
   const torch::Tensor data = torch::rand({n, kActionWidth}) * 1.8 - 0.9;
   const torch::Tensor grad = torch::randn({n, 1});
   (actor->log_prob(obs, data) * grad).sum().backward();
@@ -71,7 +71,7 @@ TEST(ActorPass, WeightedRegressionMatchesAutograd) {
 Batch two_actions() {
   const long n = 64;
   Batch b;
-  b.obs = torch::zeros({n, kObservationWidth});
+  b.obs = torch::zeros({n, kPaperObservationWidth});
   b.obs.select(1, 0).fill_(1);
   b.next_obs = b.obs.clone();
   b.act = torch::zeros({n, kActionWidth});
@@ -86,7 +86,7 @@ Batch two_actions() {
 }
 
 double greedy_first_actuator(Algorithm& agent) {
-  torch::Tensor obs = torch::zeros({1, kObservationWidth});
+  torch::Tensor obs = torch::zeros({1, kPaperObservationWidth});
   obs[0][0] = 1;
   return agent.model().greedy(obs)[0][0].item<double>();
 }
@@ -103,7 +103,7 @@ TEST(Iql, ClonesTheLoggedActionThatPaysMoreByItsWorkedOutWeight) {
     even.update(b, rng);
   }
   EXPECT_NEAR(last.q_mean, 0.5, 0.05);  // Q(s, a_data): 1 and 0
-  torch::Tensor obs = torch::zeros({1, kObservationWidth});
+  torch::Tensor obs = torch::zeros({1, kPaperObservationWidth});
   obs[0][0] = 1;
   EXPECT_NEAR(sharp.value()->forward(obs).item<double>(), 0.7, 0.03);
   EXPECT_NEAR(greedy_first_actuator(sharp), 0.460, 0.03);

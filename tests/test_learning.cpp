@@ -5,14 +5,19 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/agents/actor_critic.hpp>
 #include <auvnav/learning/agents/sac.hpp>
 #include <auvnav/learning/mdp/environment.hpp>
+#include <auvnav/learning/policies/policy_controller.hpp>
 #include <auvnav/learning/policies/policy_folder.hpp>
 #include <auvnav/learning/training/online.hpp>
+#include <auvnav/missions/scenario.hpp>
 
 #include "error_of.hpp"
 #include "nn/actor_pass.hpp"
@@ -181,7 +186,7 @@ SacConfig tiny() {
 
 // Uniform observations, a random thrust increment as action and reward, an episode end every 50.
 void add_random_transitions(ReplayBuffer& replay, int count, sim::Rng& rng) {
-  Observation o{}, n{};
+  Observation o(kPaperObservationWidth), n(kPaperObservationWidth);
   for (int i = 0; i < count; ++i) {
     for (float& x : o)
       x = static_cast<float>(rng.uniform(-1, 1));
@@ -238,7 +243,9 @@ TEST(Replay, ADamagedFileIsRefusedAndTheBufferKeepsWhatItHeld) {
   EXPECT_EQ(loading.size(), 5u);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::string poisoned = bytes;
-  std::memcpy(poisoned.data() + 40 + 7 * sizeof(float), &nan, sizeof(float));  // a row-0 value
+  // Past the header (magic 8, layout name 32, version and width 4 each, capacity, size and
+  // position 8 each): a row-0 value.
+  std::memcpy(poisoned.data() + 72 + 7 * sizeof(float), &nan, sizeof(float));
   std::ofstream(file, std::ios::binary) << poisoned;
   EXPECT_NE(test_support::error_of([&] {
               loading.load(file);
@@ -257,7 +264,7 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
   ReplayBuffer replay(1000);
   sim::Rng rng(2);
   add_random_transitions(replay, 200, rng);
-  const torch::Tensor probe = torch::ones({1, kObservationWidth});
+  const torch::Tensor probe = torch::ones({1, kPaperObservationWidth});
   const torch::Tensor before = agent.model().greedy(probe).clone();
   UpdateStats st;
   for (int i = 0; i < 20; ++i)
@@ -292,7 +299,7 @@ TEST(Sac, UpdatesChangeTheNetworksAndFilesRoundTrip) {
 TEST(PolicyFolder, AnOlderFormatIsConvertedAndANewerOneRefusedByName) {
   const fs::path dir =
       fs::temp_directory_path() / ("auvnav_policy_format_" + std::to_string(::getpid()));
-  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  Actor actor(kPaperObservationWidth, kActionWidth, 16, 2);
   SacConfig c = tiny();
   c.action_repeat = 3;
   save_actor(actor, c, {{"test", true}}, dir.string());
@@ -325,7 +332,7 @@ TEST(PolicyFolder, AnOlderFormatIsConvertedAndANewerOneRefusedByName) {
 TEST(PolicyFolder, SizesThatDoNotDescribeTheWeightsAreRefusedByField) {
   const fs::path dir =
       fs::temp_directory_path() / ("auvnav_policy_sizes_" + std::to_string(::getpid()));
-  Actor actor(kObservationWidth, kActionWidth, 16, 3);
+  Actor actor(kPaperObservationWidth, kActionWidth, 16, 3);
   SacConfig c = tiny();
   c.hidden = 16, c.layers = 3;
   save_actor(actor, c, {{"test", true}}, dir.string());
@@ -358,7 +365,7 @@ TEST(PolicyFolder, SizesThatDoNotDescribeTheWeightsAreRefusedByField) {
 // gives batches without marks. The marks change nothing about which rows are drawn.
 TEST(ReplayBuffer, MarksTheRowsThatMayNotBeCloned) {
   ReplayBuffer plain(64), marked(64);
-  const Observation o{};
+  const Observation o(kPaperObservationWidth);
   for (int i = 0; i < 64; ++i) {
     const Action a{static_cast<float>(i), 0.f, 0.f};
     plain.add(o.data(), a.data(), 0.f, o.data(), false);
@@ -425,13 +432,13 @@ TEST(Sac, ThePolicyAverageFollowsTheActor) {
 // log stds on both sides of the clamp and logged actions on the box's faces.
 TEST(ActorPass, MatchesAutogradOnTheModule) {
   torch::manual_seed(11);
-  Actor actor(kObservationWidth, kActionWidth, 16, 2);
+  Actor actor(kPaperObservationWidth, kActionWidth, 16, 2);
   {
     torch::NoGradGuard guard;
     actor->head->bias.narrow(0, kActionWidth, 1).fill_(2.5);  // above the clamp for most rows
   }
   const long n = 8;
-  const torch::Tensor obs = torch::randn({n, kObservationWidth});
+  const torch::Tensor obs = torch::randn({n, kPaperObservationWidth});
   const torch::Tensor noise = torch::randn({n, kActionWidth});
   torch::Tensor data = torch::rand({n, kActionWidth}) * 2 - 1;
   data[0][1] = 1.0f;
@@ -464,8 +471,8 @@ TEST(ActorPass, MatchesAutogradOnTheModule) {
 // Several draws per state (CQL's proposals) equal the module's sample at repeated states.
 TEST(ActorPass, SeveralDrawsPerStateEqualSamplesAtRepeatedStates) {
   torch::manual_seed(12);
-  Actor actor(kObservationWidth, kActionWidth, 16, 2);
-  const torch::Tensor obs = torch::randn({5, kObservationWidth});
+  Actor actor(kPaperObservationWidth, kActionWidth, 16, 2);
+  const torch::Tensor obs = torch::randn({5, kPaperObservationWidth});
   const torch::Tensor noise = torch::randn({5 * 4, kActionWidth});
   torch::NoGradGuard guard;
   const auto [action, logp] = actor->sample(obs.repeat_interleave(4, 0), noise);
@@ -557,6 +564,303 @@ TEST(TrainSac, ResumingGivesTheSameResultAsAnUninterruptedRun) {
   ASSERT_EQ(pa.size(), pb.size());
   for (std::size_t i = 0; i < pa.size(); ++i)
     EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+}
+
+// A scene for auvnav-sonar whose every number is known: heading east at 1.5 m/s through the
+// water, 1.6 m/s over ground along the heading (so the course is the heading: no crab angle),
+// the target 30 m ahead, the next one 20 m south and 15 m up (90 degrees to starboard, 25 m),
+// a few sonar returns, and three moving spheres: one 4 m off, one 13 m off, one beyond 40 m.
+struct SonarScene {
+  sim::VehicleState s;
+  controllers::Target target, next;
+  std::vector<maps::NearbyObstacle> nearest;
+  maps::SonarScan scan;
+  std::optional<maps::WorldMap> world;
+  controllers::Perception p;
+  SonarScene() {
+    s.position = Vec3(5, -3, 2);
+    s.yaw = kPi / 2;
+    s.velocity << 1.5, 0.0, 0.0, 0.1, -0.2;
+    s.actuators = {6.0, sim::deg_to_rad(-15), sim::deg_to_rad(15)};
+    target.position = s.position + Vec3(0, 30, 0);
+    next.position = s.position + Vec3(-20, 0, -15);
+    maps::NearbyObstacle o;
+    o.center = Vec3(-5, 0, 0);
+    o.radius = 2, o.distance = 3, o.bearing = 0.0;
+    o.velocity = Vec3(0, 1.2, 0);
+    nearest = {o};
+    scan.ranges.assign(128, 40.0);
+    scan.returned.assign(128, 0);
+    scan.ranges[0] = 10.0, scan.returned[0] = 1;    // top port beam, 10 m
+    scan.ranges[37] = 40.0, scan.returned[37] = 1;  // a return at the very edge of the range
+    scan.ranges[127] = 2.0, scan.returned[127] = 1;
+    maps::WorldSpec spec;
+    spec.bounds = {Vec3(-50, -50, -50), Vec3(50, 50, 50)};
+    spec.resolution = 1.0;
+    // At t = 2 s: 1 m radius at (2, 1, 2) going east at 1.2 m/s; 2 m radius at (13, 9, -2)
+    // going north at 0.6 m/s; 2 m radius at (-40, -3, 2), 43 m off the hull of the first.
+    spec.moving.push_back(
+        {1.0, std::make_shared<maps::BackAndForth>(Vec3(2, -1.4, 2), Vec3(2, 40, 2), 1.2)});
+    spec.moving.push_back(
+        {2.0, std::make_shared<maps::BackAndForth>(Vec3(11.8, 9, -2), Vec3(45, 9, -2), 0.6)});
+    spec.moving.push_back(
+        {2.0, std::make_shared<maps::BackAndForth>(Vec3(-40, -3, 2), Vec3(-40, 40, 2), 0.01)});
+    world.emplace(spec);
+    world->set_time(2.0);
+    p.vehicle = &s;
+    p.ground_velocity = Vec3(0, 1.6, 0.2);
+    p.target = &target;
+    p.next_target = &next;
+    p.nearest = &nearest;
+    p.map = &*world;
+    p.sonar = &scan;
+  }
+};
+
+void expect_block(const Observation& o, int first, const std::vector<double>& want,
+                  const char* what) {
+  for (std::size_t i = 0; i < want.size(); ++i)
+    EXPECT_NEAR(o[static_cast<std::size_t>(first) + i], want[i], 1e-6) << what << " [" << i << "]";
+}
+
+TEST(Observation, TheSonarLayoutEncodesEveryBlockAsDocumented) {
+  SonarScene sc;
+  const Observation o = encode_observation(kSonarLayout, sc.p);
+  ASSERT_EQ(o.size(), 170u);
+  EXPECT_EQ(kSonarLayout.width, 170);
+  EXPECT_EQ(kSonarLayout.command_offset, 18);
+  expect_block(o, 0, {0.75, 0, 0, 0.2, -0.4, 0, 1}, "vehicle");
+  expect_block(o, 7, {0.8, 0, 0.1}, "ground velocity in the heading frame / 2");
+  expect_block(o, 10, {0, 1, 0, 0.5}, "target 30 m ahead");
+  expect_block(o, 14, {1, 0, 0.6, 25.0 / 60.0}, "next target to starboard, climbing");
+  expect_block(o, 18, {1, -0.5, 0.5}, "previous command");
+  EXPECT_FLOAT_EQ(o[21 + 0], 0.25f);  // 10 of 40 m
+  EXPECT_FLOAT_EQ(o[21 + 37], 1.f);   // a return at 40 m
+  EXPECT_FLOAT_EQ(o[21 + 127], 0.05f);
+  for (int b : {1, 5, 36, 38, 126})
+    EXPECT_EQ(o[static_cast<std::size_t>(21 + b)], 1.f) << "beam " << b << " without return";
+  // Nearest first: the small sphere at (-3, 4, 0) from the vehicle is 4 ahead, 3 to starboard.
+  expect_block(o, 149, {4 / 40.0, 3 / 40.0, 0, 1, 0, 0, 0.25}, "moving 0");
+  // The other at (8, 12, -4): 12 ahead, 8 to port, 4 up; going north = to port.
+  expect_block(o, 156, {12 / 40.0, -8 / 40.0, -4 / 40.0, 0, -0.5, 0, 0.5}, "moving 1");
+  expect_block(o, 163, {1, 0, 0, 0, 0, 0, 0}, "the third is beyond 40 m: absent");
+}
+
+TEST(Observation, TheSonarLayoutReadsAbsentThingsAsDocumented) {
+  SonarScene sc;
+  sc.p.next_target = nullptr;  // the last target: the next is itself
+  sc.p.sonar = nullptr;        // no scan yet: nothing returned
+  sc.p.map = nullptr;          // no moving obstacles known
+  const Observation o = encode_observation(kSonarLayout, sc.p);
+  ASSERT_EQ(o.size(), 170u);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(o[14 + i], o[10 + i]) << i;
+  expect_block(o, 10, {0, 1, 0, 0.5}, "target");
+  for (std::size_t b = 0; b < 128; ++b)
+    ASSERT_EQ(o[21 + b], 1.f) << b;
+  for (int k = 0; k < 3; ++k)
+    expect_block(o, 149 + 7 * k, {1, 0, 0, 0, 0, 0, 0}, "absent moving");
+  // A scan of another beam count (a sonar the layout cannot read) reads as no return.
+  maps::SonarScan small;
+  small.ranges.assign(8, 1.0);
+  small.returned.assign(8, 1);
+  sc.p.sonar = &small;
+  const Observation other = encode_observation(kSonarLayout, sc.p);
+  for (std::size_t b = 0; b < 128; ++b)
+    ASSERT_EQ(other[21 + b], 1.f) << b;
+}
+
+TEST(Observation, ThePaperLayoutIsUnchangedByWhatOnlyTheSonarLayoutReads) {
+  SonarScene sc;
+  const Observation full = encode_observation(kPaperLayout, sc.p);
+  EXPECT_EQ(full, encode_observation(sc.p));
+  ASSERT_EQ(full.size(), 30u);
+  controllers::Perception bare;  // what the paper layout was written for
+  bare.vehicle = &sc.s;
+  bare.target = &sc.target;
+  bare.nearest = &sc.nearest;
+  EXPECT_EQ(full, encode_observation(bare));
+  expect_block(full, 0, {0.75, 0, 0, 0.2, -0.4, 0, 1}, "vehicle");
+  expect_block(full, 23, {0, 1, 0, 0.5}, "target");
+  expect_block(full, 27, {1, -0.5, 0.5}, "previous command");
+  // The vehicle and command blocks are the same numbers in both layouts.
+  const Observation sonar = encode_observation(kSonarLayout, sc.p);
+  for (std::size_t i = 0; i < 7; ++i)
+    EXPECT_EQ(full[i], sonar[i]) << i;
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(full[27 + i], sonar[18 + i]) << i;
+}
+
+TEST(Observation, LayoutsAreFoundByNameAndOthersRefusedNamingBoth) {
+  EXPECT_EQ(&observation_layout("auvnav-paper", "x"), &kPaperLayout);
+  EXPECT_EQ(&observation_layout("auvnav-sonar", "x"), &kSonarLayout);
+  ASSERT_EQ(observation_layouts().size(), 2u);
+  EXPECT_EQ(observation_layouts()[0], &kPaperLayout);
+  EXPECT_THROW(observation_layout("nope", "config.yaml observation"), std::invalid_argument);
+  const std::string unknown =
+      test_support::error_of([] { observation_layout("nope", "config.yaml observation"); });
+  for (const char* words : {"config.yaml observation", "'nope'", "auvnav-paper v1 (30 numbers)",
+                            "auvnav-sonar v1 (170 numbers)"})
+    EXPECT_NE(unknown.find(words), std::string::npos) << words << " in: " << unknown;
+  EXPECT_EQ(&require_layout("auvnav-sonar", 1, 170, "x"), &kSonarLayout);
+  EXPECT_THROW(require_layout("auvnav-sonar", 1, 30, "x"), std::runtime_error);
+  EXPECT_NO_THROW(require_layout(kSonarLayout, "auvnav-sonar", 1, 170, "x"));
+  const std::string wrong = test_support::error_of(
+      [] { require_layout(kSonarLayout, "auvnav-paper", 1, 30, "replay.bin"); });
+  for (const char* words :
+       {"replay.bin", "auvnav-paper v1 (30 numbers)", "auvnav-sonar v1 (170 numbers)"})
+    EXPECT_NE(wrong.find(words), std::string::npos) << words << " in: " << wrong;
+  const std::string width = test_support::error_of(
+      [] { require_layout(kSonarLayout, "auvnav-sonar", 1, 169, "replay.bin"); });
+  EXPECT_NE(width.find("auvnav-sonar v1 (169 numbers)"), std::string::npos) << width;
+}
+
+maps::SonarSpec small_sonar() {
+  maps::SonarSpec s;
+  s.horizontal_beams = 4;
+  s.vertical_beams = 2;
+  return s;
+}
+
+void expect_default_fan(const maps::SonarSpec& s) {
+  const maps::SonarSpec fan;
+  EXPECT_EQ(s.horizontal_beams, 16);
+  EXPECT_EQ(s.vertical_beams, 8);
+  EXPECT_EQ(s.horizontal_fov_deg, 120);
+  EXPECT_EQ(s.vertical_fov_deg, 30);
+  EXPECT_EQ(s.max_range, 40);
+  EXPECT_EQ(s.range_noise, fan.range_noise);
+  EXPECT_EQ(s.update_rate, fan.update_rate);
+}
+
+TEST(FitSonar, TheSonarLayoutFitsItsFanAndRefusesAnother) {
+  // A layout that needs no sonar keeps the mission's, whatever it is.
+  EXPECT_FALSE(fit_sonar(kPaperLayout, std::nullopt, "m").has_value());
+  const std::optional<maps::SonarSpec> kept = fit_sonar(kPaperLayout, small_sonar(), "m");
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(kept->beam_count(), 8);
+  // The sonar layout gives a mission without a sonar its fan and keeps the fan where it is.
+  const std::optional<maps::SonarSpec> fitted = fit_sonar(kSonarLayout, std::nullopt, "m");
+  ASSERT_TRUE(fitted.has_value());
+  expect_default_fan(*fitted);
+  maps::SonarSpec quieter;
+  quieter.range_noise = 0.2;  // noise and rate are the mission's own: the layout reads the beams
+  const std::optional<maps::SonarSpec> own = fit_sonar(kSonarLayout, quieter, "m");
+  ASSERT_TRUE(own.has_value());
+  EXPECT_EQ(own->range_noise, 0.2);
+  EXPECT_THROW(fit_sonar(kSonarLayout, small_sonar(), "mission 'narrow'"), std::invalid_argument);
+  const std::string refused =
+      test_support::error_of([] { fit_sonar(kSonarLayout, small_sonar(), "mission 'narrow'"); });
+  for (const char* words : {"mission 'narrow'", "4 x 2 beams", "auvnav-sonar"})
+    EXPECT_NE(refused.find(words), std::string::npos) << words << " in: " << refused;
+  maps::SonarSpec farther;
+  farther.max_range = 60;  // the same beams, another range: the numbers would mean other things
+  EXPECT_THROW(fit_sonar(kSonarLayout, farther, "m"), std::invalid_argument);
+}
+
+missions::Mission dynamic_task(int k) {
+  return missions::generate_mission(
+      missions::load_suite(AUVNAV_EXAMPLES_DIR "/suites/dynamic100.yaml"), k);
+}
+
+// A mission without a sonar is flown with the layout's fan; the moving slots hold the spheres
+// within 40 m; and the same actions give the same observations, bit for bit.
+TEST(Environment, TheSonarLayoutFliesTheFanAndIsDeterministic) {
+  const missions::Mission m = dynamic_task(3);
+  ASSERT_FALSE(m.sonar.has_value());
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  Environment a(vehicle, {}, kSonarLayout), b(vehicle, {}, kSonarLayout);
+  EXPECT_EQ(&a.layout(), &kSonarLayout);
+  const Observation first = a.reset(m);
+  ASSERT_EQ(first.size(), 170u);
+  EXPECT_EQ(b.reset(m), first);
+  ASSERT_NE(a.episode().sonar_spec(), nullptr);
+  expect_default_fan(*a.episode().sonar_spec());
+  ASSERT_TRUE(a.mission().sonar.has_value());
+  ASSERT_NE(a.episode().sonar_scan(), nullptr);
+  EXPECT_EQ(a.episode().sonar_scan()->ranges.size(), 128u);
+  // The moving slots at reset: one per sphere within 40 m of the start (surface), up to three.
+  int within = 0;
+  for (const maps::MovingSphere& s : m.world.moving)
+    within += (s.motion->position(0.0) - m.start.position).norm() - s.radius <= 40.0;
+  const std::vector<float> absent{1, 0, 0, 0, 0, 0, 0};
+  int present = 0;
+  for (std::size_t k = 0; k < 3; ++k)
+    present +=
+        std::vector<float>(first.begin() + 149 + 7 * k, first.begin() + 156 + 7 * k) != absent;
+  EXPECT_EQ(present, std::min(within, 3));
+  EXPECT_GT(present, 0);
+  int returns = 0, steps = 0;
+  for (int k = 0; k < 150; ++k, ++steps) {
+    const Action act{0.5f, static_cast<float>(std::cos(0.07 * k)),
+                     static_cast<float>(std::sin(0.05 * k))};
+    const EnvStep sa = a.step(act), sb = b.step(act);
+    ASSERT_EQ(sa.observation.size(), 170u);
+    ASSERT_EQ(sa.observation, sb.observation) << "step " << k;
+    ASSERT_EQ(sa.reward, sb.reward) << "step " << k;
+    for (std::size_t i = 21; i < 149; ++i) {
+      ASSERT_GE(sa.observation[i], 0.f);
+      ASSERT_LE(sa.observation[i], 1.f);
+      returns += sa.observation[i] < 1.f;
+    }
+    if (sa.terminated || sa.truncated) break;
+  }
+  EXPECT_EQ(steps, 150) << to_string(a.episode().summary().status);
+  EXPECT_GT(returns, 0) << "the sonar never saw the spheres on the line";
+  // A mission whose sonar the layout cannot read is refused naming it.
+  missions::Mission narrow = m;
+  narrow.sonar = small_sonar();
+  const std::string refused = test_support::error_of([&] { a.reset(narrow); });
+  EXPECT_NE(refused.find("mission '" + m.name + "'"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("4 x 2 beams"), std::string::npos) << refused;
+}
+
+// A policy folder of the sonar layout: its controller asks for the fan, which a mission without
+// a sonar is then flown with; a vehicle carrying another sonar ends the episode at reset.
+TEST(PolicyController, ASonarPolicyFliesTheFanAndRefusesAnotherSonar) {
+  SacConfig c = tiny();
+  c.observation = &kSonarLayout;
+  ActorCritic model(c, 3);
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav_sonar_policy_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  save_actor(model.policy(), c, {{"test", true}}, dir.string());
+  EXPECT_EQ(&policy_layout(dir.string()), &kSonarLayout);
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  register_learning_controllers(registry);
+  controllers::Parameters params;
+  params.set("model", dir.string());
+  auto controller = registry.create("policy", params);
+  const controllers::Capabilities caps = controller->capabilities();
+  EXPECT_TRUE(caps.observation);
+  EXPECT_TRUE(caps.map_access);
+  ASSERT_TRUE(caps.sonar.has_value());
+  EXPECT_EQ(caps.sonar->beam_count(), 128);
+
+  auto vehicle = std::make_shared<const sim::Remus100>();
+  missions::Mission m = small_mission();
+  m.limits.max_steps = 40;
+  ASSERT_FALSE(m.sonar.has_value());
+  const missions::EpisodeResult flown =
+      missions::run_episode(m, *controller, vehicle, maps::WorldMap(m.world));
+  EXPECT_NE(flown.summary.status, missions::EpisodeStatus::controller_error)
+      << flown.summary.detail;
+  EXPECT_EQ(flown.summary.steps, 40);
+  EXPECT_EQ(flown.sonar_beams, 128);
+  EXPECT_EQ(flown.sonar_ranges.size(), 128u * flown.trajectory.size());
+
+  missions::Mission narrow = m;
+  narrow.sonar = small_sonar();
+  const missions::EpisodeResult refused =
+      missions::run_episode(narrow, *controller, vehicle, maps::WorldMap(narrow.world));
+  EXPECT_EQ(refused.summary.status, missions::EpisodeStatus::controller_error);
+  EXPECT_EQ(refused.summary.steps, 0);
+  EXPECT_EQ(refused.sonar_beams, 8);
+  for (const char* words : {"reset()", "the vehicle's sonar", "4 x 2 beams"})
+    EXPECT_NE(refused.summary.detail.find(words), std::string::npos)
+        << words << " in: " << refused.summary.detail;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -498,6 +498,141 @@ TEST(Suite, BadSuitesAreRefusedWithTheKey) {
   }
 }
 
+// A folder of suite files for the mix tests: two small generator suites, alpha (one target,
+// spheres) and beta (two targets, no moving spheres), and the mix files each test writes.
+class MixFolder {
+ public:
+  MixFolder()
+      : dir_(std::filesystem::temp_directory_path() /
+             ("auvnav_mix_" + std::to_string(::getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    write("alpha.yaml", R"(
+suite: alpha
+episodes: 10
+seed: 5
+template:
+  world: {bounds: {min: [-35, -35, -35], max: [35, 35, 35]}, resolution: 0.5}
+  limits: {max_steps: 300}
+generate:
+  start: {position: [0, 0, 0], heading_deg: [-180, 180]}
+  targets: {count: 1, min: [-30, -30, -30], max: [30, 30, 30], min_leg_length: 20}
+  static_spheres: {count: 2, on_path: 1, radius: [2, 3]}
+  moving_spheres: {count: 1, across_path: 1, radius: [2, 3], speed: [0.3, 1.0]}
+)");
+    write("beta.yaml", R"(
+suite: beta
+episodes: 10
+seed: 9
+template:
+  world: {bounds: {min: [-35, -35, -35], max: [35, 35, 35]}, resolution: 0.5}
+  limits: {max_steps: 400}
+generate:
+  start: {position: [0, 0, 0], heading_deg: [-180, 180]}
+  targets: {count: 2, min: [-30, -30, -30], max: [30, 30, 30], min_leg_length: 15}
+  static_spheres: {count: 4, on_path: 2, radius: [2, 3]}
+)");
+  }
+  ~MixFolder() { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+std::vector<std::string> suite_problems(const std::string& path) {
+  try {
+    load_suite(path);
+  } catch (const MissionError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& problems) {
+  std::string out;
+  for (const std::string& p : problems)
+    out += p + "\n";
+  return out;
+}
+
+// The documented contract: task k of a mix of n is task k / n of member k % n, drawn with seed
+// mix_seed(mix seed, k % n) in place of the member's own, and named after the member.
+TEST(Suite, MixTakesTaskKFromMemberKModN) {
+  const MixFolder folder;
+  const ScenarioFamily mix = load_suite(folder.write(
+      "both.yaml", "suite: both\nepisodes: 8\nseed: 77\nmix: [alpha.yaml, beta.yaml]\n"));
+  EXPECT_EQ(mix.name, "both");
+  EXPECT_EQ(mix.episodes, 8);
+  EXPECT_EQ(mix.seed, 77u);
+  ASSERT_EQ(mix.mix.size(), 2u);
+  const std::vector<ScenarioFamily> members{load_suite(folder.path("alpha.yaml")),
+                                            load_suite(folder.path("beta.yaml"))};
+  for (int k = 0; k < 8; ++k) {
+    const Mission m = generate_mission(mix, k);
+    const ScenarioFamily& own = members[static_cast<std::size_t>(k % 2)];
+    ScenarioFamily reseeded = own;
+    reseeded.seed = sim::mix_seed(77, static_cast<std::uint64_t>(k % 2));
+    const Mission want = generate_mission(reseeded, k / 2);
+    ASSERT_EQ(m.targets.size(), k % 2 == 0 ? 1u : 2u) << k;
+    ASSERT_EQ(m.targets.size(), want.targets.size()) << k;
+    for (std::size_t t = 0; t < m.targets.size(); ++t)
+      EXPECT_EQ(m.targets[t].target.position, want.targets[t].target.position) << k;
+    EXPECT_EQ(m.world.shapes.size(), want.world.shapes.size()) << k;
+    EXPECT_EQ(m.world.shapes.size(), k % 2 == 0 ? 2u : 4u) << k;
+    EXPECT_EQ(m.world.moving.size(), k % 2 == 0 ? 1u : 0u) << k;
+    EXPECT_EQ(m.start.heading, want.start.heading) << k;
+    EXPECT_EQ(m.limits.max_steps, k % 2 == 0 ? 300 : 400) << k;  // the member's own limits
+    EXPECT_NE(m.name.find(own.name), std::string::npos) << m.name;
+    EXPECT_NE(m.name.find("both"), std::string::npos) << m.name;
+    // The member's own seed is not used: the mix holds new tasks of its families.
+    EXPECT_NE(m.targets[0].target.position, generate_mission(own, k / 2).targets[0].target.position)
+        << k;
+    // Reproducible, task by task.
+    EXPECT_EQ(generate_mission(mix, k).targets[0].target.position, m.targets[0].target.position);
+  }
+  EXPECT_NE(generate_mission(mix, 0).name, generate_mission(mix, 2).name);
+  // A task of a mix is flown alone by the source it carries, SUITE.yaml#K.
+  const Mission five = generate_mission(mix, 5);
+  EXPECT_EQ(five.source, folder.path("both.yaml") + "#5");
+  const Mission alone = load_mission_or_task(five.source);
+  EXPECT_EQ(alone.name, five.name);
+  ASSERT_EQ(alone.targets.size(), 2u);
+  EXPECT_EQ(alone.targets[1].target.position, five.targets[1].target.position);
+}
+
+TEST(Suite, AMixOfMixesAMissingMemberAndAMixThatGeneratesAreRefused) {
+  const MixFolder folder;
+  folder.write("inner.yaml", "suite: inner\nepisodes: 4\nmix: [alpha.yaml, beta.yaml]\n");
+  const std::vector<std::string> nested = suite_problems(
+      folder.write("outer.yaml", "suite: outer\nepisodes: 4\nmix: [alpha.yaml, inner.yaml]\n"));
+  ASSERT_FALSE(nested.empty());
+  EXPECT_TRUE(mentions(nested, "mix[1]")) << joined(nested);
+  EXPECT_TRUE(mentions(nested, "is itself a mix")) << joined(nested);
+  const std::vector<std::string> missing = suite_problems(
+      folder.write("gap.yaml", "suite: gap\nepisodes: 4\nmix: [alpha.yaml, nowhere.yaml]\n"));
+  ASSERT_FALSE(missing.empty());
+  EXPECT_TRUE(mentions(missing, "nowhere.yaml")) << joined(missing);
+  EXPECT_TRUE(mentions(missing, "mix[1]")) << joined(missing);
+  const std::vector<std::string> generating = suite_problems(folder.write(
+      "gen.yaml", "suite: gen\nepisodes: 4\nmix: [alpha.yaml]\ngenerate: {targets: {count: 1}}\n"));
+  EXPECT_TRUE(mentions(generating, "generate")) << joined(generating);
+  EXPECT_TRUE(mentions(generating, "mix")) << joined(generating);
+  const std::vector<std::string> empty =
+      suite_problems(folder.write("empty.yaml", "suite: empty\nepisodes: 4\nmix: []\n"));
+  EXPECT_TRUE(mentions(empty, "expected a list of suite files")) << joined(empty);
+  // A good mix read after the refusals is read whole (the refusals left nothing behind).
+  const ScenarioFamily ok =
+      load_suite(folder.write("ok.yaml", "suite: ok\nepisodes: 4\nmix: [beta.yaml, alpha.yaml]\n"));
+  ASSERT_EQ(ok.mix.size(), 2u);
+  EXPECT_EQ(ok.mix[0].name, "beta");
+}
+
 }  // namespace
 }  // namespace auvnav::missions
 

@@ -41,6 +41,9 @@ void add_dataset_commands(CLI::App& app, CollectOptions& c, DatasetOptions& d) {
   collect->add_flag("--resume", c.resume,
                     "Keep the parts in OUT.parts/ that an earlier run completed");
   collect->add_option("--reward", c.reward, "Config file whose reward: section to use");
+  collect->add_option("--observation", c.observation,
+                      "Observation layout of the transitions: auvnav-paper (default) or "
+                      "auvnav-sonar (docs/learning.md)");
   collect->add_option("--out", c.out, "Dataset file (.h5, D4RL layout)")->required();
 
   auto* dataset = app.add_subcommand("dataset", "Inspect or merge offline datasets");
@@ -56,7 +59,7 @@ namespace {
 
 void print_info(const std::string& path, const learning::Dataset& d) {
   std::printf("%s: %zu episodes, %zu transitions, layout %s v%d\n", path.c_str(), d.episodes.size(),
-              d.size(), learning::kPaperLayout.name, learning::kPaperLayout.version);
+              d.size(), d.layout->name, d.layout->version);
   const std::vector<learning::SourceSummary> sources = learning::summarize_dataset(d);
   int width = 16;  // the source column fits the longest spec ("sac:explore=true:seed=1")
   for (const learning::SourceSummary& s : sources)
@@ -89,6 +92,7 @@ CollectJob prepare_collect(const CollectOptions& o, const std::string& command_l
   s.shard = task_shard(o.shard, s.episodes);
   require_distinct(s.controllers);
   if (!o.reward.empty()) s.reward = learning::load_reward_config(o.reward);
+  s.layout = &learning::observation_layout(o.observation, "--observation");
   learning::set_compute_threads(1);  // one LibTorch thread per episode thread
   for (const std::string& name : s.controllers)
     job.registry.create_from_spec(name);  // fail before flying

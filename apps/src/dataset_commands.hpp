@@ -21,6 +21,7 @@ struct CollectOptions {
   int parts = 0;        // > 0, or under MPI: fly in parts (OUT.parts/), merged when all are done
   bool resume = false;  // keep the parts a previous run completed
   std::string reward;   // a config file with a reward: section; empty: the defaults
+  std::string observation = "auvnav-paper";  // the transitions' layout
   std::string out;
 };
 

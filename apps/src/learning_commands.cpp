@@ -125,6 +125,7 @@ int run_train_offline(CLI::App& app, TrainOfflineOptions& o, const std::string& 
 
 int run_export(const ExportOptions& o) {
   const std::string out = o.out.empty() ? o.model + "/policy.ts.pt" : o.out;
+  const learning::ObservationLayout& layout = learning::policy_layout(o.model);
   if (learning::is_switching_policy(o.model)) {
     std::ifstream in(o.model + "/actor.json");
     const nlohmann::json meta = nlohmann::json::parse(in);
@@ -134,26 +135,25 @@ int run_export(const ExportOptions& o) {
         "v%d) -> action [B, %d] in [-1, 1], the head kept between calls (reset() before each "
         "episode); decide(obs, previous_head) -> (action, head, values) without state; one call "
         "a decision, held for %d steps\n",
-        out.c_str(), meta.at("heads").dump().c_str(), o.model.c_str(), learning::kObservationWidth,
-        learning::kPaperLayout.name, learning::kPaperLayout.version, learning::kActionWidth,
-        learning::load_action_repeat(o.model));
+        out.c_str(), meta.at("heads").dump().c_str(), o.model.c_str(), layout.width, layout.name,
+        layout.version, learning::kActionWidth, learning::load_action_repeat(o.model));
     return 0;
   }
   learning::Actor actor = learning::load_actor(o.model);
   std::ifstream in(o.model + "/actor.json");
   const nlohmann::json meta = nlohmann::json::parse(in);
-  learning::export_torchscript(actor, learning::load_action_repeat(o.model),
+  learning::export_torchscript(actor, layout, learning::load_action_repeat(o.model),
                                {{"source", o.model}, {"actor", meta}}, out);
   std::printf("wrote %s: observation [B, %d] (%s v%d) -> action [B, %d] in [-1, 1]\n", out.c_str(),
-              learning::kObservationWidth, learning::kPaperLayout.name,
-              learning::kPaperLayout.version, learning::kActionWidth);
+              layout.width, layout.name, layout.version, learning::kActionWidth);
   return 0;
 }
 
 int run_evaluate(const EvaluateOptions& o) {
   learning::Actor actor = learning::load_actor(o.model);
-  const learning::EvalResult r = learning::evaluate_policy(actor, o.suite, o.episodes, {},
-                                                           learning::load_action_repeat(o.model));
+  const learning::EvalResult r =
+      learning::evaluate_policy(actor, o.suite, o.episodes, {}, learning::policy_layout(o.model),
+                                learning::load_action_repeat(o.model));
   std::printf(
       "%s on %s (%d missions): success %d, collisions %d, timeouts %d, mean path %.1f m, "
       "mean min clearance %.2f m\n",

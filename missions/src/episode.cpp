@@ -56,7 +56,8 @@ std::optional<EpisodeStatus> episode_status_from_string(const std::string& name)
 }
 
 Episode::Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> vehicle,
-                 const maps::WorldMap& world, int nearest_obstacles)
+                 const maps::WorldMap& world, int nearest_obstacles,
+                 const std::optional<maps::SonarSpec>& fitted_sonar)
     : mission_(&mission),
       sim_(std::move(vehicle), sim::Ocean(mission.ocean), start_state(mission),
            sim::mix_seed(mission.seed, 0)),
@@ -65,8 +66,8 @@ Episode::Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> ve
       nearest_k_(nearest_obstacles),
       sonar_noise_(sim::stream_seed(mission.seed, sim::RngStream::kSonarNoise)) {
   world_.set_time(0.0);
-  if (mission.sonar) {
-    sonar_.emplace(*mission.sonar);
+  if (mission.sonar || fitted_sonar) {
+    sonar_.emplace(mission.sonar ? *mission.sonar : *fitted_sonar);
     update_sonar();  // the first scan is due at once, before the first act()
   }
   summary_.target_count = static_cast<int>(targets_.size());
@@ -85,8 +86,11 @@ const controllers::Perception& Episode::perceive(MapView view) {
   perception_.vehicle = &s;
   perception_.ground_velocity = sim::ground_velocity(s, sim_.ocean_state().current);
   perception_.target_index = target_;
-  perception_.target =
-      &targets_[static_cast<std::size_t>(std::min<int>(target_, summary_.target_count - 1))];
+  const int current = std::min<int>(target_, summary_.target_count - 1);
+  perception_.target = &targets_[static_cast<std::size_t>(current)];
+  perception_.next_target = current + 1 < summary_.target_count
+                                ? &targets_[static_cast<std::size_t>(current + 1)]
+                                : nullptr;
   perception_.nearest = &nearest_;
   perception_.map = view == MapView::kWithMap ? &world_ : nullptr;
   perception_.time = s.time;
@@ -180,12 +184,12 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
                           const RunOptions& options) {
   const controllers::Capabilities caps = controller.capabilities();
   Episode episode(mission, std::move(vehicle), world,
-                  std::max(caps.nearest_obstacles, options.min_nearest_obstacles));
+                  std::max(caps.nearest_obstacles, options.min_nearest_obstacles), caps.sonar);
   EpisodeResult result;
   if (const maps::SonarScan* scan = episode.sonar_scan())
     result.sonar_beams = static_cast<int>(scan->ranges.size());
   controllers::MissionContext context{&episode.targets(), &episode.model(), &episode.world(),
-                                      mission.seed};
+                                      mission.seed, episode.sonar_spec()};
   call_controller(episode, "reset()", [&] {
     controller.reset(context);
     controller.on_target(0);
@@ -193,8 +197,9 @@ EpisodeResult run_episode(const Mission& mission, controllers::Controller& contr
   using Clock = std::chrono::steady_clock;
   int target = 0;
   while (!episode.done()) {
-    const controllers::Perception& p = episode.perceive(
-        caps.map_access ? Episode::MapView::kWithMap : Episode::MapView::kNearestOnly);
+    const controllers::Perception& p =
+        episode.perceive(caps.map_access || options.map_access ? Episode::MapView::kWithMap
+                                                               : Episode::MapView::kNearestOnly);
     sim::ActuatorCommand command;
     const auto t0 = Clock::now();
     if (!call_controller(episode, "act()", [&] { command = controller.act(p); })) break;

@@ -90,6 +90,15 @@ Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
 
 Mission generate_mission(const ScenarioFamily& f, int index) {
   if (!f.missions.empty()) return f.missions.at(static_cast<std::size_t>(index));
+  if (!f.mix.empty()) {
+    const auto n = static_cast<int>(f.mix.size());
+    ScenarioFamily member = f.mix[static_cast<std::size_t>(index % n)];
+    member.seed = sim::mix_seed(f.seed, static_cast<std::uint64_t>(index % n));
+    Mission m = generate_mission(member, index / n);
+    m.name = f.name + "/" + std::to_string(index) + " (" + member.name + ")";
+    m.source = f.source + "#" + std::to_string(index);
+    return m;
+  }
   sim::Rng rng(sim::mix_seed(f.seed, static_cast<std::uint64_t>(index)));
   Mission m = f.base;
   m.name = f.name + "/" + std::to_string(index);
@@ -220,15 +229,60 @@ void check_targets_and_counts(detail::YamlReader& r, const YAML::Node& g, const 
 
 }  // namespace
 
+namespace {
+
+// A suite file of suites: name, episodes, seed and the member files (relative to the file).
+ScenarioFamily parse_mix(YamlReader& r, const YAML::Node& root, ScenarioFamily f,
+                         const std::string& base_dir) {
+  f.name =
+      r.plain_name(root, "suite", "").value_or(std::filesystem::path(f.source).stem().string());
+  if (auto n = r.whole_number(root, "episodes", "", true, 1, 1e7)) f.episodes = *n;
+  if (auto s = r.number(root, "seed", "", false, 0, 1.8e19))
+    f.seed = static_cast<std::uint64_t>(*s);
+  for (const char* k : {"template", "generate"})
+    if (root[k].IsDefined())
+      r.problem(root[k], k, "a mix takes its missions from its member suites: remove it");
+  // Members are plain suites: a mix within a mix (or a mix that names itself) is refused here
+  // before it is read.
+  thread_local bool reading_members = false;
+  const YAML::Node list = root["mix"];
+  if (reading_members) {
+    r.problem(list, "mix", "a member of a mix is itself a mix; list its members instead");
+  } else if (!list.IsSequence() || list.size() == 0) {
+    r.problem(list, "mix", "expected a list of suite files");
+  } else {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = "mix[" + std::to_string(i) + "]";
+      if (!list[i].IsScalar()) {
+        r.problem(list[i], key, "expected a suite file");
+        continue;
+      }
+      const std::string file = (std::filesystem::path(base_dir) / list[i].Scalar()).string();
+      reading_members = true;
+      try {
+        f.mix.push_back(load_suite(file));
+      } catch (const std::exception& e) {
+        r.problem(list[i], key, e.what());
+      }
+      reading_members = false;
+    }
+  }
+  if (!r.problems().empty()) throw MissionError(r.problems());
+  return f;
+}
+
+}  // namespace
+
 ScenarioFamily parse_suite(const std::string& yaml_text, const std::string& source_name,
                            const std::string& base_dir) {
   YamlReader r(source_name);
   const YAML::Node root = detail::parse_yaml(yaml_text, source_name);
   ScenarioFamily f;
   f.source = source_name;
-  if (!r.expect_map(root, "", {"suite", "episodes", "seed", "template", "generate"})) {
+  if (!r.expect_map(root, "", {"suite", "episodes", "seed", "template", "generate", "mix"})) {
     throw MissionError(r.problems());
   }
+  if (root["mix"].IsDefined()) return parse_mix(r, root, f, base_dir);
   f.name =
       r.plain_name(root, "suite", "").value_or(std::filesystem::path(source_name).stem().string());
   if (auto n = r.whole_number(root, "episodes", "", true, 1, 1e7)) f.episodes = *n;

@@ -57,7 +57,7 @@ std::string head_file(const std::string& dir, const std::string& stem, int k) {
 ActorHeads frozen_copies(ActorHeads& heads, const SacConfig& c) {
   auto generator = at::detail::getDefaultCPUGenerator();
   const at::Tensor state = generator.get_state();
-  ActorHeads copies(heads.size(), c.hidden, c.layers);
+  ActorHeads copies(heads.size(), c.observation->width, c.hidden, c.layers);
   generator.set_state(state);
   for (Actor& a : copies)
     freeze(*a);
@@ -173,11 +173,11 @@ ActorCritic::ActorCritic(const SacConfig& c, std::uint64_t seed, int heads)
       actors_([&] {
         if (heads < 1) throw std::invalid_argument("ActorCritic: heads must be >= 1");
         torch::manual_seed(seed);  // initial weights only; every later draw is the run's Rng's
-        return ActorHeads(1, c.hidden, c.layers);
+        return ActorHeads(1, c.observation->width, c.hidden, c.layers);
       }()),
-      critics_(kObservationWidth, kActionWidth, c.hidden, c.layers, c.critics) {
+      critics_(c.observation->width, kActionWidth, c.hidden, c.layers, c.critics) {
   for (int k = 1; k < heads; ++k)
-    actors_.add(Actor(kObservationWidth, kActionWidth, c.hidden, c.layers));
+    actors_.add(Actor(c.observation->width, kActionWidth, c.hidden, c.layers));
   log_alpha_ = torch::full({1}, std::log(c.initial_alpha), torch::requires_grad());
   for (Actor& a : actors_)
     actor_opts_.push_back(std::make_unique<FlatOptimizer>(a->parameters(), c.actor_lr));

@@ -5,9 +5,9 @@
 
 namespace auvnav::learning {
 
-ActorHeads::ActorHeads(int count, int hidden, int layers) {
+ActorHeads::ActorHeads(int count, int observation_width, int hidden, int layers) {
   for (int k = 0; k < count; ++k)
-    heads_.emplace_back(kObservationWidth, kActionWidth, hidden, layers);
+    heads_.emplace_back(observation_width, kActionWidth, hidden, layers);
 }
 
 torch::Tensor ActorHeads::greedy(const torch::Tensor& obs) {

@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 Iql::Iql(const SacConfig& config, const IqlConfig& iql, std::uint64_t seed)
     : Algorithm(config, seed, 1),
       iql_(iql),
-      value_(1, kObservationWidth, config.hidden, config.layers, 1),
+      value_(1, config.observation->width, config.hidden, config.layers, 1),
       value_opt_(std::make_unique<OptimizedParameters>(value_->parameters(), config.critic_lr)) {
   at_critic_rate(*value_opt_);
 }

@@ -7,21 +7,24 @@ namespace {
 // Turns the steps of one run_episode into transitions.
 class TransitionRecorder : public missions::StepObserver {
  public:
-  TransitionRecorder(Dataset& out, const RewardSettings& reward) : out_(out), reward_(reward) {}
+  TransitionRecorder(Dataset& out, const RewardSettings& reward, const ObservationLayout& layout)
+      : out_(out), reward_(reward), layout_(layout) {}
 
   void before_step(const controllers::Perception& now) override {
-    observation_ = encode_observation(now);
+    observation_ = encode_observation(layout_, now);
     held_ = now.vehicle->actuators;
   }
 
   void after_step(missions::Episode& episode, const missions::StepRecord& record) override {
     const missions::EpisodeSummary& s = episode.summary();
     const EndFlags end = end_flags(s.status);
-    const controllers::Perception& p = episode.perceive(missions::Episode::MapView::kNearestOnly);
+    const controllers::Perception& p =
+        episode.perceive(layout_.needs_sonar ? missions::Episode::MapView::kWithMap
+                                             : missions::Episode::MapView::kNearestOnly);
     const RewardTerms r = reward_(p, s.targets_reached > reached_, end.failed);
     reached_ = s.targets_reached;
     const Action a = action_between(held_, record.state.actuators);
-    const Observation next = encode_observation(p);
+    const Observation next = encode_observation(layout_, p);
     out_.observations.insert(out_.observations.end(), observation_.begin(), observation_.end());
     out_.next_observations.insert(out_.next_observations.end(), next.begin(), next.end());
     out_.actions.insert(out_.actions.end(), a.begin(), a.end());
@@ -36,7 +39,8 @@ class TransitionRecorder : public missions::StepObserver {
  private:
   Dataset& out_;
   RewardFunction reward_;
-  Observation observation_{};
+  const ObservationLayout& layout_;
+  Observation observation_;
   sim::ActuatorCommand held_{};
   int reached_ = 0;
   double episode_return_ = 0;
@@ -55,15 +59,18 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
         const missions::Job& job = jobs[j];
         Dataset& part = parts[j];
         part.sources = {s.controllers[job.controller]};
+        part.layout = s.layout;
         const std::string& name = part.sources.front();
         try {
-          const missions::Mission m = missions::generate_mission(suite, job.task);
+          missions::Mission m = missions::generate_mission(suite, job.task);
+          m.sonar = fit_sonar(*s.layout, m.sonar, "task " + std::to_string(job.task));
           const maps::WorldMap world(m.world);
           auto controller = make(name);
-          TransitionRecorder recorder(part, s.reward);
+          TransitionRecorder recorder(part, s.reward, *s.layout);
           missions::RunOptions options;
           options.record = false;
-          options.min_nearest_obstacles = 2;  // the observation's two nearest obstacles
+          options.min_nearest_obstacles = 2;           // the observation's two nearest obstacles
+          options.map_access = s.layout->needs_sonar;  // its tracker reads the moving obstacles
           options.observer = &recorder;
           const missions::EpisodeSummary summary =
               missions::run_episode(m, *controller, vehicle, world, options).summary;
@@ -87,6 +94,7 @@ Dataset collect_dataset(const missions::ScenarioFamily& suite, const CollectSett
       });
   Dataset out;
   out.sources = s.controllers;
+  out.layout = s.layout;
   nlohmann::json skipped = nlohmann::json::array();
   for (std::size_t j = 0; j < parts.size(); ++j) {
     if (parts[j].episodes.empty())

@@ -208,6 +208,10 @@ std::vector<std::int32_t> status_numbers(const nlohmann::json& meta, const std::
 }  // namespace
 
 void Dataset::append_episode(const Dataset& from, const DatasetEpisode& e) {
+  if (from.layout != layout)
+    throw std::invalid_argument(std::string("Dataset::append_episode: an episode of ") +
+                                from.layout->name + " observations into a dataset of " +
+                                layout->name);
   const auto begin = static_cast<std::size_t>(e.first), end = begin + e.steps;
   auto copy = [&](auto& to, const auto& src, std::size_t width) {
     to.insert(to.end(), src.begin() + begin * width, src.begin() + end * width);
@@ -218,8 +222,8 @@ void Dataset::append_episode(const Dataset& from, const DatasetEpisode& e) {
   DatasetEpisode mine = e;
   mine.source = static_cast<std::int32_t>(it - sources.begin());
   mine.first = static_cast<std::int64_t>(size());
-  copy(observations, from.observations, kObservationWidth);
-  copy(next_observations, from.next_observations, kObservationWidth);
+  copy(observations, from.observations, observation_width());
+  copy(next_observations, from.next_observations, observation_width());
   copy(actions, from.actions, kActionWidth);
   copy(rewards, from.rewards, 1);
   copy(terminals, from.terminals, 1);
@@ -235,7 +239,9 @@ Dataset group_decisions(const Dataset& data, int repeat) {
   Dataset out;
   out.sources = data.sources;
   out.metadata = data.metadata;
+  out.layout = data.layout;
   out.metadata["decision_repeat"] = repeat;
+  const std::size_t width = data.observation_width();
   for (const DatasetEpisode& e : data.episodes) {
     DatasetEpisode mine = e;
     mine.first = static_cast<std::int64_t>(out.size());
@@ -244,10 +250,10 @@ Dataset group_decisions(const Dataset& data, int repeat) {
       const auto first = static_cast<std::size_t>(e.first + start);
       const auto count = static_cast<std::size_t>(std::min<std::int64_t>(repeat, e.steps - start));
       const std::size_t last = first + count - 1;
-      const float* obs = &data.observations[first * kObservationWidth];
-      out.observations.insert(out.observations.end(), obs, obs + kObservationWidth);
-      const float* next = &data.next_observations[last * kObservationWidth];
-      out.next_observations.insert(out.next_observations.end(), next, next + kObservationWidth);
+      const float* obs = &data.observations[first * width];
+      out.observations.insert(out.observations.end(), obs, obs + width);
+      const float* next = &data.next_observations[last * width];
+      out.next_observations.insert(out.next_observations.end(), next, next + width);
       for (std::size_t k = 0; k < kActionWidth; ++k) {
         double sum = 0;
         for (std::size_t i = first; i <= last; ++i)
@@ -300,10 +306,10 @@ void write_dataset(const std::string& path, const Dataset& d) {
     try {
       Writer w(file, path);
       Handle flag(bool_type(), H5Tclose);
-      w.array("observations", H5T_NATIVE_FLOAT, d.observations, kObservationWidth);
+      w.array("observations", H5T_NATIVE_FLOAT, d.observations, d.observation_width());
       w.array("actions", H5T_NATIVE_FLOAT, d.actions, kActionWidth);
       w.array("rewards", H5T_NATIVE_FLOAT, d.rewards);
-      w.array("next_observations", H5T_NATIVE_FLOAT, d.next_observations, kObservationWidth);
+      w.array("next_observations", H5T_NATIVE_FLOAT, d.next_observations, d.observation_width());
       w.array("terminals", flag, d.terminals);
       w.array("timeouts", flag, d.timeouts);
       w.array("infos/episode_id", H5T_NATIVE_INT64, d.episode_ids);
@@ -327,14 +333,14 @@ void write_dataset(const std::string& path, const Dataset& d) {
       w.array("episodes/steps", H5T_NATIVE_INT64, steps);
       nlohmann::json meta = d.metadata;
       meta["sources"] = d.sources;
-      meta["observation_layout"] = kPaperLayout.name;
-      meta["observation_version"] = kPaperLayout.version;
-      meta["observation_width"] = kPaperLayout.width;
+      meta["observation_layout"] = d.layout->name;
+      meta["observation_version"] = d.layout->version;
+      meta["observation_width"] = d.layout->width;
       meta["action_width"] = kActionWidth;
       meta["status_names"] = missions::episode_status_names();  // episodes/status by number
       w.text("metadata/auvnav", meta.dump());
-      w.text("metadata/observation_layout", kPaperLayout.name);
-      w.text("metadata/observation_version", std::to_string(kPaperLayout.version));
+      w.text("metadata/observation_layout", d.layout->name);
+      w.text("metadata/observation_version", std::to_string(d.layout->version));
       if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path + ": flush failed");
     } catch (...) {
       std::error_code ec;
@@ -368,9 +374,9 @@ Dataset read_dataset(const std::string& path) {
     }
   }();
   try {
-    require_layout(meta.at("observation_layout").get<std::string>(),
-                   meta.at("observation_version").get<int>(),
-                   meta.at("observation_width").get<int>(), path);
+    d.layout = &require_layout(meta.at("observation_layout").get<std::string>(),
+                               meta.at("observation_version").get<int>(),
+                               meta.at("observation_width").get<int>(), path);
     d.sources = meta.at("sources").get<std::vector<std::string>>();
     statuses = status_numbers(meta, path);
   } catch (const nlohmann::json::exception& e) {
@@ -381,10 +387,10 @@ Dataset read_dataset(const std::string& path) {
   d.metadata["status_names"] = missions::episode_status_names();
   hsize_t n = 0, rows = 0;
   d.rewards = r.array<float>("rewards", H5T_NATIVE_FLOAT, 0, &n);
-  d.observations = r.array<float>("observations", H5T_NATIVE_FLOAT, kObservationWidth, &rows);
+  const std::size_t width = d.observation_width();
+  d.observations = r.array<float>("observations", H5T_NATIVE_FLOAT, width, &rows);
   require_rows(path, "observations", rows, n);
-  d.next_observations =
-      r.array<float>("next_observations", H5T_NATIVE_FLOAT, kObservationWidth, &rows);
+  d.next_observations = r.array<float>("next_observations", H5T_NATIVE_FLOAT, width, &rows);
   require_rows(path, "next_observations", rows, n);
   d.actions = r.array<float>("actions", H5T_NATIVE_FLOAT, kActionWidth, &rows);
   require_rows(path, "actions", rows, n);
@@ -397,8 +403,8 @@ Dataset read_dataset(const std::string& path) {
   d.step_sources = r.array<std::int32_t>("infos/source", H5T_NATIVE_INT32, 0, &rows);
   require_rows(path, "infos/source", rows, n);
   require_finite(path, "rewards", d.rewards, 1);
-  require_finite(path, "observations", d.observations, kObservationWidth);
-  require_finite(path, "next_observations", d.next_observations, kObservationWidth);
+  require_finite(path, "observations", d.observations, width);
+  require_finite(path, "next_observations", d.next_observations, width);
   require_finite(path, "actions", d.actions, kActionWidth);
   for (std::size_t i = 0; i < d.actions.size(); ++i)
     if (std::abs(d.actions[i]) > 1.0f + 1e-6f)

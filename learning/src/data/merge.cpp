@@ -27,9 +27,14 @@ Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std:
         parts.front().metadata.value("reward", nlohmann::json()))
       throw std::runtime_error("merge: " + names[static_cast<std::size_t>(&d - parts.data())] +
                                " was collected with other reward constants than " + names.front());
+    if (d.layout != parts.front().layout)
+      throw std::runtime_error("merge: " + names[static_cast<std::size_t>(&d - parts.data())] +
+                               " holds " + d.layout->name + " observations, " + names.front() +
+                               " " + parts.front().layout->name);
   }
   Dataset out;
   out.metadata = parts.front().metadata;
+  out.layout = parts.front().layout;
   out.metadata.erase("shard");
   out.metadata["merged_from"] = names;
   if (shards) {

@@ -11,7 +11,10 @@
 namespace auvnav::learning {
 namespace {
 
-constexpr char kMagic[8] = {'A', 'U', 'V', 'R', 'P', 'L', 'Y', '1'};
+// Format 2 adds the layout's name (kNameBytes, NUL-padded); format 1 held auvnav-paper only.
+constexpr char kMagic[8] = {'A', 'U', 'V', 'R', 'P', 'L', 'Y', '2'};
+constexpr char kMagicFormat1[8] = {'A', 'U', 'V', 'R', 'P', 'L', 'Y', '1'};
+constexpr std::size_t kNameBytes = 32;
 
 template <class T>
 void put(std::ostringstream& out, const T& v) {
@@ -31,12 +34,14 @@ std::size_t draw_index(std::size_t n, sim::Rng& rng) {
 
 }  // namespace
 
-ReplayBuffer::ReplayBuffer(std::size_t capacity)
-    : capacity_(capacity),
-      obs_(capacity * kObs),
+ReplayBuffer::ReplayBuffer(std::size_t capacity, const ObservationLayout& layout)
+    : layout_(&layout),
+      obs_width_(static_cast<std::size_t>(layout.width)),
+      capacity_(capacity),
+      obs_(capacity * obs_width_),
       act_(capacity * kAct),
       reward_(capacity),
-      next_obs_(capacity * kObs),
+      next_obs_(capacity * obs_width_),
       done_(capacity),
       clonable_(capacity, 1) {
   if (capacity == 0) throw std::invalid_argument("ReplayBuffer: capacity must be > 0");
@@ -47,9 +52,9 @@ void ReplayBuffer::add(const float* obs, const float* act, float reward, const f
   const std::size_t i = next_;
   clonable_[i] = clonable ? 1 : 0;
   marks_rows_ = marks_rows_ || !clonable;
-  std::memcpy(&obs_[i * kObs], obs, kObs * sizeof(float));
+  std::memcpy(&obs_[i * obs_width_], obs, obs_width_ * sizeof(float));
   std::memcpy(&act_[i * kAct], act, kAct * sizeof(float));
-  std::memcpy(&next_obs_[i * kObs], next_obs, kObs * sizeof(float));
+  std::memcpy(&next_obs_[i * obs_width_], next_obs, obs_width_ * sizeof(float));
   reward_[i] = reward;
   done_[i] = terminal ? 1.0f : 0.0f;
   next_ = (next_ + 1) % capacity_;
@@ -59,8 +64,9 @@ void ReplayBuffer::add(const float* obs, const float* act, float reward, const f
 template <typename RowOf>
 Batch ReplayBuffer::gather(std::size_t batch, RowOf row_of) const {
   const auto b = static_cast<long>(batch);
-  Batch out{torch::empty({b, kObs}), torch::empty({b, kAct}), torch::empty({b, 1}),
-            torch::empty({b, kObs}), torch::empty({b, 1}),    torch::Tensor()};
+  const auto w = static_cast<long>(obs_width_);
+  Batch out{torch::empty({b, w}), torch::empty({b, kAct}), torch::empty({b, 1}),
+            torch::empty({b, w}), torch::empty({b, 1}),    torch::Tensor()};
   float *o = out.obs.data_ptr<float>(), *a = out.act.data_ptr<float>(),
         *r = out.reward.data_ptr<float>(), *n = out.next_obs.data_ptr<float>(),
         *d = out.done.data_ptr<float>();
@@ -68,9 +74,9 @@ Batch ReplayBuffer::gather(std::size_t batch, RowOf row_of) const {
   float* c = marks_rows_ ? out.clone.data_ptr<float>() : nullptr;
   for (std::size_t k = 0; k < batch; ++k) {
     const std::size_t i = row_of();
-    std::memcpy(o + k * kObs, &obs_[i * kObs], kObs * sizeof(float));
+    std::memcpy(o + k * obs_width_, &obs_[i * obs_width_], obs_width_ * sizeof(float));
     std::memcpy(a + k * kAct, &act_[i * kAct], kAct * sizeof(float));
-    std::memcpy(n + k * kObs, &next_obs_[i * kObs], kObs * sizeof(float));
+    std::memcpy(n + k * obs_width_, &next_obs_[i * obs_width_], obs_width_ * sizeof(float));
     r[k] = reward_[i];
     d[k] = done_[i];
     if (c) c[k] = clonable_[i];
@@ -93,8 +99,11 @@ Batch ReplayBuffer::sample_among(const std::vector<std::size_t>& rows, std::size
 void ReplayBuffer::save(const std::string& path) const {
   std::ostringstream out(std::ios::binary);
   out.write(kMagic, sizeof(kMagic));
-  put(out, static_cast<std::int32_t>(kPaperLayout.version));
-  put(out, static_cast<std::int32_t>(kObs));
+  char name[kNameBytes] = {};
+  std::strncpy(name, layout_->name, kNameBytes - 1);
+  out.write(name, kNameBytes);
+  put(out, static_cast<std::int32_t>(layout_->version));
+  put(out, static_cast<std::int32_t>(obs_width_));
   put(out, static_cast<std::uint64_t>(capacity_));
   put(out, static_cast<std::uint64_t>(size_));
   put(out, static_cast<std::uint64_t>(next_));
@@ -102,7 +111,8 @@ void ReplayBuffer::save(const std::string& path) const {
     out.write(reinterpret_cast<const char*>(v.data()),
               static_cast<std::streamsize>(size_ * per * sizeof(float)));
   };
-  write(obs_, kObs), write(act_, kAct), write(reward_, 1), write(next_obs_, kObs), write(done_, 1);
+  write(obs_, obs_width_), write(act_, kAct), write(reward_, 1), write(next_obs_, obs_width_),
+      write(done_, 1);
   sim::write_file_atomically(path, out.str());
 }
 
@@ -110,18 +120,30 @@ void ReplayBuffer::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the replay file");
   char magic[8];
-  if (!in.read(magic, 8) || std::memcmp(magic, kMagic, 8) != 0) {
+  if (!in.read(magic, 8) ||
+      (std::memcmp(magic, kMagic, 8) != 0 && std::memcmp(magic, kMagicFormat1, 8) != 0)) {
     throw std::runtime_error(path + ": not an auvnav replay file");
+  }
+  std::string name = kPaperLayout.name;
+  if (std::memcmp(magic, kMagic, 8) == 0) {
+    char field[kNameBytes];
+    if (!in.read(field, kNameBytes)) throw std::runtime_error(path + ": replay file cut short");
+    if (std::find(field, field + kNameBytes, '\0') == field + kNameBytes)
+      throw std::runtime_error(path + ": the replay file's layout name is not terminated");
+    name = field;
   }
   std::int32_t version = 0, width = 0;
   std::uint64_t capacity = 0, size = 0, next = 0;
   get(in, version, path), get(in, width, path), get(in, capacity, path), get(in, size, path),
       get(in, next, path);
-  require_layout(kPaperLayout.name, version, width, path);
-  if (capacity != capacity_ || size > capacity || next >= capacity) {
+  require_layout(*layout_, name, version, width, path);
+  if (capacity != capacity_)
     throw std::runtime_error(path + ": replay capacity " + std::to_string(capacity) +
                              " differs from the configured " + std::to_string(capacity_));
-  }
+  if (size > capacity || next >= capacity || (size < capacity && next != size))
+    throw std::runtime_error(path + ": the header's size " + std::to_string(size) +
+                             " and position " + std::to_string(next) + " do not fit capacity " +
+                             std::to_string(capacity) + " (a damaged replay file)");
   // Read whole and checked before anything changes: a file cut short or holding NaN leaves the
   // buffer as it was (a NaN in a resumed buffer trained a NaN policy).
   std::vector<float> obs, act, reward, next_obs, done;
@@ -135,8 +157,10 @@ void ReplayBuffer::load(const std::string& path) {
         throw std::runtime_error(path + ": row " + std::to_string(i / per) + " of " + what +
                                  " is not finite (a damaged replay file)");
   };
-  read(obs, kObs, "observations"), read(act, kAct, "actions"), read(reward, 1, "rewards"),
-      read(next_obs, kObs, "next observations"), read(done, 1, "done flags");
+  read(obs, obs_width_, "observations"), read(act, kAct, "actions"), read(reward, 1, "rewards"),
+      read(next_obs, obs_width_, "next observations"), read(done, 1, "done flags");
+  if (in.peek() != std::char_traits<char>::eof())
+    throw std::runtime_error(path + ": bytes after the last row (a damaged replay file)");
   std::copy(obs.begin(), obs.end(), obs_.begin());
   std::copy(act.begin(), act.end(), act_.begin());
   std::copy(reward.begin(), reward.end(), reward_.begin());

@@ -33,27 +33,37 @@ EndFlags end_flags(missions::EpisodeStatus status) {
   return f;
 }
 
-Environment::Environment(std::shared_ptr<const sim::Remus100> vehicle, const RewardSettings& reward)
-    : vehicle_(std::move(vehicle)), reward_(reward) {}
+Environment::Environment(std::shared_ptr<const sim::Remus100> vehicle, const RewardSettings& reward,
+                         const ObservationLayout& layout)
+    : vehicle_(std::move(vehicle)), reward_(reward), layout_(&layout) {}
 
-Observation Environment::reset(const missions::Mission& mission) {
+void Environment::start(const missions::Mission& mission) {
   mission_ = mission;
-  world_.emplace(mission_.world);
+  mission_.sonar = fit_sonar(*layout_, mission.sonar, "mission '" + mission.name + "'");
   episode_.emplace(mission_, vehicle_, *world_, 2);
   reward_.reset();
+}
+
+Observation Environment::reset(const missions::Mission& mission) {
+  world_.emplace(mission.world);
+  start(mission);
   return observe();
 }
 
 Observation Environment::reset(const missions::Mission& mission, const maps::WorldMap& world) {
-  mission_ = mission;
   world_.emplace(world);
-  episode_.emplace(mission_, vehicle_, *world_, 2);
-  reward_.reset();
+  start(mission);
   return observe();
 }
 
+const controllers::Perception& Environment::perceive() {
+  // Layouts that need a sonar also track the moving obstacles, which they find in the map.
+  return episode_->perceive(layout_->needs_sonar ? missions::Episode::MapView::kWithMap
+                                                 : missions::Episode::MapView::kNearestOnly);
+}
+
 Observation Environment::observe() {
-  return encode_observation(episode_->perceive(missions::Episode::MapView::kNearestOnly));
+  return encode_observation(*layout_, perceive());
 }
 
 EnvStep Environment::step(const Action& action) {
@@ -63,8 +73,8 @@ EnvStep Environment::step(const Action& action) {
   const missions::EpisodeSummary& s = episode_->summary();
   const EndFlags end = end_flags(s.status);
   out.status = s.status;
-  const controllers::Perception& p = episode_->perceive(missions::Episode::MapView::kNearestOnly);
-  out.observation = encode_observation(p);
+  const controllers::Perception& p = perceive();
+  out.observation = encode_observation(*layout_, p);
   out.terms = reward_(p, s.targets_reached > reached_before, end.failed);
   out.reward = out.terms.total;
   out.terminated = end.terminated;

@@ -8,14 +8,18 @@
 
 namespace auvnav::learning {
 
-CriticChoice::CriticChoice(const std::string& policy_dir) : critics_(load_critics(policy_dir)) {}
+CriticChoice::CriticChoice(const std::string& policy_dir)
+    : critics_(load_critics(policy_dir)), layout_(&policy_layout(policy_dir)) {}
 
 std::vector<float> CriticChoice::values(const Observation& observation,
                                         const std::vector<Action>& proposals) {
   torch::NoGradGuard guard;
   const long k = static_cast<long>(proposals.size());
-  const torch::Tensor s = torch::from_blob(const_cast<float*>(observation.data()),
-                                           {1, kObservationWidth}, torch::kFloat);
+  if (static_cast<int>(observation.size()) != layout_->width)
+    throw std::logic_error("CriticChoice: an observation of " + std::to_string(observation.size()) +
+                           " numbers for critics that read " + layout_->name);
+  const torch::Tensor s =
+      torch::from_blob(const_cast<float*>(observation.data()), {1, layout_->width}, torch::kFloat);
   torch::Tensor a = torch::empty({1, k, kActionWidth});
   float* ap = a.data_ptr<float>();
   for (const Action& p : proposals)

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <auvnav/learning/policies/greedy_policy.hpp>
 
@@ -29,7 +31,11 @@ GreedyPolicy::GreedyPolicy(Actor& actor) {
 }
 
 void GreedyPolicy::forward(const Observation& observation) {
-  x_ = Eigen::Map<const Eigen::VectorXf>(observation.data(), kObservationWidth);
+  const long width = weights_.front().cols();
+  if (static_cast<long>(observation.size()) != width)
+    throw std::logic_error("GreedyPolicy: an observation of " + std::to_string(observation.size()) +
+                           " numbers for an actor that reads " + std::to_string(width));
+  x_ = Eigen::Map<const Eigen::VectorXf>(observation.data(), width);
   for (std::size_t l = 0; l < weights_.size(); ++l) {
     y_.noalias() = weights_[l] * x_;
     y_ += biases_[l];

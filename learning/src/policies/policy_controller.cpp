@@ -15,22 +15,21 @@
 namespace auvnav::learning {
 namespace {
 
-// What every learned controller does: encode the observation, ask the policy for an action
-// every `repeat` steps (holding it in between, as in training), add the increments.
+// What every learned controller does: encode the observation in the policy's layout, ask the
+// policy for an action every `repeat` steps (holding it in between, as in training), add the
+// increments.
 class LearnedController : public controllers::Controller {
  public:
-  controllers::Capabilities capabilities() const override {
-    controllers::Capabilities c;
-    c.observation = true;
-    c.nearest_obstacles = 2;
-    return c;
-  }
+  controllers::Capabilities capabilities() const override { return layout_capabilities(*layout_); }
 
-  void reset(const controllers::MissionContext&) override { steps_ = 0; }
+  void reset(const controllers::MissionContext& context) override {
+    steps_ = 0;
+    require_readable_sonar(*layout_, context);
+  }
 
   sim::ActuatorCommand act(const controllers::Perception& p) override {
     // apply_action clips to [-1, 1] and zeroes non-finite actions.
-    if (steps_++ % repeat_ == 0) held_ = decide(encode_observation(p));
+    if (steps_++ % repeat_ == 0) held_ = decide(encode_observation(*layout_, p));
     return apply_action(p.vehicle->actuators, held_);
   }
 
@@ -38,6 +37,7 @@ class LearnedController : public controllers::Controller {
   virtual Action decide(const Observation& observation) = 0;
 
   int repeat_ = 1;
+  const ObservationLayout* layout_ = &kPaperLayout;
 
  private:
   long steps_ = 0;
@@ -66,6 +66,7 @@ class PolicyController final : public LearnedController {
         }()),
         options_(options) {
     repeat_ = load_action_repeat(dir);
+    layout_ = &policy_layout(dir);
     if (options_.proposals > 1) choice_.emplace(dir);
   }
 
@@ -90,9 +91,10 @@ class PolicyController final : public LearnedController {
   sim::Rng rng_;
 };
 
-// A TorchScript policy from anywhere: observation [1, 30] -> action [1, 3]. Checked when built:
-// a module that says which layout it expects must expect ours; any module must map 30 numbers
-// to 3 (a trial forward pass), so a policy of another width is refused with its sizes.
+// A TorchScript policy from anywhere: observation [1, W] -> action [1, 3]. Checked when built:
+// a module that says which layout it expects must expect one this build encodes (W is its
+// width); a module that does not is fed auvnav-paper. Any module must map W numbers to 3 (a
+// trial forward pass), so a policy of another width is refused with its sizes.
 class TorchScriptController final : public LearnedController {
  public:
   explicit TorchScriptController(const std::string& path) {
@@ -104,9 +106,10 @@ class TorchScriptController final : public LearnedController {
     }
     module_.eval();
     if (module_.hasattr("observation_layout"))
-      require_layout(module_.attr("observation_layout").toStringRef(),
-                     static_cast<int>(module_.attr("observation_version").toInt()),
-                     static_cast<int>(module_.attr("observation_width").toInt()), path);
+      layout_ = &require_layout(module_.attr("observation_layout").toStringRef(),
+                                static_cast<int>(module_.attr("observation_version").toInt()),
+                                static_cast<int>(module_.attr("observation_width").toInt()), path);
+    input_ = torch::zeros({1, layout_->width});
     if (module_.hasattr("action_repeat"))
       repeat_ = std::max<int>(1, static_cast<int>(module_.attr("action_repeat").toInt()));
     torch::Tensor out;
@@ -114,14 +117,14 @@ class TorchScriptController final : public LearnedController {
       torch::NoGradGuard guard;
       out = module_.forward({input_}).toTensor();
     } catch (const std::exception& e) {
-      throw controllers::ConfigError(
-          "model " + path + ": does not map an observation of " +
-          std::to_string(kObservationWidth) + " numbers (" + kPaperLayout.name + " v" +
-          std::to_string(kPaperLayout.version) + ") to an action: " + first_line(e.what()));
+      throw controllers::ConfigError("model " + path + ": does not map an observation of " +
+                                     std::to_string(layout_->width) + " numbers (" + layout_->name +
+                                     " v" + std::to_string(layout_->version) +
+                                     ") to an action: " + first_line(e.what()));
     }
     if (out.dim() != 2 || out.size(0) != 1 || out.size(1) != kActionWidth)
       throw controllers::ConfigError(
-          "model " + path + ": maps [1, " + std::to_string(kObservationWidth) + "] to " +
+          "model " + path + ": maps [1, " + std::to_string(layout_->width) + "] to " +
           c10::str(out.sizes()) + ", expected [1, " + std::to_string(kActionWidth) + "]");
   }
 
@@ -145,7 +148,7 @@ class TorchScriptController final : public LearnedController {
   static std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
   torch::jit::Module module_;
-  torch::Tensor input_ = torch::zeros({1, kObservationWidth});
+  torch::Tensor input_;
 };
 
 controllers::Factory policy_factory(const std::string& fallback) {
@@ -169,6 +172,23 @@ controllers::Factory policy_factory(const std::string& fallback) {
 }
 
 }  // namespace
+
+controllers::Capabilities layout_capabilities(const ObservationLayout& layout) {
+  controllers::Capabilities c;
+  c.observation = true;
+  c.nearest_obstacles = 2;
+  if (layout.needs_sonar) {
+    c.sonar = maps::SonarSpec{};
+    c.map_access = true;  // the moving obstacles a tracker reports are read from the map
+  }
+  return c;
+}
+
+void require_readable_sonar(const ObservationLayout& layout,
+                            const controllers::MissionContext& context) {
+  fit_sonar(layout, context.sonar ? std::optional<maps::SonarSpec>(*context.sonar) : std::nullopt,
+            "the vehicle's sonar");
+}
 
 std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback) {
   const std::string dir = p.text("model", fallback);

@@ -15,9 +15,9 @@ namespace {
 
 nlohmann::json policy_meta(const SacConfig& config, const nlohmann::json& provenance) {
   return {{"policy_format", kPolicyFormat},
-          {"observation_layout", kPaperLayout.name},
-          {"observation_version", kPaperLayout.version},
-          {"observation_width", kPaperLayout.width},
+          {"observation_layout", config.observation->name},
+          {"observation_version", config.observation->version},
+          {"observation_width", config.observation->width},
           {"action_width", kActionWidth},
           {"hidden", config.hidden},
           {"layers", config.layers},
@@ -120,7 +120,8 @@ EnsembleMlp load_critics(const std::string& dir) {
                              ": no such file (a policy folder without the critics; train-sac and "
                              "train-offline write them beside the actor)");
   const nlohmann::json meta = load_policy_meta(dir);
-  EnsembleMlp critics(meta.at("critics").get<int>(), kObservationWidth + kActionWidth,
+  EnsembleMlp critics(meta.at("critics").get<int>(),
+                      meta.at("observation_width").get<int>() + kActionWidth,
                       meta.at("hidden").get<int>(), meta.at("layers").get<int>(), 1);
   load_module_file(*critics, file.string(), "actor.json's hidden, layers and critics");
   freeze(*critics);
@@ -131,12 +132,19 @@ int load_action_repeat(const std::string& dir) {
   return load_policy_meta(dir).at("action_repeat").get<int>();
 }
 
+const ObservationLayout& policy_layout(const std::string& dir) {
+  const nlohmann::json meta = load_policy_meta(dir);
+  return require_layout(meta.at("observation_layout").get<std::string>(),
+                        meta.at("observation_version").get<int>(),
+                        meta.at("observation_width").get<int>(), dir + "/actor.json");
+}
+
 Actor load_actor(const std::string& dir) {
   const nlohmann::json meta = load_policy_meta(dir);
   if (meta.contains("heads"))
     throw std::runtime_error(dir + "/actor.json: a switching policy of " + meta["heads"].dump() +
                              " heads, which has no single actor; fly it with select:model=" + dir);
-  Actor actor(kObservationWidth, kActionWidth, meta.at("hidden").get<int>(),
+  Actor actor(meta.at("observation_width").get<int>(), kActionWidth, meta.at("hidden").get<int>(),
               meta.at("layers").get<int>());
   load_module_file(*actor, (fs::path(dir) / "actor.pt").string(), "actor.json's hidden and layers");
   actor->eval();

@@ -36,23 +36,28 @@ class SelectorController final : public controllers::Controller {
                                     std::to_string(repeat) + " steps, those of " +
                                     critic_dirs.front() + " every " + std::to_string(repeat_));
       choices_.emplace_back(dir);
+      if (choices_.back().layout().name != choices_.front().layout().name)
+        throw std::invalid_argument("critics of " + dir + " read " + choices_.back().layout().name +
+                                    ", those of " + critic_dirs.front() + " " +
+                                    choices_.front().layout().name);
     }
   }
 
   // What the most demanding member needs; the critics read the observation.
   controllers::Capabilities capabilities() const override {
-    controllers::Capabilities c;
-    c.observation = true;
+    controllers::Capabilities c = layout_capabilities(layout());
     for (const auto& m : members_) {
       const controllers::Capabilities mine = m->capabilities();
       c.map_access = c.map_access || mine.map_access;
       c.global_plan = c.global_plan || mine.global_plan;
       c.nearest_obstacles = std::max(c.nearest_obstacles, mine.nearest_obstacles);
+      if (!c.sonar) c.sonar = mine.sonar;
     }
     return c;
   }
 
   void reset(const controllers::MissionContext& context) override {
+    require_readable_sonar(layout(), context);
     for (auto& m : members_)
       m->reset(context);
     vehicle_ = context.vehicle;
@@ -75,7 +80,7 @@ class SelectorController final : public controllers::Controller {
       for (const sim::ActuatorCommand& c : commands_)
         proposals.push_back(
             action_between(p.vehicle->actuators, vehicle_->apply_limits(p.vehicle->actuators, c)));
-      const std::vector<float> q = values(encode_observation(p), proposals);
+      const std::vector<float> q = values(encode_observation(layout(), p), proposals);
       const auto best = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
       // The flying member keeps the vehicle unless another is worth `margin` more: two
       // controllers taking turns each undo the other's manoeuvre.
@@ -97,6 +102,8 @@ class SelectorController final : public controllers::Controller {
   }
 
  private:
+  const ObservationLayout& layout() const { return choices_.front().layout(); }
+
   // Each folder's min over its critics, averaged over the folders (e.g. checkpoints of one run,
   // whose single values differ by more than the margins between members).
   std::vector<float> values(const Observation& o, const std::vector<Action>& proposals) {

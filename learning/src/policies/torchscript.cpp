@@ -31,13 +31,13 @@ std::vector<torch::nn::Linear> linear_layers(Actor& actor) {
   return layers;
 }
 
-void register_layout(torch::jit::Module& m, int action_repeat, const nlohmann::json& provenance) {
-  m.register_attribute("observation_layout", c10::StringType::get(),
-                       std::string(kPaperLayout.name));
+void register_layout(torch::jit::Module& m, const ObservationLayout& layout, int action_repeat,
+                     const nlohmann::json& provenance) {
+  m.register_attribute("observation_layout", c10::StringType::get(), std::string(layout.name));
   m.register_attribute("observation_version", c10::IntType::get(),
-                       static_cast<int64_t>(kPaperLayout.version));
+                       static_cast<int64_t>(layout.version));
   m.register_attribute("observation_width", c10::IntType::get(),
-                       static_cast<int64_t>(kPaperLayout.width));
+                       static_cast<int64_t>(layout.width));
   m.register_attribute("action_repeat", c10::IntType::get(), static_cast<int64_t>(action_repeat));
   m.register_attribute("auvnav_metadata", c10::StringType::get(), provenance.dump());
 }
@@ -98,8 +98,8 @@ torch::Tensor per_channel(double thrust, double stern_plane, double rudder) {
 
 }  // namespace
 
-void export_torchscript(Actor& actor, int action_repeat, const nlohmann::json& provenance,
-                        const std::string& path) {
+void export_torchscript(Actor& actor, const ObservationLayout& layout, int action_repeat,
+                        const nlohmann::json& provenance, const std::string& path) {
   torch::NoGradGuard guard;
   torch::jit::Module m("AuvnavPolicy");
   const std::vector<torch::nn::Linear> layers = linear_layers(actor);
@@ -112,7 +112,7 @@ void export_torchscript(Actor& actor, int action_repeat, const nlohmann::json& p
     if (i + 1 < layers.size()) body += "    x = torch.relu(x)\n";
   }
   body += "    return torch.tanh(x[:, :" + std::to_string(actor->act_dim) + "])\n";
-  register_layout(m, action_repeat, provenance);
+  register_layout(m, layout, action_repeat, provenance);
   m.define(body);
   save_module(m, path);
 }
@@ -162,7 +162,8 @@ std::string proposals_method(torch::jit::Module& m, const Switch& sw, const std:
 }
 
 std::string values_method(torch::jit::Module& m, const std::string& dir) {
-  const std::string w = std::to_string(kObservationWidth), aw = std::to_string(kActionWidth);
+  const std::string w = std::to_string(policy_layout(dir).width);
+  const std::string aw = std::to_string(kActionWidth);
   // The critics as critic_forward runs them: the state half of the first layer once per state.
   EnsembleMlp critics = load_critics(dir);
   const std::size_t critic_layers = critics->weights().size();
@@ -191,7 +192,7 @@ std::string values_method(torch::jit::Module& m, const std::string& dir) {
   return values;
 }
 
-std::string applied_method(torch::jit::Module& m) {
+std::string applied_method(torch::jit::Module& m, const ObservationLayout& layout) {
   // The increment the vehicle would apply (apply_action, then Remus100::apply_limits, then
   // action_between), in float64 from the held command the observation encodes:
   // [(T - 4.5) / 1.5, delta_s / 30 deg, delta_r / 30 deg] (encode_observation).
@@ -205,8 +206,8 @@ std::string applied_method(torch::jit::Module& m) {
   m.register_buffer("high", per_channel(limits.thrust_max, limits.fin_max, limits.fin_max));
   return R"(def applied(self, obs: Tensor, actions: Tensor) -> Tensor:
     held = (obs[:, )" +
-         std::to_string(kObservationWidth - kActionWidth) +
-         R"(:].double() * self.held_scale + self.held_offset).unsqueeze(1)
+         std::to_string(layout.command_offset) + ":" + std::to_string(layout.command_offset + 3) +
+         R"(].double() * self.held_scale + self.held_offset).unsqueeze(1)
     a = actions.double()
     a = torch.where(torch.isfinite(a), a.clamp(-1.0, 1.0), torch.zeros_like(a))
     requested = held + a * self.action_scale
@@ -269,10 +270,11 @@ void export_switching_torchscript(const std::string& dir, const nlohmann::json& 
   const long k_heads = static_cast<long>(sw.folders.size());
   const std::string proposals = proposals_method(m, sw, dir, repeat);
   const std::string values = values_method(m, dir);
-  const std::string applied = applied_method(m);
+  const ObservationLayout& layout = policy_layout(dir);
+  const std::string applied = applied_method(m, layout);
   nlohmann::json meta = provenance;
   meta["select"] = {{"among", among_of(sw)}, {"margin", sw.margin}};
-  register_layout(m, repeat, meta);
+  register_layout(m, layout, repeat, meta);
   m.register_attribute("heads", c10::IntType::get(), static_cast<int64_t>(k_heads));
   m.register_attribute("among", c10::StringType::get(), among_of(sw));
   m.register_attribute("margin", c10::FloatType::get(), sw.margin);

@@ -5,21 +5,23 @@
 namespace auvnav::learning {
 
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
-                           const RewardSettings& reward, int action_repeat) {
+                           const RewardSettings& reward, const ObservationLayout& layout,
+                           int action_repeat) {
   return evaluate_decision(
       [&](const torch::Tensor& in, const AppliedActions&) { return actor->greedy(in); }, suite,
-      episodes, reward, action_repeat);
+      episodes, reward, layout, action_repeat);
 }
 
 EvalResult evaluate_decision(const GreedyDecision& decide, const std::string& suite, int episodes,
-                             const RewardSettings& reward, int action_repeat) {
+                             const RewardSettings& reward, const ObservationLayout& layout,
+                             int action_repeat) {
   const missions::ScenarioFamily family = missions::load_suite(suite);
   auto vehicle = std::make_shared<const sim::Remus100>();
   std::vector<std::unique_ptr<Environment>> envs;
   std::vector<Observation> obs;
   std::vector<double> returns(static_cast<std::size_t>(episodes), 0.0);
   for (int i = 0; i < episodes; ++i) {
-    envs.push_back(std::make_unique<Environment>(vehicle, reward));
+    envs.push_back(std::make_unique<Environment>(vehicle, reward, layout));
     obs.push_back(envs.back()->reset(missions::generate_mission(family, i)));
   }
   std::vector<bool> done(static_cast<std::size_t>(episodes), false);
@@ -39,7 +41,7 @@ EvalResult evaluate_decision(const GreedyDecision& decide, const std::string& su
   torch::Tensor a;
   for (int step = 0, remaining = episodes; remaining > 0; ++step) {
     if (step % action_repeat == 0) {  // every episode starts together, so decide together
-      torch::Tensor in = torch::empty({episodes, kObservationWidth});
+      torch::Tensor in = torch::empty({episodes, layout.width});
       for (int i = 0; i < episodes; ++i)
         std::copy(obs[i].begin(), obs[i].end(), in[i].data_ptr<float>());
       a = decide(in, applied).contiguous();

@@ -18,17 +18,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
+TrainOfflineConfig with_layout(TrainOfflineConfig c, const ObservationLayout& layout) {
+  c.sac.observation = &layout;
+  return c;
+}
+
 // An offline run as the trainer drives it: one update a step, from the dataset's rows.
 class OfflineTask : public TrainingTask {
  public:
   OfflineTask(const TrainOfflineConfig& c, const std::string& dataset_path, const std::string& out,
               const std::string& command_line)
-      : c_(c),
-        dataset_path_(dataset_path),
+      : dataset_path_(dataset_path),
         command_line_(command_line),
         out_(out),
         data_(load_offline_data(c, dataset_path)),
-        algorithm_(make_offline_algorithm(c.algorithm, c.sac, c.settings, c.seed,
+        c_(with_layout(c, data_.replay.layout())),
+        algorithm_(make_offline_algorithm(c.algorithm, c_.sac, c.settings, c.seed,
                                           std::max<int>(1, static_cast<int>(c.heads.size())))),
         rng_(sim::stream_seed(c.seed, sim::RngStream::kOfflineTraining)) {
     use_threads(algorithm_->model(), c.threads);
@@ -85,7 +90,7 @@ class OfflineTask : public TrainingTask {
           return model.switch_greedy(obs, &flying, c_.switch_margin, applied);
         },
         c_.validation_suite, c_.validation_episodes, reward_settings_from_json(data_.rewards),
-        c_.sac.action_repeat);
+        *c_.sac.observation, c_.sac.action_repeat);
   }
 
   void export_policy(const EvalResult& eval, double wall_seconds) override {
@@ -163,9 +168,9 @@ class OfflineTask : public TrainingTask {
     return prov;
   }
 
-  const TrainOfflineConfig& c_;
   std::string dataset_path_, command_line_, out_;
   OfflineData data_;
+  const TrainOfflineConfig c_;  // as given, the networks reading the dataset's layout
   std::unique_ptr<Algorithm> algorithm_;
   sim::Rng rng_;
   UpdateStats last_;

@@ -65,16 +65,17 @@ OfflineData load_offline_data(const TrainOfflineConfig& c, const std::string& pa
                              " transitions, fewer than one batch");
   const std::vector<bool> clonable = clonable_sources(data, c.clone_sources, path);
   const std::vector<int> head_of = head_of_sources(data, c.heads, path);
-  OfflineData out{ReplayBuffer(data.size()), std::vector<std::vector<std::size_t>>(c.heads.size()),
-                  data.size(), data.metadata.value("reward", nlohmann::json()), data.metadata};
+  OfflineData out{ReplayBuffer(data.size(), *data.layout),
+                  std::vector<std::vector<std::size_t>>(c.heads.size()), data.size(),
+                  data.metadata.value("reward", nlohmann::json()), data.metadata};
   for (std::size_t i = 0; i < data.size(); ++i) {
     const auto source = static_cast<std::size_t>(data.step_sources[i]);
     if (const int k = head_of[source]; k >= 0)
       out.head_rows[static_cast<std::size_t>(k)].push_back(i);
     const auto reward = static_cast<float>(c.dataset.reward_scale * data.rewards[i]);
-    out.replay.add(&data.observations[i * kObservationWidth], &data.actions[i * kActionWidth],
-                   reward, &data.next_observations[i * kObservationWidth], data.terminals[i] != 0,
-                   clonable[source]);
+    const std::size_t w = data.observation_width();
+    out.replay.add(&data.observations[i * w], &data.actions[i * kActionWidth], reward,
+                   &data.next_observations[i * w], data.terminals[i] != 0, clonable[source]);
   }
   for (std::size_t k = 0; k < c.heads.size(); ++k)
     if (out.head_rows[k].size() < batch)

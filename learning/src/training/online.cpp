@@ -46,7 +46,7 @@ class SacTask : public TrainingTask {
         out_(out),
         command_line_(command_line),
         sac_(c.sac, c.seed),
-        replay_(c.replay_capacity),
+        replay_(c.replay_capacity, *c.sac.observation),
         rng_(sim::stream_seed(c.seed, sim::RngStream::kOnlineTraining)),
         slots_(static_cast<std::size_t>(c.parallel_envs)) {
     use_threads(sac_.model(), c.threads);
@@ -58,7 +58,7 @@ class SacTask : public TrainingTask {
     families_.emplace_back(std::numeric_limits<long>::max(), missions::load_suite(c.suite));
     auto vehicle = std::make_shared<const sim::Remus100>();
     for (EnvSlot& slot : slots_)
-      slot.env = std::make_unique<Environment>(vehicle, c.reward);
+      slot.env = std::make_unique<Environment>(vehicle, c.reward, *c.sac.observation);
   }
 
   std::string command() const override { return "train-sac"; }
@@ -126,7 +126,7 @@ class SacTask : public TrainingTask {
 
   EvalResult evaluate() override {
     return evaluate_policy(sac_.model().policy(), c_.validation_suite, c_.validation_episodes,
-                           c_.reward, c_.sac.action_repeat);
+                           c_.reward, *c_.sac.observation, c_.sac.action_repeat);
   }
 
   void export_policy(const EvalResult& eval, double wall_seconds) override {
@@ -231,7 +231,7 @@ class SacTask : public TrainingTask {
   torch::Tensor decide() {
     const auto n = static_cast<long>(slots_.size());
     if (env_steps_ >= c_.start_steps) {
-      torch::Tensor in = torch::empty({n, kObservationWidth});
+      torch::Tensor in = torch::empty({n, c_.sac.observation->width});
       for (long i = 0; i < n; ++i)
         std::copy(slots_[static_cast<std::size_t>(i)].obs.begin(),
                   slots_[static_cast<std::size_t>(i)].obs.end(), in[i].data_ptr<float>());

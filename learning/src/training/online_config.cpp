@@ -15,7 +15,7 @@ TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverri
   check_keys(root,
              {"suite", "validation", "seed", "total_env_steps", "parallel_envs", "start_steps",
               "warmup_hold", "updates_per_step", "eval_every", "checkpoint_every",
-              "replay_capacity", "threads", "sac", "reward", "curriculum"},
+              "replay_capacity", "threads", "sac", "reward", "curriculum", "observation"},
              path, "");
   const fs::path base = fs::path(path).parent_path();
   std::string suite;
@@ -55,6 +55,15 @@ TrainSacConfig load_train_sac_config(const std::string& path, const ConfigOverri
   read_in(root, "threads", c.threads, path, 1, 256);
   if (root["sac"].IsDefined())
     c.sac = read_section_settings(root, "sac", path, SacConfig::from_json);
+  if (const YAML::Node o = root["observation"]; o.IsDefined()) {
+    std::string name;
+    read(root, "observation", name, path);
+    try {
+      c.sac.observation = &observation_layout(name, place(path, o) + ": observation");
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
   if (const YAML::Node r = root["reward"]; r.IsDefined()) c.reward = read_reward(r, path);
   // A buffer smaller than a batch, or a run that ends within its random start, trains nothing
   // and would still write a policy.

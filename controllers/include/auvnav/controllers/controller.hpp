@@ -28,6 +28,7 @@ struct MissionContext {
   const sim::Remus100* vehicle = nullptr;        // model, limits, control step
   const maps::WorldMap* map = nullptr;           // static and moving obstacles
   std::uint64_t seed = 0;  // the mission's: a controller that draws random numbers seeds from it
+  const maps::SonarSpec* sonar = nullptr;  // the sonar the vehicle carries, if any
 };
 
 // What a controller sees at each control step. Everything is measured, nothing is predicted.
@@ -36,6 +37,7 @@ struct Perception {
   Vec3 ground_velocity = Vec3::Zero();  // over ground, NED (DVL bottom lock / INS), m/s
   int target_index = 0;                 // into MissionContext::targets
   const Target* target = nullptr;
+  const Target* next_target = nullptr;  // the one after `target`; nullptr at the last
   const std::vector<maps::NearbyObstacle>* nearest = nullptr;  // nearest first
   const maps::WorldMap* map = nullptr;     // set when the controller asks for map access
   double time = 0.0;                       // s since the start of the mission
@@ -49,6 +51,9 @@ struct Capabilities {
   bool global_plan = false;   // plans through every target at reset (may take time)
   bool observation = false;   // consumes the learned-policy observation vector
   int nearest_obstacles = 2;  // how many neighbours Perception::nearest holds
+  // A sonar the controller reads: a mission that carries none is flown with this one (a mission's
+  // own sonar is kept; the controller checks it at reset).
+  std::optional<maps::SonarSpec> sonar;
 };
 
 class Controller {

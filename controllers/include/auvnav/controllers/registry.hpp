@@ -12,8 +12,8 @@
 
 // Bumped whenever Controller, Perception, MissionContext or Registry change in a way that breaks
 // binary compatibility; a plugin built against another version is refused. 3: episode_note;
-// 4: NearbyObstacle::surface.
-#define AUVNAV_CONTROLLER_INTERFACE_VERSION 4
+// 4: NearbyObstacle::surface; 5: Perception::next_target, Capabilities::sonar.
+#define AUVNAV_CONTROLLER_INTERFACE_VERSION 5
 
 namespace auvnav::controllers {
 

@@ -42,7 +42,7 @@ struct SonarSpec {
   double range_noise = 0.05;        // standard deviation of the range of a return, m
   double update_rate = 10;          // scans per second, Hz
 
-  int beam_count() const { return horizontal_beams * vertical_beams; }
+  constexpr int beam_count() const { return horizontal_beams * vertical_beams; }
 };
 
 constexpr int kMaxSonarBeams = 4096;  // horizontal x vertical

@@ -52,8 +52,11 @@ struct EpisodeSummary {
 // their own time) and the random streams, so episodes can run in parallel.
 class Episode {
  public:
+  // `fitted_sonar`: the sonar the vehicle carries when the mission carries none (a controller's
+  // Capabilities::sonar); the mission's own is kept.
   Episode(const Mission& mission, std::shared_ptr<const sim::Remus100> vehicle,
-          const maps::WorldMap& world, int nearest_obstacles = 2);
+          const maps::WorldMap& world, int nearest_obstacles = 2,
+          const std::optional<maps::SonarSpec>& fitted_sonar = std::nullopt);
 
   bool done() const { return summary_.status != EpisodeStatus::running; }
   const EpisodeSummary& summary() const { return summary_; }
@@ -65,6 +68,8 @@ class Episode {
   const std::vector<controllers::Target>& targets() const { return targets_; }
   // The sonar's latest scan (the one Perception::sonar points to), if the mission has a sonar.
   const maps::SonarScan* sonar_scan() const { return sonar_ ? &sonar_state_.last : nullptr; }
+  // The sonar the vehicle carries, if any.
+  const maps::SonarSpec* sonar_spec() const { return sonar_ ? &sonar_->spec() : nullptr; }
 
   // Whether a controller's perception holds the world map (controllers ask for it by
   // Capabilities::map_access) or only the nearest obstacles.
@@ -114,6 +119,7 @@ class StepObserver {
 struct RunOptions {
   bool record = true;             // keep every step's record
   int min_nearest_obstacles = 0;  // perceive at least this many, whatever the controller needs
+  bool map_access = false;        // perceive with the map, whatever the controller needs
   StepObserver* observer = nullptr;
 };
 

@@ -47,6 +47,10 @@ struct ScenarioFamily {
 
   // A suite of mission files (compare --missions): task k is missions[k], flown as written.
   std::vector<Mission> missions;
+  // A mix of suites (a suite file's `mix:`): task k is task k / n of mix[k % n], drawn with
+  // seed mix_seed(seed, k % n) in place of the member's own, so that a mix of the benchmark
+  // suites holds new tasks of the same families.
+  std::vector<ScenarioFamily> mix;
 };
 
 // A mission file, or task K of a suite written SUITE.yaml#K (the name a generated mission

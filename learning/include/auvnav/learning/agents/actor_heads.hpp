@@ -26,7 +26,7 @@ class ActorHeads {
  public:
   ActorHeads() = default;
   // `count` heads of the given sizes, drawn in turn from torch's generator.
-  ActorHeads(int count, int hidden, int layers);
+  ActorHeads(int count, int observation_width, int hidden, int layers);
   void add(Actor head) { heads_.push_back(std::move(head)); }
   int size() const { return static_cast<int>(heads_.size()); }
   Actor& operator[](int k) { return heads_.at(static_cast<std::size_t>(k)); }

@@ -7,10 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/mdp/observation.hpp>
+
 namespace auvnav::learning {
 
 // The networks, the optimizers and SAC's temperature, shared by every algorithm.
 struct SacConfig {
+  // What the networks read: the training config's `observation:` layout (not a network key).
+  const ObservationLayout* observation = &kPaperLayout;
   int hidden = 128, layers = 4;
   double actor_lr = 1e-4, critic_lr = 1e-4, alpha_lr = 1e-4;
   double gamma = 0.99, tau = 0.01;

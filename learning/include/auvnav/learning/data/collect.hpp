@@ -15,7 +15,8 @@ namespace auvnav::learning {
 // What collect_dataset flies and how: the controller specs as `make` takes them (each one a
 // source of the dataset), the shard of the tasks this process flies (as missions::parse_shard
 // makes it: count >= 1), the threads, whether to show a progress line on a terminal, and the
-// reward the transitions are priced with.
+// reward the transitions are priced with, the observation layout they are encoded in (a layout
+// that needs a sonar flies every mission with its fan, fit_sonar).
 struct CollectSettings {
   std::vector<std::string> controllers;
   int episodes = 100;  // tasks 0..episodes-1 of the suite, each flown by every controller
@@ -23,6 +24,7 @@ struct CollectSettings {
   int threads = 2;
   bool progress = true;
   RewardSettings reward;
+  const ObservationLayout* layout = &kPaperLayout;
 };
 
 // Flies every controller over the suite's tasks of this shard and records every step as a

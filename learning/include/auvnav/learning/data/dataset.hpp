@@ -1,6 +1,7 @@
 // Offline datasets: logged transitions in the D4RL layout, in one HDF5 file (docs/datasets.md).
 //
-//   observations (N, 30) f32, actions (N, 3) f32, rewards (N,) f32, next_observations (N, 30) f32
+//   observations (N, W) f32, actions (N, 3) f32, rewards (N,) f32, next_observations (N, W) f32
+//   (W the observation layout's width: 30 for auvnav-paper)
 //   terminals (N,) bool, timeouts (N,) bool
 //   infos/episode_id (N,) i64, infos/source (N,) i32 (an index into the source names)
 //   episodes/{id, source, task, status, success, return, first, steps}: one row per episode
@@ -33,7 +34,7 @@ struct DatasetEpisode {
   std::int64_t steps = 0;
 };
 
-// A dataset in memory, one entry (or row of 30 or 3 floats) per transition in each per-step
+// A dataset in memory, one entry (or row of W or 3 floats) per transition in each per-step
 // array; the file's layout above. Whoever fills one keeps its arrays and episodes consistent:
 // read_dataset checks a file's, the other functions here assume it.
 struct Dataset {
@@ -44,11 +45,14 @@ struct Dataset {
   std::vector<std::string> sources;  // controller names
   std::vector<DatasetEpisode> episodes;
   nlohmann::json metadata = nlohmann::json::object();
+  const ObservationLayout* layout = &kPaperLayout;  // of observations and next_observations
 
   std::size_t size() const { return rewards.size(); }
+  std::size_t observation_width() const { return static_cast<std::size_t>(layout->width); }
   // Appends episode `e` of `from` (with its transitions), renumbering its source into ours (a
   // source name new here is added). `e` must lie within `from`'s transitions.
-  // @throws std::out_of_range when e.source is not an index into from.sources.
+  // @throws std::out_of_range when e.source is not an index into from.sources;
+  // std::invalid_argument when `from` holds another observation layout.
   void append_episode(const Dataset& from, const DatasetEpisode& e);
 };
 
@@ -57,7 +61,7 @@ struct Dataset {
 void write_dataset(const std::string& path, const Dataset& data);
 
 // Reads and validates: every key present, consistent shapes, finite values, actions in [-1, 1],
-// episodes that cover the transitions in order, the observation layout this build encodes.
+// episodes that cover the transitions in order, an observation layout this build encodes.
 // @throws std::runtime_error naming the file and the key: no such file, not HDF5, a key missing
 // or of another shape or type, metadata that is not JSON, another observation layout, a status
 // number or name (metadata status_names) that is not a missions::EpisodeStatus. Statuses come
@@ -68,7 +72,8 @@ Dataset read_dataset(const std::string& path);
 // episode count and reward) are merged by episode id, giving exactly the unsharded file; files of
 // different collections are concatenated in order, episode ids renumbered after the previous.
 // `names` holds one name a part (its file), for the messages and the metadata's merged_from.
-// @throws std::runtime_error when `parts` is empty, when two parts were priced with other reward
+// @throws std::runtime_error when `parts` is empty, when two parts hold other observation layouts
+// or were priced with other reward
 // constants, or, for shards, when an episode id or a shard comes twice or a shard is missing;
 // std::invalid_argument when `names` does not hold one name a part.
 Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names);

@@ -16,7 +16,7 @@ namespace auvnav::learning {
 // Transitions drawn from a buffer, one row each: observation, action, reward, next observation
 // and whether the transition was terminal (1) or not (0).
 struct Batch {
-  torch::Tensor obs, act, reward, next_obs, done;  // [B, 30], [B, 3], [B, 1], [B, 30], [B, 1]
+  torch::Tensor obs, act, reward, next_obs, done;  // [B, W], [B, 3], [B, 1], [B, W], [B, 1]
   // [B, 1]: 1 where the actor may clone the logged action, 0 where not (offline, rows of the
   // sources that `clone_sources` leaves out); undefined: every row may be cloned.
   torch::Tensor clone;
@@ -24,11 +24,13 @@ struct Batch {
 
 class ReplayBuffer {
  public:
-  // An empty buffer of `capacity` transitions, all of its memory allocated here.
-  // @throws std::invalid_argument when capacity is 0.
-  explicit ReplayBuffer(std::size_t capacity);
+  // An empty buffer of `capacity` transitions of `layout`'s observations, all of its memory
+  // allocated here. @throws std::invalid_argument when capacity is 0.
+  explicit ReplayBuffer(std::size_t capacity, const ObservationLayout& layout = kPaperLayout);
 
-  // Copies one transition in (kObservationWidth floats at `obs` and `next_obs`, kActionWidth at
+  const ObservationLayout& layout() const { return *layout_; }
+
+  // Copies one transition in (layout().width floats at `obs` and `next_obs`, kActionWidth at
   // `act`), over the oldest once the buffer is full. `clonable` false: batches mark the row as
   // one the actor must not clone (Batch::clone).
   void add(const float* obs, const float* act, float reward, const float* next_obs, bool terminal,
@@ -45,7 +47,7 @@ class ReplayBuffer {
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return capacity_; }
 
-  // Binary file with a header (a magic word, the observation layout's version and width,
+  // Binary file with a header (a magic word, the observation layout's name, version and width,
   // capacity, size, position) and the rows held; written atomically. The clonable marks are not
   // saved (only offline training sets them, from its dataset, which it never saves): a loaded
   // buffer's rows are all clonable.
@@ -53,11 +55,14 @@ class ReplayBuffer {
   void save(const std::string& path) const;
   // Replaces the contents with a file save() wrote, into a buffer of the same capacity.
   // @throws std::runtime_error naming the file when it cannot be opened, is no replay file, is of
-  // another observation layout or capacity, or is cut short.
+  // another observation layout or capacity, or is cut short. Files of the first format (no
+  // layout name) hold auvnav-paper observations.
   void load(const std::string& path);
 
  private:
-  static constexpr int kObs = kObservationWidth, kAct = kActionWidth;
+  static constexpr int kAct = kActionWidth;
+  const ObservationLayout* layout_;
+  std::size_t obs_width_;
   // `batch` rows, the k-th the row row_of(k) chose.
   template <typename RowOf>
   Batch gather(std::size_t batch, RowOf row_of) const;

@@ -42,7 +42,7 @@ EndFlags end_flags(missions::EpisodeStatus status);
 // What one Environment::step reports: the next observation, the reward (its total and each
 // term), the end flags and the episode's status after the step.
 struct EnvStep {
-  Observation observation{};
+  Observation observation;
   double reward = 0.0;
   RewardTerms terms;
   bool terminated = false;  // success, collision, divergence: no bootstrapping past it
@@ -51,20 +51,23 @@ struct EnvStep {
 };
 
 // One vehicle flying one mission at a time as the MDP: reset starts an episode, step applies one
-// action. The observation is the nearest-obstacles view (two obstacles), as in datasets.
+// action, observed in one layout (auvnav-paper: the nearest-obstacles view, two obstacles; a
+// layout that needs a sonar flies every mission with the layout's fan, fit_sonar).
 class Environment {
  public:
   // An environment without an episode: call reset before anything else. `reward` prices every
-  // step.
+  // step, `layout` encodes every observation.
   explicit Environment(std::shared_ptr<const sim::Remus100> vehicle,
-                       const RewardSettings& reward = {});
+                       const RewardSettings& reward = {},
+                       const ObservationLayout& layout = kPaperLayout);
   // The episode points at the mission held here: an environment stays where it was built.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
 
   // Starts `mission` (copied; the world is built here unless given, and a given one is copied)
   // and returns its first observation. A mission that starts the hull in contact is over at
-  // once: the first step then reports the collision.
+  // once: the first step then reports the collision. @throws std::invalid_argument when the
+  // mission carries a sonar the layout cannot read (fit_sonar).
   Observation reset(const missions::Mission& mission);
   Observation reset(const missions::Mission& mission, const maps::WorldMap& world);
   // Adds `action` (apply_action) to the held actuator command and steps the episode once. Once
@@ -78,12 +81,16 @@ class Environment {
   // The episode in flight and its mission (after reset only).
   const missions::Episode& episode() const { return *episode_; }
   const missions::Mission& mission() const { return mission_; }
+  const ObservationLayout& layout() const { return *layout_; }
 
  private:
+  const controllers::Perception& perceive();
   Observation observe();
+  void start(const missions::Mission& mission);
 
   std::shared_ptr<const sim::Remus100> vehicle_;
   RewardFunction reward_;
+  const ObservationLayout* layout_;
   missions::Mission mission_;
   std::optional<maps::WorldMap> world_;
   std::optional<missions::Episode> episode_;

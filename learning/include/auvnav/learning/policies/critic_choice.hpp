@@ -28,9 +28,12 @@ class CriticChoice {
   // The proposal of highest value (the first of equals).
   // @throws std::invalid_argument when there is no proposal.
   Action choose(const Observation& observation, const std::vector<Action>& proposals);
+  // The observation layout the critics read (actor.json's).
+  const ObservationLayout& layout() const { return *layout_; }
 
  private:
   EnsembleMlp critics_{nullptr};
+  const ObservationLayout* layout_;
 };
 
 }  // namespace auvnav::learning

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <auvnav/controllers/registry.hpp>
+#include <auvnav/learning/mdp/observation.hpp>
 
 namespace auvnav::learning {
 
@@ -31,6 +32,14 @@ struct ShippedPolicy {
 };
 // Every shipped policy, the paper's CQL first.
 const std::vector<ShippedPolicy>& shipped_policies();
+
+// What a controller that reads `layout` asks of the episode loop: the observation, two nearest
+// obstacles, and for a layout that needs a sonar its fan and the map (for the moving obstacles).
+controllers::Capabilities layout_capabilities(const ObservationLayout& layout);
+// At reset: @throws std::invalid_argument when the vehicle carries a sonar `layout` cannot read
+// (fit_sonar).
+void require_readable_sonar(const ObservationLayout& layout,
+                            const controllers::MissionContext& context);
 
 // Parameter `model` (or `fallback`) as a policy folder, found in sim::model_candidates' order
 // (as given, $AUVNAV_MODELS, the data folder's models/). @throws controllers::ConfigError naming

@@ -55,5 +55,7 @@ nlohmann::json load_policy_meta(const std::string& dir);
 // The action repeat a shipped policy was trained with (from actor.json, load_policy_meta).
 // @throws std::runtime_error naming the file when actor.json is unreadable or the repeat < 1.
 int load_action_repeat(const std::string& dir);
+// The observation layout a policy folder's networks read (from actor.json, load_policy_meta).
+const ObservationLayout& policy_layout(const std::string& dir);
 
 }  // namespace auvnav::learning

@@ -16,8 +16,8 @@ namespace auvnav::learning {
 // carries the observation layout (observation_layout, observation_version, observation_width),
 // action_repeat and the provenance as JSON text (auvnav_metadata), as attributes that Python
 // reads too. @throws std::runtime_error naming the file when the write fails.
-void export_torchscript(Actor& actor, int action_repeat, const nlohmann::json& provenance,
-                        const std::string& path);
+void export_torchscript(Actor& actor, const ObservationLayout& layout, int action_repeat,
+                        const nlohmann::json& provenance, const std::string& path);
 
 // Whether the policy folder `dir` is a switching policy (actor.json with "heads": no single actor,
 // flown by `select` over its select.json's members).

@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include <auvnav/learning/agents/actor_heads.hpp>
+#include <auvnav/learning/mdp/observation.hpp>
 #include <auvnav/learning/mdp/reward.hpp>
 #include <auvnav/learning/nn/networks.hpp>
 
@@ -21,16 +22,19 @@ struct EvalResult {
 };
 
 // Flies the actor's greedy action over missions [0, episodes) of a suite file, each priced with
-// `reward`, with the `action_repeat` it was trained with (actor.json; >= 1). Every episode flies
-// to its end (success, contact, divergence, step limit or leg timeout); episodes >= 0.
+// `reward`, observed in `layout`, with the `action_repeat` it was trained with (actor.json; >= 1).
+// Every episode flies to its end (success, contact, divergence, step limit or leg timeout);
+// episodes >= 0.
 // @throws missions::MissionError (a std::runtime_error) naming the suite when it cannot be read.
 EvalResult evaluate_policy(Actor& actor, const std::string& suite, int episodes,
-                           const RewardSettings& reward, int action_repeat = 1);
-// The same for any batched greedy decision, observations [N, 30] to actions [N, 3] (float, one
+                           const RewardSettings& reward, const ObservationLayout& layout,
+                           int action_repeat = 1);
+// The same for any batched greedy decision, observations [N, W] to actions [N, 3] (float, one
 // row per episode, the ended ones included), given what each episode's vehicle would apply of
 // candidate actions [N, K, 3] (a switch values those).
 using GreedyDecision = std::function<torch::Tensor(const torch::Tensor&, const AppliedActions&)>;
 EvalResult evaluate_decision(const GreedyDecision& decide, const std::string& suite, int episodes,
-                             const RewardSettings& reward, int action_repeat = 1);
+                             const RewardSettings& reward, const ObservationLayout& layout,
+                             int action_repeat = 1);
 
 }  // namespace auvnav::learning
