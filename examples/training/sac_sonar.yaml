@@ -8,7 +8,7 @@ curriculum:
   - {suite: ../suites/train_open.yaml, episodes: 800}
 validation: {suite: ../suites/validation_worlds.yaml, episodes: 45}
 seed: 1
-total_env_steps: 1500000
+total_env_steps: 1000000
 parallel_envs: 16
 start_steps: 10000
 warmup_hold: 20

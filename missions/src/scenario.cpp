@@ -88,8 +88,41 @@ Vec3 point_on_legs(const Mission& m, sim::Rng& rng, double offset) {
 
 }  // namespace
 
+namespace {
+
+Mission draw_task(const ScenarioFamily& f, int index);
+
+}  // namespace
+
+// Task k as drawn from stream k of the seed; when its structures find no place (legs too short
+// for a wall clear of the targets, say), it is drawn again from a redraw stream of that seed,
+// up to kTaskRedraws times, so that every index of a suite whose settings can be met is a task.
+// A draw that succeeds the first time is never redrawn: suites' tasks stay what they were.
 Mission generate_mission(const ScenarioFamily& f, int index) {
   if (!f.missions.empty()) return f.missions.at(static_cast<std::size_t>(index));
+  if (!f.mix.empty()) return draw_task(f, index);
+  constexpr int kTaskRedraws = 20;
+  try {
+    return draw_task(f, index);
+  } catch (const MissionError& first) {
+    ScenarioFamily again = f;
+    for (int redraw = 1; redraw <= kTaskRedraws; ++redraw) {
+      again.seed =
+          sim::stream_seed(f.seed, sim::RngStream::kTaskRedraw, static_cast<std::uint64_t>(redraw));
+      try {
+        return draw_task(again, index);
+      } catch (const MissionError&) {
+        // this redraw did not fit either: the next one
+      }
+    }
+    throw MissionError({first.problems().front() + " (and in " + std::to_string(kTaskRedraws) +
+                        " redraws of the task)"});
+  }
+}
+
+namespace {
+
+Mission draw_task(const ScenarioFamily& f, int index) {
   if (!f.mix.empty()) {
     const auto n = static_cast<int>(f.mix.size());
     ScenarioFamily member = f.mix[static_cast<std::size_t>(index % n)];
@@ -161,6 +194,8 @@ Mission generate_mission(const ScenarioFamily& f, int index) {
   m.ocean.current_mean += Vec3(current * std::cos(direction), current * std::sin(direction), 0.0);
   return m;
 }
+
+}  // namespace
 
 namespace {
 

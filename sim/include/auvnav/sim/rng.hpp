@@ -39,6 +39,7 @@ enum class RngStream : std::uint64_t {
   kBoxesFamily = 0xb0e5,       // salt: the boxes family's
   kHarbourFamily = 0x4a7b,     // salt: the harbour family's
   kSeabedFamily = 0x5eabed,    // salt: the seabed family's
+  kTaskRedraw = 0x7ed7a3,      // a generated task drawn again when its structures did not fit
 };
 
 // The seed of stream `stream` (+ offset) of `seed`.
@@ -84,7 +85,10 @@ class Rng {
   void set_state(const std::string& text) {
     std::istringstream in(text);
     in >> engine_;
-    if (!in) throw std::invalid_argument("Rng::set_state: not a generator state");
+    if (!in)
+      throw std::invalid_argument(
+          "rng: not a generator state (expected the 312 numbers of an mt19937_64 and its "
+          "position)");
   }
 
  private:
