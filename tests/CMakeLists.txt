@@ -82,6 +82,21 @@ add_test(NAME cli_refuses_negative_runs
                  --benchmark --runs=-3)
 set_tests_properties(cli_refuses_negative_runs PROPERTIES
   PASS_REGULAR_EXPRESSION "--runs: Value -3 not in range 1 to 100000" LABELS cli TIMEOUT 30)
+# Dubins curves of a radius the workspace cannot hold (fig08's is 72 m across) leave straight
+# pieces with sharp corners: the leg is named not flyable at the radius, not reported as solved.
+add_test(NAME cli_plan_names_corners_sharper_than_the_turning_radius
+         COMMAND auvnav_cli plan ${PROJECT_SOURCE_DIR}/examples/missions/fig08_six_static.yaml
+                 --turning-radius 50 --out ${CMAKE_CURRENT_BINARY_DIR}/plan_wide_turns)
+set_tests_properties(cli_plan_names_corners_sharper_than_the_turning_radius PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "fig08-six-static leg 0: exact but not flyable at the 50 m turning radius \\(--turning-radius\\): [0-9]+ pieces? (is a|are) straight"
+  LABELS cli TIMEOUT 60)
+# A sweep variant's seed (replaced by seeds:), a setting given twice and a seed listed twice are
+# refused naming the file, the line, the variant and the key, before any run is written.
+add_test(NAME cli_sweep_refusals
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep_refusals.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/sweep_refusals)
+set_tests_properties(cli_sweep_refusals PROPERTIES LABELS cli TIMEOUT 60)
 
 # An outside project builds against the installed package with find_package(auvnav).
 add_test(NAME install_find_package

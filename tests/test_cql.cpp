@@ -500,6 +500,31 @@ TEST(TrainOffline, ACheckpointOfANewerFormatIsRefusedByName) {
   fs::remove_all(out);
 }
 
+// A count of state.json outside its range (an edited or damaged checkpoint) is refused naming
+// the key, not taken as the run's progress.
+TEST(TrainOffline, ACheckpointCountOutOfRangeIsRefusedByKey) {
+  const fs::path out = fs::temp_directory_path() / ("auvnav_counts_" + std::to_string(getpid()));
+  const TrainOfflineConfig c = ten_updates();
+  train_offline(c, small_dataset(), out.string(), Start::kAfresh, "test");
+  const fs::path state = out / "checkpoints" / "update-10" / "state.json";
+  const nlohmann::json good = nlohmann::json::parse(fixtures::text_of(state));
+  const auto refusal = [&](const char* key, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    j[key] = value;
+    std::ofstream(state) << j.dump();
+    return message_of(
+        [&] { train_offline(c, small_dataset(), out.string(), Start::kFromCheckpoint, "test"); });
+  };
+  const std::string updates = refusal("updates", -5);
+  EXPECT_NE(updates.find("state.json: updates -5, expected a whole number 0 to 1e15"),
+            std::string::npos)
+      << updates;
+  const std::string wall = refusal("wall_seconds", "soon");
+  EXPECT_NE(wall.find("wall_seconds \"soon\", expected a finite number >= 0"), std::string::npos)
+      << wall;
+  fs::remove_all(out);
+}
+
 // SAC-N: more than the twins train, export and load back as one ensemble.
 TEST(TrainCql, AnEnsembleOfMoreCriticsTrainsAndTravelsWithThePolicy) {
   TrainOfflineConfig c = ten_updates();

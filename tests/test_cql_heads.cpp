@@ -24,6 +24,7 @@
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "error_of.hpp"
 #include "nn/critic_pass.hpp"
 #include "offline_fixtures.hpp"
 
@@ -385,6 +386,29 @@ TEST(CqlHeads, TheShippedSwitchesFlyTheMultiTargetMission) {
     EXPECT_EQ(r.summary.targets_reached, r.summary.target_count);
     EXPECT_GT(r.summary.min_clearance, 0.0);
   }
+}
+
+// A select.json that names another count of members than actor.json's heads (edited or copied
+// from another folder) is refused naming both.
+TEST(CqlHeads, ASelectFileOfAnotherHeadCountIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("auvnav_heads_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::copy(AUVNAV_MODELS_DIR "/cql_heads", dir, fs::copy_options::recursive);
+  std::ofstream(dir / "select.json") << R"({"among": "head-0+head-1+head-1", "margin": 1})";
+  controllers::Registry registry;
+  controllers::register_builtin_controllers(registry);
+  register_learning_controllers(registry);
+  const std::string why =
+      test_support::error_of([&] { registry.create_from_spec("select:model=" + dir.string()); });
+  EXPECT_NE(why.find("select.json: among \"head-0+head-1+head-1\" names 3 members, but "
+                     "actor.json says 2 heads"),
+            std::string::npos)
+      << why;
+  std::ofstream(dir / "select.json") << R"({"among": "head-1+head-0", "margin": 1})";
+  EXPECT_EQ(
+      test_support::error_of([&] { registry.create_from_spec("select:model=" + dir.string()); }),
+      "(no error)");
+  fs::remove_all(dir);
 }
 
 }  // namespace

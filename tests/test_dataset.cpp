@@ -209,6 +209,79 @@ TEST(Dataset, RefusesMissingKeysWrongShapesNanRewardsAndOtherLayouts) {
   fs::remove(path);
 }
 
+// A file that contradicts itself (edited or assembled by hand) is refused naming the key: a
+// source named twice, a success flag against its status, a return that is not its rewards' sum,
+// an episode id given twice.
+TEST(Dataset, RefusesEpisodesThatContradictThemselves) {
+  const Dataset d = collect({"pid_apf"}, 2, {}, 1);
+  ASSERT_EQ(d.episodes.size(), 2u);
+  const std::string path = temp_file("contradicting.h5");
+  const auto refused = [&](Dataset bad, const std::string& words) {
+    write_dataset(path, bad);
+    expect_refused(path, words);
+  };
+  Dataset twice = d;
+  twice.sources = {"pid_apf", "pid_apf"};
+  refused(twice, "sources 0 and 1 are both 'pid_apf'");
+  Dataset flag = d;
+  flag.episodes[0].success = !flag.episodes[0].success;
+  refused(flag, "key 'episodes/success': episodes row 0 says");
+  Dataset sum = d;
+  sum.episodes[1].episode_return += 5;
+  refused(sum, "key 'episodes/return': episodes row 1 is");
+  Dataset ids = d;
+  ids.episodes[1].id = ids.episodes[0].id;
+  for (auto r = static_cast<std::size_t>(ids.episodes[1].first); r < ids.size(); ++r)
+    ids.episode_ids[r] = ids.episodes[0].id;
+  refused(ids, "repeats episode " + std::to_string(ids.episodes[0].id) + " of row 0");
+  fs::remove(path);
+}
+
+// Collections are deterministic: merging a file with its copy, or with another collection of
+// the same suite and seed by a common controller, would count those flights twice.
+TEST(Dataset, TheSameCollectionTwiceIsNotMerged) {
+  const Dataset a = collect({"pid_apf"}, 2, {}, 1);
+  const std::string message = test_support::error_of([&] {
+    merge_datasets({a, a}, {"a.h5", "copy.h5"});
+  });
+  EXPECT_NE(message.find("copy.h5 and a.h5 fly the same tasks of the same suite and seed with "
+                         "pid_apf"),
+            std::string::npos)
+      << message;
+  const Dataset longer = collect({"los_pid", "pid_apf"}, 3, {}, 1);
+  EXPECT_NE(test_support::error_of([&] {
+              merge_datasets({a, longer}, {"a.h5", "longer.h5"});
+            }).find("with pid_apf"),
+            std::string::npos);
+}
+
+// Metadata rewritten as a variable-length string, as h5py writes a Python str (a user editing a
+// dataset's metadata in Python), is read as auvnav's own fixed-length one.
+TEST(Dataset, MetadataAsAVariableLengthStringIsRead) {
+  const Dataset d = collect({"pid_apf"}, 1, {}, 1);
+  const std::string path = temp_file("vlen.h5");
+  write_dataset(path, d);
+  nlohmann::json meta = read_dataset(path).metadata;
+  meta["sources"] = d.sources;
+  meta["edited"] = "in Python";
+  {
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "metadata/auvnav", H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t set =
+        H5Dcreate2(f, "metadata/auvnav", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::string text = meta.dump();
+    const char* p = text.c_str();
+    H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
+    H5Dclose(set), H5Sclose(space), H5Tclose(type), H5Fclose(f);
+  }
+  EXPECT_EQ(read_dataset(path).metadata.at("edited"), "in Python");
+  fs::remove(path);
+}
+
 TEST(Dataset, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   const Dataset d = collect({"pid_apf"}, 1, {}, 1);
   const std::string path = temp_file("keep.h5");
@@ -528,7 +601,9 @@ TEST(Dataset, DatasetsOfTwoLayoutsAreNotMerged) {
     for (const char* words : {"sonar.h5", "paper.h5", "auvnav-sonar", "auvnav-paper"})
       EXPECT_NE(refused.find(words), std::string::npos) << words << " in: " << refused;
   }
-  EXPECT_NO_THROW(merge_datasets({sonar, sonar}, {"a.h5", "b.h5"}));
+  Dataset another_seed = sonar;  // as if collected with --seed 12345
+  another_seed.metadata["seed"] = 12345;
+  EXPECT_NO_THROW(merge_datasets({sonar, another_seed}, {"a.h5", "b.h5"}));
   Dataset into = paper;
   EXPECT_THROW(into.append_episode(sonar, sonar.episodes[0]), std::invalid_argument);
   EXPECT_EQ(into.size(), paper.size());

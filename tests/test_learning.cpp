@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <unistd.h>
@@ -359,6 +360,47 @@ TEST(PolicyFolder, SizesThatDoNotDescribeTheWeightsAreRefusedByField) {
       << refusal("layers", 2);
   EXPECT_EQ(refusal("layers", 3), "(no error)");
   fs::remove_all(dir);
+}
+
+// A weight changed after the folder was written is refused: a flipped bit by the checksum that
+// actor.json records, a weight that is not finite (it would fly as no increment at all) by value.
+TEST(PolicyFolder, ChangedOrNonFiniteWeightsAreRefused) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav_policy_damaged_" + std::to_string(::getpid()));
+  const SacConfig c = tiny();
+  Actor actor(kPaperObservationWidth, kActionWidth, c.hidden, c.layers);
+  save_actor(actor, c, {{"test", true}}, dir.string());
+  const nlohmann::json meta = nlohmann::json::parse(std::ifstream(dir / "actor.json"));
+  EXPECT_EQ(meta.at("checksums").at("actor.pt").get<std::string>().rfind("fnv1a64:", 0), 0u);
+  EXPECT_EQ(test_support::error_of([&] { load_actor(dir.string()); }), "(no error)");
+  std::string bytes;
+  {
+    std::ifstream in(dir / "actor.pt", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] ^= 0x01;
+  std::ofstream(dir / "actor.pt", std::ios::binary) << flipped;
+  const std::string changed = test_support::error_of([&] { load_actor(dir.string()); });
+  EXPECT_NE(changed.find("actor.pt: checksum fnv1a64:"), std::string::npos) << changed;
+  EXPECT_NE(changed.find("changed or damaged after it was written"), std::string::npos);
+  {
+    torch::NoGradGuard guard;
+    actor->parameters()[2].view(-1)[3].fill_(std::numeric_limits<float>::quiet_NaN());
+  }
+  save_actor(actor, c, {{"test", true}}, dir.string());
+  const std::string nan = test_support::error_of([&] { load_actor(dir.string()); });
+  EXPECT_NE(nan.find("actor.pt: parameter 2 holds values that are not finite"), std::string::npos)
+      << nan;
+  fs::remove_all(dir);
+}
+
+// `policy` flies the folder it is given: there is no default model to fly by surprise.
+TEST(PolicyController, PolicyNeedsAModel) {
+  controllers::Registry registry;
+  register_learning_controllers(registry);
+  const std::string why = test_support::error_of([&] { registry.create("policy", {}); });
+  EXPECT_NE(why.find("parameter 'model': expected a policy folder"), std::string::npos) << why;
 }
 
 // Rows added unclonable are marked 0 in every batch that draws them; a buffer without such rows

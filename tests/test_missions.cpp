@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <auvnav/missions/episode.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "error_of.hpp"
 #include "mission_problems.hpp"
 
 namespace auvnav::missions {
@@ -751,6 +753,181 @@ TEST(Compare, ParallelAndShardedRunsEqualTheSerialRun) {
   const auto wins = paired_wins(serial, s.controllers);
   EXPECT_EQ(wins[0][0], 0);
   EXPECT_EQ(stats[0].successes - wins[0][1], stats[1].successes - wins[1][0]);  // both succeeded
+}
+
+// Shards 0/2 and 1/2 of a comparison of 10 tasks x {pid_apf, los_pid}, written as compare writes
+// them (no flight: made-up summaries), for the merge tests to edit.
+class ShardFolders {
+ public:
+  ShardFolders()
+      : dir_(std::filesystem::temp_directory_path() /
+             ("auvnav_merge_" + std::to_string(::getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    std::filesystem::remove_all(dir_);
+    for (int k = 0; k < 2; ++k) {
+      std::vector<EpisodeRecord> records;
+      for (int task = k; task < 10; task += 2) {
+        for (const std::string& c : controllers_) {
+          EpisodeRecord r;
+          r.task = task;
+          r.controller = c;
+          r.summary.status = task % 3 ? EpisodeStatus::success : EpisodeStatus::collision;
+          r.summary.target_count = 2;
+          r.summary.targets_reached = task % 3 ? 2 : 1;
+          // No obstacle at all in task 4: an infinite clearance, which the file holds as inf.
+          r.summary.min_clearance = task == 4 ? std::numeric_limits<double>::infinity() : 1.5;
+          r.summary.path_length = 40.0 + task, r.summary.straight_line = 35.0;
+          r.summary.steps = 300 + task, r.summary.sim_time = 30.0 + 0.1 * task;
+          r.summary.controller_seconds = 0.01;
+          records.push_back(r);
+        }
+      }
+      write_comparison(shard(k), records, controllers_,
+                       {{"suite", "tiny.yaml"},
+                        {"seed", 1},
+                        {"episodes", 10},
+                        {"shard", std::to_string(k) + "/2"}});
+    }
+  }
+  ~ShardFolders() { std::filesystem::remove_all(dir_); }
+  std::string shard(int k) const { return (dir_ / ("s" + std::to_string(k))).string(); }
+  const std::vector<std::string>& controllers() const { return controllers_; }
+
+  // A copy of shard 1 with cell `column` (0-based) of line `line` (1-based) of its episodes.csv
+  // replaced by `text` (column -1: the whole line).
+  std::string edited(int line, int column, const std::string& text) const {
+    const std::filesystem::path to = dir_ / ("edit" + std::to_string(edits_++));
+    std::filesystem::copy(shard(1), to);
+    std::ifstream in(to / "episodes.csv");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);)
+      lines.push_back(l);
+    std::string& l = lines.at(static_cast<std::size_t>(line - 1));
+    if (column < 0) {
+      l = text;
+    } else {
+      std::size_t from = 0;
+      for (int c = 0; c < column; ++c)
+        from = l.find(',', from) + 1;
+      l.replace(from, l.find(',', from) - from, text);
+    }
+    std::ofstream out(to / "episodes.csv");
+    for (const std::string& x : lines)
+      out << x << '\n';
+    return to.string();
+  }
+
+  // The message of merging shard 0 with `other`.
+  std::string merge_error(const std::string& other) const {
+    std::vector<std::string> names;
+    nlohmann::json about;
+    return auvnav::test_support::error_of([&] {
+      merge_comparisons({shard(0), other}, names, about);
+    });
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::string> controllers_{"pid_apf", "los_pid"};
+  mutable int edits_ = 0;
+};
+
+TEST(Compare, MergedShardsReadBackAsWritten) {
+  const ShardFolders f;
+  std::vector<std::string> names;
+  nlohmann::json about;
+  const auto all = merge_comparisons({f.shard(1), f.shard(0)}, names, about);
+  ASSERT_EQ(all.size(), 20u);
+  EXPECT_EQ(names, f.controllers());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].task, static_cast<int>(i / 2));
+    EXPECT_EQ(all[i].controller, f.controllers()[i % 2]);
+  }
+  EXPECT_EQ(all[8].summary.min_clearance, std::numeric_limits<double>::infinity());  // task 4
+  EXPECT_EQ(all[8].summary.steps, 304);
+}
+
+// An edited row of a shard's episodes.csv (a task of another shard or beyond the comparison, a
+// controller it did not fly, a number that is not one) is refused naming the file, the line and
+// the column, and what the column holds; nothing of it reaches the merged tables.
+TEST(Compare, MergeRefusesARowItsSummaryDoesNotAllowByFileLineAndColumn) {
+  const ShardFolders f;
+  // Line 2 is task 1 of pid_apf, line 3 task 1 of los_pid, line 4 task 3 of pid_apf.
+  const auto at = [&](const std::string& dir, int line, int column, const std::string& name) {
+    return dir + "/episodes.csv:" + std::to_string(line) + ": column " + std::to_string(column) +
+           " (" + name + "): ";
+  };
+  const std::string tasks =
+      "expected a task of this comparison: 0 to 9 with task % 2 == 1 (summary.json: 10 tasks, "
+      "shard 1/2)";
+  struct Case {
+    int line, column;
+    std::string text, name, expected;
+  };
+  const std::vector<Case> cases{
+      {3, 0, "99", "task", "'99', " + tasks},
+      {3, 0, "4", "task", "'4', " + tasks},  // shard 0's
+      {3, 0, "-1", "task", "'-1', " + tasks},
+      {3, 0, "3abc", "task", "'3abc', " + tasks},
+      {3, 0, "", "task", "'', " + tasks},
+      {4, 1, "rrt_star", "controller",
+       "'rrt_star', expected one of the comparison's controllers (pid_apf, los_pid, as its "
+       "summary.json lists them)"},
+      {2, 2, "running", "status",
+       "'running', expected the status of a finished episode (success, collision, timeout, "
+       "diverged, controller_error)"},
+      {2, 3, "3", "targets_reached", "'3', expected a whole number from 0 to the row's 2 targets"},
+      {2, 4, "two", "targets", "'two', expected a whole number of targets >= 1"},
+      {2, 5, "nan", "min_clearance_m", "'nan', expected a number of metres (inf: nothing"},
+      {2, 6, "NaN", "path_length_m", "'NaN', expected a finite number of metres >= 0"},
+      {2, 6, "inf", "path_length_m", "'inf', expected a finite number of metres >= 0"},
+      {2, 7, "-3", "straight_line_m", "'-3', expected a finite number of metres >= 0"},
+      {2, 8, "x", "path_ratio", "'x', expected a finite ratio >= 0"},
+      {2, 9, "301.5", "steps", "'301.5', expected a whole number of steps >= 0"},
+      {2, 9, "99999999999", "steps", "'99999999999', expected a whole number of steps >= 0"},
+      {2, 10, "30.1s", "sim_time_s", "'30.1s', expected a finite number of seconds >= 0"},
+      {2, 11, " 5", "controller_us_per_step", "' 5', expected a finite number of microseconds"},
+      {2, 12, "nan", "controller_s", "'nan', expected a finite number of seconds >= 0"},
+  };
+  for (const Case& c : cases) {
+    const std::string dir = f.edited(c.line, c.column, c.text);
+    EXPECT_PRED_FORMAT2(testing::IsSubstring, at(dir, c.line, c.column + 1, c.name) + c.expected,
+                        f.merge_error(dir));
+  }
+  // A row cut short, one given twice, and a header that is not episodes.csv's.
+  std::string dir = f.edited(5, -1, "3,los_pid,success,2,2,1.5");
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      dir + "/episodes.csv:5: 6 fields, expected 14 (task, controller, status",
+                      f.merge_error(dir));
+  std::ifstream in(f.shard(1) + "/episodes.csv");
+  std::string header, second;
+  std::getline(in, header);
+  std::getline(in, second);
+  dir = f.edited(5, -1, second);
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      dir +
+                          "/episodes.csv:5: task 1 of pid_apf is also on line 2 (expected one "
+                          "row each)",
+                      f.merge_error(dir));
+  dir = f.edited(1, -1, "task,controller,status,steps");
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      dir +
+                          "/episodes.csv:1: expected the header of an auvnav compare "
+                          "episodes.csv (task,controller,status,targets_reached,",
+                      f.merge_error(dir));
+  // summary.json's number of tasks, which the rows are checked against, must be one.
+  dir = f.edited(2, 0, "1");  // unchanged
+  {
+    std::ifstream s(dir + "/summary.json");
+    nlohmann::json j = nlohmann::json::parse(s);
+    j["episodes"] = "10";
+    std::ofstream(dir + "/summary.json") << j.dump();
+  }
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      dir +
+                          "/summary.json: episodes: expected the number of tasks compared, a "
+                          "whole number >= 1, got \"10\"",
+                      f.merge_error(dir));
 }
 
 }  // namespace

@@ -105,6 +105,43 @@ TEST(OmplPlanner, ExpectedFailuresAreStatuses) {
   EXPECT_NE(r.status, PlanStatus::exact);
 }
 
+// With a turning radius, a piece that no valid curve of it joins (it would leave the bounds or
+// meet an obstacle) is flown as the checked straight segment: the plan counts those pieces and
+// the sharpest turn at their ends, so that a path turning sharper than the radius is not taken
+// for a flyable one.
+TEST(OmplPlanner, CurvesThatDoNotFitAreCountedAsStraightPieces) {
+  maps::WorldSpec w = wall_world();  // 60 m across
+  w.shapes.clear();
+  const maps::WorldMap world(w);
+  const auto plan = [&](double radius, double heading) {
+    OmplPlannerSettings s;
+    s.turning_radius = radius;
+    PlanRequest r{Vec3(-10, 0, 0), Vec3(10, 0, 0), 2.0, heading};
+    return make_ompl_planner(world, s)->plan(r);
+  };
+  // Along the line, and turning round first on a 10 m circle: curves throughout.
+  for (const double heading : {0.0, sim::kPi}) {
+    const PlanResult r = plan(5.0, heading);
+    ASSERT_EQ(r.status, PlanStatus::exact);
+    EXPECT_EQ(r.straight_pieces, 0) << heading;
+    EXPECT_EQ(r.sharpest_turn, 0.0) << heading;
+  }
+  // Due west as sim::wrap_angle gives it (pi, outside OMPL's [-pi, pi)) and unwrapped headings
+  // aborted the process in OMPL's SO2 distance; they are the same directions as any other.
+  for (const double heading : {sim::kPi, -sim::kPi, 1.5 * sim::kPi, -7.0, 20 * sim::kPi}) {
+    const PlanResult r = plan(5.0, heading);
+    EXPECT_EQ(r.status, PlanStatus::exact) << heading;
+    EXPECT_EQ(r.straight_pieces, 0) << heading;
+  }
+  EXPECT_EQ(plan(5.0, NAN).status, PlanStatus::invalid_request);
+  // Facing away with a 100 m circle in the 60 m box: no curve turns round, and the path starts
+  // with a half turn on the spot.
+  const PlanResult wide = plan(50.0, sim::kPi);
+  EXPECT_EQ(wide.status, PlanStatus::exact);  // it reaches the goal, clear of everything
+  EXPECT_GE(wide.straight_pieces, 1);
+  EXPECT_NEAR(wide.sharpest_turn, sim::kPi, 0.05);
+}
+
 TEST(OmplPlanner, MisuseIsRefusedByName) {
   const maps::WorldMap world(wall_world());
   OmplPlannerSettings s;

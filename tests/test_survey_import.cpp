@@ -140,6 +140,54 @@ TEST(SurveyImport, AGridWithAHoleADuplicateOrAStrayPointIsRefused) {
                       test_support::error_of([&] { octree_from_points(fine, -1.0); }));
 }
 
+// Resolutions outside a mission world's (0.01 to 10 m) are refused: 1e-9 m gave a tree of no cell
+// (every point beyond its reach); and so is a point beyond the cells an OcTree of the resolution
+// can address (2^15 either side of the origin), which OctoMap drops without a word: the first
+// such line is named with the range and how many points are outside it.
+TEST(SurveyImport, AResolutionOutOfRangeOrAPointBeyondTheTreeIsRefused) {
+  const SurveyPoints fine = read_survey_points(write_grid("range.csv", false), VerticalAxis::down);
+  for (const double r : {1e-9, 0.005, 10.5, 1e9, std::nan("")}) {
+    const std::string points = test_support::error_of([&] { octree_from_points(fine, r); });
+    EXPECT_PRED_FORMAT2(testing::IsSubstring, "m: expected 0.01 to 10 m (the range of a mission's",
+                        points);
+    EXPECT_PRED_FORMAT2(testing::IsSubstring, "expected 0.01 to 10 m",
+                        test_support::error_of([&] { octree_from_grid(fine, r, 1.0); }));
+  }
+  EXPECT_PRED_FORMAT2(testing::IsSubstring, "resolution = 1e-09 m: expected 0.01 to 10 m",
+                      test_support::error_of([&] { octree_from_points(fine, 1e-9); }));
+  EXPECT_EQ(summarize_octree(*octree_from_points(fine, 0.01)).occupied_cells, 21u * 21u);
+  EXPECT_GT(summarize_octree(*octree_from_points(fine, 10)).occupied_cells, 0u);
+
+  // At 0.25 m the tree reaches 8192 m either way: UTM eastings are far beyond it.
+  const fs::path utm = write("utm.xyz",
+                             "# easting northing depth\n"
+                             "10 20 30\n"
+                             "8191 -8192 30\n"
+                             "500000.5 20 30\n"
+                             "10 20 9000\n"
+                             "500001.5 20 30\n");
+  const SurveyPoints far = read_survey_points(utm, VerticalAxis::down);
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      utm.string() +
+                          ":4: the point (500000.5, 20, 30) m NED is outside what an OcTree of "
+                          "0.25 m cells holds: -8192 to 8192 m from the origin on each axis (3 of "
+                          "5 points are outside it; shift the survey to a local origin, or choose "
+                          "a coarser resolution, up to 10 m)",
+                      test_support::error_of([&] { octree_from_points(far, 0.25); }));
+  // At 10 m it reaches 327680 m, and still not 500000.
+  EXPECT_PRED_FORMAT2(testing::IsSubstring, ":4: the point (500000.5, 20, 30) m NED is outside",
+                      test_support::error_of([&] { octree_from_points(far, 10); }));
+  // A grid's seabed reaches `thickness` below its nodes: that too must be in the tree.
+  const fs::path deep = write("deep.xyz", "0 0 8000\n0 1 8000\n1 0 8000\n1 1 8190\n");
+  const SurveyPoints grid = read_survey_points(deep, VerticalAxis::down);
+  EXPECT_NO_THROW(octree_from_grid(grid, 0.25, 1.0));
+  EXPECT_PRED_FORMAT2(testing::IsSubstring,
+                      deep.string() +
+                          ":4: the point (1, 1, 8190) m NED, with the seabed 2 m below it, is "
+                          "outside what an OcTree of 0.25 m cells holds: -8192 to 8192 m",
+                      test_support::error_of([&] { octree_from_grid(grid, 0.25, 2.0); }));
+}
+
 // grid -> .bt -> a mission's map file: the seabed's clearance as the mission's world sees it.
 TEST(SurveyImport, AnImportedSeabedIsAMissionsMapFile) {
   const auto tree = octree_from_grid(

@@ -1,6 +1,7 @@
 #include "learning_commands.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -123,8 +124,34 @@ int run_train_offline(CLI::App& app, TrainOfflineOptions& o, const std::string& 
   return 0;
 }
 
+namespace {
+
+// Refuses an --out that would replace a file of the policy folder being exported (its actor.pt,
+// critics.pt or a head's): the module is written, the folder it came from is lost.
+void refuse_overwriting_the_folder(const std::string& model, const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(out, ec);
+  const std::string module_suffix = ".ts.pt";
+  for (const auto& entry : fs::recursive_directory_iterator(model, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool a_module =
+        name.size() >= module_suffix.size() &&
+        name.compare(name.size() - module_suffix.size(), module_suffix.size(), module_suffix) == 0;
+    if (!entry.is_regular_file() || a_module) continue;
+    if (fs::weakly_canonical(entry.path(), ec) == target)
+      throw std::runtime_error("--out " + out + ": is " + entry.path().string() +
+                               ", a file of the policy folder being exported; write the module "
+                               "elsewhere (default " +
+                               model + "/policy.ts.pt)");
+  }
+}
+
+}  // namespace
+
 int run_export(const ExportOptions& o) {
   const std::string out = o.out.empty() ? o.model + "/policy.ts.pt" : o.out;
+  refuse_overwriting_the_folder(o.model, out);
   const learning::ObservationLayout& layout = learning::policy_layout(o.model);
   if (learning::is_switching_policy(o.model)) {
     std::ifstream in(o.model + "/actor.json");

@@ -20,6 +20,8 @@
 #include <auvnav/maps/world_map.hpp>
 #include <auvnav/missions/scenario.hpp>
 
+#include "cli_checks.hpp"
+
 namespace auvnav::apps {
 
 using sim::Vec3;
@@ -43,9 +45,11 @@ void add_map_commands(CLI::App& app, MapOptions& o) {
       ->required();
   import->add_option("--out", o.out, "OctoMap file: .bt (binary occupancy) or .ot (full tree)")
       ->required();
-  import->add_option("--resolution", o.resolution, "Cell size, m")
+  import
+      ->add_option("--resolution", o.resolution,
+                   "Cell size, m (0.01 to 10, as a mission's world.resolution)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(maps::kMinMapResolution, maps::kMaxMapResolution));
   import->add_flag("--up", o.up, "z is elevation (positive up), not depth (NED, the default)");
   import->add_flag("--grid", o.grid,
                    "The points are a bathymetry grid (one depth a node of an even x-y lattice): "

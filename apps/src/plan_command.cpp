@@ -58,6 +58,32 @@ void add_plan_command(CLI::App& app, PlanOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(4);
+  out << v;
+  return out.str();
+}
+
+// Why a leg planned with curves of `radius` is not flyable at it: its straight pieces.
+std::string sharp_corners(const planners::PlanResult& r, double radius, const maps::WorldMap& w) {
+  const Vec3 size = w.bounds().max - w.bounds().min;
+  std::string why =
+      " but not flyable at the " + number(radius) +
+      " m turning radius (--turning-radius): " + std::to_string(r.straight_pieces) +
+      (r.straight_pieces == 1 ? " piece is a straight segment" : " pieces are straight segments") +
+      ", turning up to " + number(r.sharpest_turn * 180 / sim::kPi) +
+      " deg at once, where no curve of the radius stays inside the " + number(size.x()) + " x " +
+      number(size.y()) + " m workspace clear of obstacles";
+  if (2 * radius > std::min(size.x(), size.y()))
+    why += "; its turning circle, " + number(2 * radius) + " m across, is wider than the workspace";
+  return why;
+}
+
+}  // namespace
+
 int run_plan_command(const PlanOptions& o) {
   std::filesystem::create_directories(o.out);
   if (o.benchmark) {
@@ -104,14 +130,19 @@ int run_plan_command(const PlanOptions& o) {
       const Vec3 b = m.targets[i].target.position;
       const planners::PlanResult r = planner->plan({a, b, o.time, heading});
       heading = r.end_heading;
+      // A path with straight pieces where no curve of the radius fitted reaches the goal but turns
+      // sharper than the vehicle can there: not the plan asked for.
+      const std::string status =
+          std::string(planners::to_string(r.status)) +
+          (r.straight_pieces > 0 ? sharp_corners(r, o.turning_radius, world) : std::string());
       std::printf(
           "%s leg %zu: %s, %.1f m (%.2f x straight, %.1f m before simplifying), min clearance %.2f "
           "m, "
           "first solution %.1f ms, planning %.1f ms, simplifying %.1f ms\n",
-          m.name.c_str(), i, planners::to_string(r.status), r.length, r.length / (b - a).norm(),
-          r.raw_length, r.min_clearance, 1e3 * r.first_solution_time, 1e3 * r.planning_time,
+          m.name.c_str(), i, status.c_str(), r.length, r.length / (b - a).norm(), r.raw_length,
+          r.min_clearance, 1e3 * r.first_solution_time, 1e3 * r.planning_time,
           1e3 * r.simplify_time);
-      if (!r.ok()) ++failures;
+      if (!r.ok() || r.straight_pieces > 0) ++failures;
       for (std::size_t k = 0; k < r.waypoints.size(); ++k) {
         csv << i << ',' << k << ',' << r.waypoints[k].x() << ',' << r.waypoints[k].y() << ','
             << r.waypoints[k].z() << '\n';

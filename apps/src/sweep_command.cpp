@@ -78,6 +78,34 @@ void set_dotted(YAML::Node config, const std::string& key, const YAML::Node& val
   path.back()[parts.back()] = YAML::Clone(value);
 }
 
+// A variant's `set` keys, each of which must be one the run keeps: not `seed` (the sweep gives
+// every run its seed from `seeds:`, over whatever a variant sets), not a key twice or a key and a
+// key inside it (`sac` and `sac.actor_lr`: the later would replace the earlier), no empty part.
+void check_set_keys(const std::string& file, const std::string& variant, const YAML::Node& set) {
+  std::vector<std::pair<std::string, YAML::Node>> seen;
+  for (const auto& kv : set) {
+    const std::string key = kv.first.Scalar();
+    const std::string at = "variants: '" + variant + "': set: " + key + ": ";
+    if (key.empty() || key.front() == '.' || key.back() == '.' ||
+        key.find("..") != std::string::npos)
+      fail(file, kv.first, at + "expected a key of the training config (dotted: sac.actor_lr)");
+    if (key == "seed" || key.rfind("seed.", 0) == 0)
+      fail(file, kv.first,
+           at + "the sweep gives each run its seed from seeds:, which would replace this one "
+                "(list the seeds in seeds: instead)");
+    for (const auto& [other, node] : seen) {
+      const auto inside = [](const std::string& a, const std::string& b) {
+        return a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '.';
+      };
+      if (key == other || inside(key, other) || inside(other, key))
+        fail(file, kv.first,
+             at + "also set as " + other + " on line " + std::to_string(node.Mark().line + 1) +
+                 " (expected each setting once: the later would replace the earlier)");
+    }
+    seen.emplace_back(key, kv.first);
+  }
+}
+
 Sweep load_sweep(const std::string& file) {
   YAML::Node root;
   try {
@@ -117,6 +145,10 @@ Sweep load_sweep(const std::string& file) {
   YAML::Node seeds = root["seeds"];
   if (!seeds || !seeds.IsSequence() || seeds.size() == 0)
     throw std::runtime_error(file + ": seeds: expected a list of seeds, e.g. [1, 2, 3]");
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (seeds[i].Scalar() == seeds[j].Scalar())
+        fail(file, seeds[i], "seeds: " + seeds[i].Scalar() + " given twice (expected each once)");
   YAML::Node variants = root["variants"];
   if (!variants) variants.push_back(YAML::Load("{name: base}"));
   if (!variants.IsSequence()) fail(file, variants, "variants: expected a list of {name, set}");
@@ -144,6 +176,7 @@ Sweep load_sweep(const std::string& file) {
       make_paths_absolute(r.config, config_path.parent_path());
       if (v["set"]) {
         if (!v["set"].IsMap()) fail(file, v["set"], "set: expected {key: value, ...}");
+        check_set_keys(file, variant, v["set"]);
         for (const auto& kv : v["set"])
           set_dotted(r.config, kv.first.as<std::string>(), kv.second);
       }

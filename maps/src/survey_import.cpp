@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include <auvnav/maps/survey_import.hpp>
@@ -33,10 +34,61 @@ std::optional<Vec3> parse_point(std::string text) {
   return Vec3(v[0], v[1], v[2]);
 }
 
+std::string text_of(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
 void check_positive(double value, const char* what) {
   if (!(value > 0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string(what) + " = " + std::to_string(value) +
+    throw std::invalid_argument(std::string(what) + " = " + text_of(value) +
                                 ": expected a positive, finite number of metres");
+}
+
+// The resolutions a mission's world may have, so that the file is one a mission can load (and
+// cells of a micrometre are no survey's).
+void check_resolution(double resolution) {
+  if (!(resolution >= kMinMapResolution && resolution <= kMaxMapResolution))
+    throw std::invalid_argument("resolution = " + text_of(resolution) + " m: expected " +
+                                text_of(kMinMapResolution) + " to " + text_of(kMaxMapResolution) +
+                                " m (the range of a mission's world.resolution)");
+}
+
+// An OcTree's keys reach 2^(depth - 1) cells either side of the origin on each axis; updateNode
+// drops a point beyond them without a word, so a survey with one is refused, naming the first
+// (and, with `below` > 0, the seabed that far below each point too).
+void check_within_tree(const SurveyPoints& s, const octomap::OcTree& tree, double below) {
+  const auto outside = [&](const Vec3& p) {
+    octomap::OcTreeKey key;
+    for (const double z : {p.z(), p.z() + below})
+      if (!tree.coordToKeyChecked(
+              octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                               static_cast<float>(z)),
+              key))
+        return true;
+    return false;
+  };
+  std::size_t first = s.points.size(), count = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (!outside(s.points[i])) continue;
+    if (count++ == 0) first = i;
+  }
+  if (count == 0) return;
+  const double reach =
+      tree.getResolution() * std::ldexp(1.0, static_cast<int>(tree.getTreeDepth()) - 1);
+  const Vec3& p = s.points[first];
+  throw std::runtime_error(
+      where(s, s.lines[first]) + "the point (" + text_of(p.x()) + ", " + text_of(p.y()) + ", " +
+      text_of(p.z()) + ") m NED" +
+      (below > 0 ? ", with the seabed " + text_of(below) + " m below it," : std::string()) +
+      " is outside what an OcTree of " + text_of(tree.getResolution()) + " m cells holds: -" +
+      text_of(reach) + " to " + text_of(reach) + " m from the origin on each axis (" +
+      std::to_string(count) + " of " + std::to_string(s.points.size()) +
+      " points are outside it; shift the survey to a local origin, or choose a coarser "
+      "resolution, up to " +
+      text_of(kMaxMapResolution) + " m)");
 }
 
 // The evenly spaced values a grid's coordinate takes, from the points' values.
@@ -105,8 +157,9 @@ SurveyPoints read_survey_points(const std::filesystem::path& file, VerticalAxis 
 }
 
 std::unique_ptr<octomap::OcTree> octree_from_points(const SurveyPoints& survey, double resolution) {
-  check_positive(resolution, "resolution");
+  check_resolution(resolution);
   auto tree = std::make_unique<octomap::OcTree>(resolution);
+  check_within_tree(survey, *tree, 0.0);
   for (const Vec3& p : survey.points)
     tree->updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                       static_cast<float>(p.z())),
@@ -117,8 +170,10 @@ std::unique_ptr<octomap::OcTree> octree_from_points(const SurveyPoints& survey, 
 
 std::unique_ptr<octomap::OcTree> octree_from_grid(const SurveyPoints& survey, double resolution,
                                                   double thickness) {
-  check_positive(resolution, "resolution");
+  check_resolution(resolution);
   check_positive(thickness, "thickness");
+  auto tree = std::make_unique<octomap::OcTree>(resolution);
+  check_within_tree(survey, *tree, thickness);
   const Axis ax = lattice_axis(survey, 0, "x");
   const Axis ay = lattice_axis(survey, 1, "y");
   std::vector<int> line_of(static_cast<std::size_t>(ax.count) * ay.count, 0);
@@ -157,7 +212,6 @@ std::unique_ptr<octomap::OcTree> octree_from_grid(const SurveyPoints& survey, do
     return (1 - tx) * ((1 - ty) * d(i, j) + ty * d(i, j + 1)) +
            tx * ((1 - ty) * d(i + 1, j) + ty * d(i + 1, j + 1));
   };
-  auto tree = std::make_unique<octomap::OcTree>(resolution);
   const auto key_of = [&](double x, double y, double z) {
     return tree->coordToKey(
         octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,10 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
+
+#include <climits>
 
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/parallel.hpp>
@@ -96,46 +101,152 @@ std::string csv_cell(std::string text) {
   return text;
 }
 
+// episodes.csv's columns, as write_comparison writes them; files of older versions lack the last.
+const std::vector<std::string>& episode_columns() {
+  static const std::vector<std::string> columns{
+      "task",         "controller",      "status",        "targets_reached",
+      "targets",      "min_clearance_m", "path_length_m", "straight_line_m",
+      "path_ratio",   "steps",           "sim_time_s",    "controller_us_per_step",
+      "controller_s", "controller_note"};
+  return columns;
+}
+
+std::string joined(const std::vector<std::string>& names, std::size_t count, const char* sep) {
+  std::string out;
+  for (std::size_t k = 0; k < count; ++k)
+    out += (k ? sep : "") + names[k];
+  return out;
+}
+
+// One row of an episodes.csv, its cells checked and converted with messages that name the file,
+// the line and the column, and say what the column holds.
+class CsvRow {
+ public:
+  CsvRow(const std::string& path, int line, const std::string& text) : where_(path + ":") {
+    where_ += std::to_string(line) + ": ";
+    std::size_t from = 0;
+    for (std::size_t comma; (comma = text.find(',', from)) != std::string::npos; from = comma + 1)
+      cells_.push_back(text.substr(from, comma - from));
+    cells_.push_back(text.substr(from));
+  }
+  std::size_t size() const { return cells_.size(); }
+  const std::string& text(std::size_t k) const { return cells_[k]; }
+
+  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(where_ + what); }
+  [[noreturn]] void fail(std::size_t k, const std::string& what) const {
+    fail("column " + std::to_string(k + 1) + " (" + episode_columns()[k] + "): " + what);
+  }
+
+  // A whole number in [lo, hi].
+  int integer(std::size_t k, long long lo, long long hi, const std::string& expected) const {
+    const std::string& t = cells_[k];
+    long long v = 0;
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || error != std::errc() || end != t.data() + t.size() || v < lo || v > hi)
+      fail(k, "'" + t + "', expected " + expected);
+    return static_cast<int>(v);
+  }
+  // A decimal number (as write_comparison writes them, "inf" included) in [lo, hi]; never NaN.
+  double number(std::size_t k, double lo, double hi, const std::string& expected) const {
+    const std::string& t = cells_[k];
+    char* end = nullptr;
+    const double v = t.empty() || std::isspace(static_cast<unsigned char>(t[0]))
+                         ? std::nan("")
+                         : std::strtod(t.c_str(), &end);
+    if (end != t.c_str() + t.size() || !(v >= lo && v <= hi))
+      fail(k, "'" + t + "', expected " + expected);
+    return v;
+  }
+
+ private:
+  std::string where_;
+  std::vector<std::string> cells_;
+};
+
+std::string shard_words(const Shard& s) {
+  return s.count > 1 ? " with task % " + std::to_string(s.count) + " == " + std::to_string(s.index)
+                     : "";
+}
+
 }  // namespace
 
-std::vector<EpisodeRecord> read_episodes_csv(const std::string& path) {
+std::vector<EpisodeRecord> read_episodes_csv(const std::string& path,
+                                             const EpisodesExpected& expected) {
   std::ifstream in(path);
   if (!in)
     throw std::runtime_error(path + ": cannot open (expected episodes.csv of auvnav compare)");
+  const std::vector<std::string>& columns = episode_columns();
+  const std::string header = joined(columns, columns.size(), ",");
+  const std::string older = joined(columns, columns.size() - 1, ",");  // no controller_note
   std::string line;
   std::getline(in, line);
-  if (line.rfind("task,controller,status,", 0) != 0)
-    throw std::runtime_error(path + ":1: not the header of an auvnav compare episodes.csv");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != header && line != older)
+    throw std::runtime_error(path + ":1: expected the header of an auvnav compare episodes.csv (" +
+                             header + "), got '" + line + "'");
+  const std::size_t fields = line == header ? columns.size() : columns.size() - 1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double max = std::numeric_limits<double>::max();
+  const std::string metres = "a finite number of metres >= 0";
+  const std::string seconds = "a finite number of seconds >= 0";
+  const std::string tasks =
+      expected.episodes > 0
+          ? "a task of this comparison: 0 to " + std::to_string(expected.episodes - 1) +
+                shard_words(expected.shard) +
+                " (summary.json: " + std::to_string(expected.episodes) + " tasks" +
+                (expected.shard.count > 1 ? ", shard " + std::to_string(expected.shard.index) +
+                                                "/" + std::to_string(expected.shard.count)
+                                          : std::string()) +
+                ")"
+          : "a task index, a whole number >= 0";
+  std::string statuses;  // a finished episode's: never "running"
+  for (const std::string& name : episode_status_names())
+    if (name != to_string(EpisodeStatus::running))
+      statuses += (statuses.empty() ? "" : ", ") + name;
   std::vector<EpisodeRecord> out;
+  std::map<std::pair<int, std::string>, int> line_of;  // (task, controller) -> its line
   for (int n = 2; std::getline(in, line); ++n) {
-    std::vector<std::string> f;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');)
-      f.push_back(cell);
-    try {
-      // The last, the controller's note, may be empty (older files have no such column).
-      if (f.size() != 13 && f.size() != 14) throw std::invalid_argument("expected 14 fields");
-      EpisodeRecord r;
-      r.task = std::stoi(f[0]);
-      r.controller = f[1];
-      EpisodeSummary& s = r.summary;
-      const std::optional<EpisodeStatus> status = episode_status_from_string(f[2]);
-      if (!status) throw std::invalid_argument("unknown status '" + f[2] + "'");
-      s.status = *status;
-      s.targets_reached = std::stoi(f[3]);
-      s.target_count = std::stoi(f[4]);
-      s.min_clearance = std::stod(f[5]);
-      s.path_length = std::stod(f[6]);
-      s.straight_line = std::stod(f[7]);
-      s.steps = std::stoi(f[9]);
-      s.sim_time = std::stod(f[10]);
-      s.controller_seconds = std::stod(f[12]);
-      if (f.size() == 14) s.controller_note = f[13];
-      out.push_back(r);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + e.what());
-    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const CsvRow row(path, n, line);
+    if (row.size() != fields)
+      row.fail(std::to_string(row.size()) + (row.size() == 1 ? " field" : " fields") +
+               ", expected " + std::to_string(fields) + " (" + joined(columns, fields, ", ") + ")");
+    EpisodeRecord r;
+    r.task = row.integer(0, 0, expected.episodes > 0 ? expected.episodes - 1 : INT_MAX, tasks);
+    if (expected.shard.count > 1 && r.task % expected.shard.count != expected.shard.index)
+      row.fail(0, "'" + row.text(0) + "', expected " + tasks);
+    r.controller = row.text(1);
+    if (!expected.controllers.empty() &&
+        std::find(expected.controllers.begin(), expected.controllers.end(), r.controller) ==
+            expected.controllers.end())
+      row.fail(1, "'" + r.controller + "', expected one of the comparison's controllers (" +
+                      joined(expected.controllers, expected.controllers.size(), ", ") +
+                      ", as its summary.json lists them)");
+    if (!line_of.emplace(std::make_pair(r.task, r.controller), n).second)
+      row.fail("task " + std::to_string(r.task) + " of " + r.controller + " is also on line " +
+               std::to_string(line_of[{r.task, r.controller}]) + " (expected one row each)");
+    EpisodeSummary& s = r.summary;
+    const std::optional<EpisodeStatus> status = episode_status_from_string(row.text(2));
+    if (!status || *status == EpisodeStatus::running)
+      row.fail(
+          2, "'" + row.text(2) + "', expected the status of a finished episode (" + statuses + ")");
+    s.status = *status;
+    s.target_count = row.integer(4, 1, INT_MAX, "a whole number of targets >= 1");
+    s.targets_reached = row.integer(
+        3, 0, s.target_count,
+        "a whole number from 0 to the row's " + std::to_string(s.target_count) + " targets");
+    s.min_clearance = row.number(5, -max, kInf, "a number of metres (inf: nothing in the world)");
+    s.path_length = row.number(6, 0, max, metres);
+    s.straight_line = row.number(7, 0, max, metres);
+    row.number(8, 0, max, "a finite ratio >= 0");  // path_ratio: recomputed from the two above
+    s.steps = row.integer(9, 0, INT_MAX, "a whole number of steps >= 0");
+    s.sim_time = row.number(10, 0, max, seconds);
+    row.number(11, 0, max, "a finite number of microseconds >= 0");  // recomputed from the next
+    s.controller_seconds = row.number(12, 0, max, seconds);
+    if (fields == columns.size()) s.controller_note = row.text(13);
+    out.push_back(r);
   }
+  if (in.bad()) throw std::runtime_error(path + ": reading failed");
   return out;
 }
 
@@ -179,29 +290,43 @@ std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dir
     std::ifstream in(summary);
     if (!in) throw std::runtime_error(summary + ": cannot open (expected auvnav compare results)");
     nlohmann::json j;
-    std::vector<std::string> names;
+    EpisodesExpected expected;  // what its episodes.csv may hold, by its summary.json
     try {
       j = nlohmann::json::parse(in);
       for (const auto& c : j.at("controllers"))
-        names.push_back(c.at("controller").get<std::string>());
+        expected.controllers.push_back(c.at("controller").get<std::string>());
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(summary + ": not a compare summary (" + e.what() + ")");
     }
+    const nlohmann::json episodes = j.value("episodes", nlohmann::json());
+    if (!episodes.is_number_integer() || episodes.get<long long>() < 1 ||
+        episodes.get<long long>() > INT_MAX)
+      throw std::runtime_error(summary + ": episodes: expected the number of tasks compared, a " +
+                               "whole number >= 1, got " + episodes.dump());
+    expected.episodes = episodes.get<int>();
+    const nlohmann::json shard_json = j.value("shard", nlohmann::json("merged"));
+    const std::string shard = shard_json.is_string() ? shard_json.get<std::string>() : "";
+    if (shard.find('/') != std::string::npos)
+      expected.shard = parse_shard(shard, summary + ": shard");
+    else if (shard != "merged")
+      throw std::runtime_error(summary + ": shard: expected K/N (of --shard) or \"merged\", got " +
+                               shard_json.dump());
     if (controllers.empty()) {
-      controllers = names;
+      controllers = expected.controllers;
       about = j;
       about.erase("controllers");
-    } else if (names != controllers) {
+    } else if (expected.controllers != controllers) {
       throw std::runtime_error(summary + ": other controllers than " + dirs.front());
     } else if (j.value("suite", "") != about.value("suite", "") ||
-               j.value("seed", nlohmann::json()) != about.value("seed", nlohmann::json())) {
-      throw std::runtime_error(summary + ": another suite or seed than " + dirs.front());
+               j.value("seed", nlohmann::json()) != about.value("seed", nlohmann::json()) ||
+               episodes != about["episodes"]) {
+      throw std::runtime_error(summary + ": another suite, seed or number of tasks than " +
+                               dirs.front());
     }
-    const std::string shard = j.value("shard", "");
     if (shard.find('/') != std::string::npos && !shards.emplace(shard, dir).second)
       throw std::runtime_error(dir + ": shard " + shard + " is also in " + shards[shard]);
     for (EpisodeRecord& r :
-         read_episodes_csv((std::filesystem::path(dir) / "episodes.csv").string())) {
+         read_episodes_csv((std::filesystem::path(dir) / "episodes.csv").string(), expected)) {
       if (!seen.emplace(std::make_pair(r.task, r.controller), dir).second)
         throw std::runtime_error(dir + ": task " + std::to_string(r.task) + " of " + r.controller +
                                  " is also in " + seen[{r.task, r.controller}]);
@@ -337,9 +462,7 @@ void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& 
   std::filesystem::create_directories(dir);
   std::ostringstream ep;
   ep.precision(17);  // every double round-trips: merged shards give exactly one run's tables
-  ep << "task,controller,status,targets_reached,targets,min_clearance_m,path_length_m,straight_"
-        "line_m,"
-        "path_ratio,steps,sim_time_s,controller_us_per_step,controller_s,controller_note\n";
+  ep << joined(episode_columns(), episode_columns().size(), ",") << '\n';
   for (const EpisodeRecord& r : records) {
     const EpisodeSummary& s = r.summary;
     ep << r.task << ',' << r.controller << ',' << to_string(s.status) << ',' << s.targets_reached

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -90,7 +91,8 @@ class OmplPlanner final : public Planner {
   PlanResult plan(const PlanRequest& r) override {
     PlanResult out;
     const double radius = planning_radius(s_.safety_margin);
-    if (!(r.time_budget > 0) || !r.start.allFinite() || !r.goal.allFinite()) {
+    if (!(r.time_budget > 0) || !r.start.allFinite() || !r.goal.allFinite() ||
+        !std::isfinite(r.start_heading)) {
       out.status = PlanStatus::invalid_request;
       return out;
     }
@@ -179,7 +181,8 @@ class OmplPlanner final : public Planner {
   // valid curve reaches (no longer than that stretch plus a turning circle: the vehicle may
   // first have to turn around); then curves from corner to corner, each corner passed along the
   // bisector of its segments. A curve that is not valid is split at its segment's midpoint, up to
-  // four times; what is still not valid is flown as the straight segment the plan checked.
+  // four times; what is still not valid is flown as the straight segment the plan checked, and
+  // counted in straight_pieces (the status stays exact: the path reaches the goal, clear).
   PlanResult plan_curves(const PlanRequest& r, PlanResult out) const {
     std::vector<Vec3> pts;
     double planning = 0, simplifying = 0;
@@ -213,7 +216,7 @@ class OmplPlanner final : public Planner {
     }
     for (std::size_t k = 1; k < corners.size(); ++k) {
       if ((corners[k].position - at.position).norm() < 1e-9) continue;  // reached already
-      fly_to(*curves, at, corners[k], 0, out.waypoints);
+      fly_to(*curves, at, corners[k], 0, out);
       at = corners[k];
     }
     out.end_heading = corners.back().heading;
@@ -252,18 +255,29 @@ class OmplPlanner final : public Planner {
   }
 
   // Appends the curve from a to b, or those of its halves (split at the segment's midpoint, up
-  // to four times), or b itself: the straight segment, as the plan checked it.
+  // to four times), or b itself: the straight segment, as the plan checked it, counted in
+  // `out.straight_pieces` with its turns at a and b in `out.sharpest_turn`.
   void fly_to(const ob::SpaceInformation& curves, const Pose& a, const Pose& b, int depth,
-              std::vector<Vec3>& points) const {
-    if (curve_to(curves, a, b, 1e18, points)) return;
+              PlanResult& out) const {
+    if (curve_to(curves, a, b, 1e18, out.waypoints)) return;
     if (depth < 4 && (b.position - a.position).norm() > 2.0) {
       const Vec3 d = b.position - a.position;
       const Pose mid{a.position + 0.5 * d, std::atan2(d.y(), d.x()), 0.5 * (a.along + b.along)};
-      fly_to(curves, a, mid, depth + 1, points);
-      fly_to(curves, mid, b, depth + 1, points);
+      fly_to(curves, a, mid, depth + 1, out);
+      fly_to(curves, mid, b, depth + 1, out);
       return;
     }
-    points.push_back(b.position);
+    out.waypoints.push_back(b.position);
+    ++out.straight_pieces;
+    const Vec3 d = b.position - a.position;
+    const auto turn = [](double from, double to) {
+      return std::abs(std::remainder(to - from, 2 * sim::kPi));
+    };
+    if (std::hypot(d.x(), d.y()) > 1e-9) {
+      const double along = std::atan2(d.y(), d.x());
+      out.sharpest_turn =
+          std::max({out.sharpest_turn, turn(a.heading, along), turn(along, b.heading)});
+    }
   }
 
   // Appends the points (a metre apart) of the Dubins curve from a to b if it is valid and no

@@ -47,11 +47,17 @@ inline Vec3 dubins_position(const ob::State* s) {
   return {plan_view(s)->getX(), plan_view(s)->getY(),
           c->as<ob::RealVectorStateSpace::StateType>(1)->values[0]};
 }
+// OMPL's SO2 holds [-pi, pi) and asserts (aborting the process) on an angle outside it, where
+// headings come as (-pi, pi] (sim::wrap_angle: due west is pi) or unwrapped (a mission's 270 deg).
+inline double so2_angle(double yaw) {
+  const double a = std::remainder(yaw, 2 * sim::kPi);
+  return a >= sim::kPi ? a - 2 * sim::kPi : a;
+}
 inline void set_dubins(ob::State* s, const Vec3& p, double yaw) {
   auto* c = s->as<ob::CompoundState>();
   auto* se2 = c->as<ob::SE2StateSpace::StateType>(0);
   se2->setXY(p.x(), p.y());
-  se2->setYaw(yaw);
+  se2->setYaw(so2_angle(yaw));
   c->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = p.z();
 }
 

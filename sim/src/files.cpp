@@ -1,4 +1,5 @@
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -31,6 +32,23 @@ void check_input_file(const std::filesystem::path& path, const std::string& what
   if (!ec && size > max_bytes)
     throw std::runtime_error(path.string() + ": " + std::to_string(size) + " bytes, more than " +
                              std::to_string(max_bytes) + " for " + what);
+}
+
+std::string file_checksum(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open to check its checksum");
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64-bit offset basis and prime
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 1099511628211ull;
+    }
+    if (!in) break;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {

@@ -74,6 +74,21 @@ if "$auvnav" compare-merge "$work/s0cut" "$work/s1" --out "$work/cut" 2> "$work/
   echo "a shard with a missing episode was merged"; exit 1
 fi
 grep -q "7 episodes, where 4 tasks x 2 controllers were flown" "$work/cut.err"
+# An edited row of a shard (a task beyond the comparison or of the other shard, a controller not
+# compared, a number that is not one) is refused naming the file, the line and the column.
+edit_refused() {  # NAME SED_SCRIPT EXPECTED
+  rm -rf "$work/$1" && cp -r "$work/s1" "$work/$1" && sed -i "$2" "$work/$1/episodes.csv"
+  if "$auvnav" compare-merge "$work/s0" "$work/$1" --out "$work/$1_merged" 2> "$work/$1.err"; then
+    echo "a shard with an edited row ($1) was merged"; exit 1
+  fi
+  grep -Fq -- "$work/$1/episodes.csv:$3" "$work/$1.err" || { echo "$1:"; cat "$work/$1.err"; exit 1; }
+  test ! -e "$work/$1_merged"
+}
+edit_refused task99 '3s/^[0-9]*,/99,/' "3: column 1 (task): '99', expected a task of this comparison: 0 to 3 with task % 2 == 1 (summary.json: 4 tasks, shard 1/2)"
+edit_refused task0 '3s/^[0-9]*,/0,/' "3: column 1 (task): '0', expected a task of this comparison"
+edit_refused controller '2s/,pid_apf,/,rrt,/' "2: column 2 (controller): 'rrt', expected one of the comparison's controllers (pid_apf, los_pid, as its summary.json lists them)"
+edit_refused nan '2s/^\(\([^,]*,\)\{6\}\)[^,]*/\1nan/' "2: column 7 (path_length_m): 'nan', expected a finite number of metres >= 0"
+edit_refused steps '2s/^\(\([^,]*,\)\{9\}\)[^,]*/\1many/' "2: column 10 (steps): 'many', expected a whole number of steps >= 0"
 # A controller's episode note (select's decisions per member) has a column of its own, kept by a
 # merge.
 select="select:model=$models/offline_select"

@@ -2,7 +2,8 @@
 # auvnav map build and map info on wall_window_sonar.yaml: the wall as an OctoMap file (.bt and
 # .ot), its resolution, cells and bounds checked against the mission's numbers; a cut file, a text
 # file, a missing file and a wrong extension refused by name. auvnav map import of a bathymetry
-# grid the script writes (elevation up, CSV), its cells against the grid's; a bad line named.
+# grid the script writes (elevation up, CSV), its cells against the grid's; a bad line, a
+# resolution out of range and a point beyond the tree's reach named.
 set -eu
 AUVNAV=$1 MISSION=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -119,4 +120,23 @@ fi
 grep -Fq "$OUT/bad.xyz:2: expected three numbers" "$OUT/err" ||
   { echo "the error does not name bad.xyz:2:"; cat "$OUT/err"; exit 1; }
 test ! -e "$OUT/bad.bt"
+# A resolution outside a mission world's (0.01 to 10 m) is refused naming the option and the range
+# (1e-9 m wrote a tree of no cell); a point beyond what the tree's cells reach (a UTM easting),
+# which OctoMap drops without a word, is refused naming its line, the reach and the count.
+printf "0 0 5\n" > "$OUT/one.xyz"
+for bad in 1e-9 0.001 11 nan; do
+  if "$AUVNAV" map import "$OUT/one.xyz" --resolution "$bad" --out "$OUT/res.bt" > /dev/null 2> "$OUT/err"; then
+    echo "map import accepted --resolution $bad"; exit 1
+  fi
+  grep -Fq -- "--resolution: Value $bad not in range 0.01 to 10" "$OUT/err" ||
+    { echo "the error does not name --resolution $bad and its range:"; cat "$OUT/err"; exit 1; }
+done
+test ! -e "$OUT/res.bt"
+printf "easting,northing,depth\n10,20,30\n500000.5,4000000,30\n500001.5,4000000,30\n" > "$OUT/utm.csv"
+if "$AUVNAV" map import "$OUT/utm.csv" --out "$OUT/utm.bt" > /dev/null 2> "$OUT/err"; then
+  echo "map import accepted points beyond the tree"; exit 1
+fi
+grep -Fq "$OUT/utm.csv:3: the point (500000.5, 4000000, 30) m NED is outside what an OcTree of 0.25 m cells holds: -8192 to 8192 m from the origin on each axis (2 of 3 points are outside it" "$OUT/err" ||
+  { echo "the error does not name utm.csv:3: and the tree's reach:"; cat "$OUT/err"; exit 1; }
+test ! -e "$OUT/utm.bt"
 echo "map build/import/info: checked"

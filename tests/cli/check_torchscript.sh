@@ -46,3 +46,43 @@ assert a.shape == (5, 3) and float(a.abs().max()) <= 1.0, a
 json.loads(m.auvnav_metadata)
 print("torch.jit.load runs the exported policy:", tuple(a.shape))
 PY
+# An --out that is a file of the folder being exported is refused, the folder left as it was.
+cp "$OUT/sac/policy/actor.pt" "$OUT/actor.before"
+if "$AUVNAV" export "$OUT/sac/policy" --out "$OUT/sac/policy/actor.pt" 2> "$OUT/over.txt"; then
+  echo "export replaced the folder's actor.pt"; exit 1
+fi
+grep -q "a file of the policy folder being exported" "$OUT/over.txt"
+cmp "$OUT/actor.before" "$OUT/sac/policy/actor.pt"
+# Module attributes out of their range are refused by name: a decision held 0 steps, a NaN margin.
+# (TorchScript compiles a class from its source file, so the script is written out first.)
+cat > "$OUT/attributes.py" <<'PY'
+import sys
+import torch
+out = sys.argv[1]
+m = torch.jit.load(f"{out}/exported.pt")
+m.action_repeat = 0
+m.save(f"{out}/repeat0.pt")
+class WithMargin(torch.nn.Module):
+    def __init__(self, inner: torch.nn.Module, margin: float):
+        super().__init__()
+        self.inner = inner
+        self.margin = margin
+        self.observation_layout = "auvnav-paper"
+        self.observation_version = 1
+        self.observation_width = 30
+    def forward(self, obs):
+        return self.inner(obs)
+torch.jit.script(WithMargin(torch.jit.load(f"{out}/exported.pt"), float("nan"))).save(
+    f"{out}/margin_nan.pt")
+PY
+/usr/bin/python3 "$OUT/attributes.py" "$OUT"
+for bad in repeat0:"action_repeat 0, expected a whole number 1 to 1000" \
+           margin_nan:"margin nan, expected a finite number"; do
+  name=${bad%%:*} words=${bad#*:}
+  sed "s#^controller:.*#controller: {name: torchscript, parameters: {model: $OUT/$name.pt}}#" \
+    "$MISSION" > "$OUT/$name.yaml"
+  if "$AUVNAV" run "$OUT/$name.yaml" --out "$OUT/$name" 2> "$OUT/$name.txt"; then
+    echo "a module with $name was accepted"; exit 1
+  fi
+  grep -q "$words" "$OUT/$name.txt" || { cat "$OUT/$name.txt"; exit 1; }
+done

@@ -158,6 +158,11 @@ void load_module_file(torch::nn::Module& module, const std::string& path,
           ", this configuration's is " +
           (i < built.size() ? c10::str(c10::IntArrayRef(built[i])) : "absent") + " (" + sizes +
           " must be those it was written with)");
+  // A NaN weight flies as a NaN action, which the episode reads as no increment at all.
+  for (std::size_t i = 0; i < loaded.size(); ++i)
+    if (!torch::isfinite(loaded[i]).all().item<bool>())
+      throw std::runtime_error(path + ": parameter " + std::to_string(i) +
+                               " holds values that are not finite (a damaged or diverged network)");
 }
 
 torch::Tensor normal_noise(long rows, long cols, sim::Rng& rng) {

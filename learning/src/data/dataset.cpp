@@ -127,8 +127,20 @@ class Reader {
     if (!has(key)) throw std::runtime_error(path_ + ": missing key '" + key + "'");
     Handle set(H5Dopen2(file_, key.c_str(), H5P_DEFAULT), H5Dclose);
     Handle stored(H5Dget_type(set), H5Tclose);
-    if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) > 0)
-      throw std::runtime_error(path_ + ": key '" + key + "' is not a fixed-length string");
+    Handle space(H5Dget_space(set), H5Sclose);
+    if (H5Tget_class(stored) != H5T_STRING || H5Sget_simple_extent_npoints(space) != 1)
+      throw std::runtime_error(path_ + ": key '" + key + "' is not one string");
+    if (H5Tis_variable_str(stored) > 0) {  // as h5py writes a Python str
+      Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_size(type, H5T_VARIABLE);
+      H5Tset_cset(type, H5Tget_cset(stored));
+      char* p = nullptr;
+      if (H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0 || p == nullptr)
+        throw std::runtime_error(path_ + ": cannot read key '" + key + "'");
+      std::string s(p);
+      H5free_memory(p);
+      return s;
+    }
     std::string s(H5Tget_size(stored), '\0');
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type, s.size());
@@ -167,16 +179,38 @@ void require_finite(const std::string& path, const std::string& key, const std::
 
 // Each transition's infos/source and infos/episode_id are its episode's: the offline trainer
 // indexes per-source tables by the former.
+// Each episode's rows carry its id and source, its return is the sum of its rewards, it is a
+// success exactly when its status says so, and no id comes twice: a file edited or assembled by
+// hand that contradicts itself is refused before it trains.
 void require_rows_match_episodes(const std::string& path, const Dataset& d) {
-  for (const DatasetEpisode& e : d.episodes)
-    for (std::int64_t row = e.first; row < e.first + e.steps; ++row) {
-      const auto r = static_cast<std::size_t>(row);
-      if (d.step_sources[r] != e.source || d.episode_ids[r] != e.id)
+  std::map<std::int64_t, std::size_t> row_of_id;
+  for (std::size_t i = 0; i < d.episodes.size(); ++i) {
+    const DatasetEpisode& e = d.episodes[i];
+    const std::string row = "episodes row " + std::to_string(i);
+    if (auto [at, fresh] = row_of_id.emplace(e.id, i); !fresh)
+      throw std::runtime_error(path + ": key 'episodes/id': " + row + " repeats episode " +
+                               std::to_string(e.id) + " of row " + std::to_string(at->second));
+    const bool succeeded = e.status == static_cast<std::int32_t>(missions::EpisodeStatus::success);
+    if (e.success != succeeded)
+      throw std::runtime_error(path + ": key 'episodes/success': " + row + " says " +
+                               (e.success ? "1" : "0") + " but its status is " +
+                               missions::to_string(static_cast<missions::EpisodeStatus>(e.status)));
+    double sum = 0, size = 0;
+    for (std::int64_t r = e.first; r < e.first + e.steps; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      if (d.step_sources[k] != e.source || d.episode_ids[k] != e.id)
         throw std::runtime_error(path + ": key 'infos/source' or 'infos/episode_id' row " +
-                                 std::to_string(row) + " is not its episode's (episode " +
+                                 std::to_string(r) + " is not its episode's (episode " +
                                  std::to_string(e.id) + ", source " + std::to_string(e.source) +
                                  ")");
+      sum += d.rewards[k], size += std::abs(d.rewards[k]);
     }
+    // The rewards are stored as float32, the return as the double sum of the unrounded ones.
+    if (std::abs(sum - e.episode_return) > 1e-3 + 1e-6 * size)
+      throw std::runtime_error(path + ": key 'episodes/return': " + row + " is " +
+                               std::to_string(e.episode_return) + ", its rewards sum to " +
+                               std::to_string(sum));
+  }
 }
 
 // What each number of the file's episodes/status means, as EpisodeStatus's number: the file's
@@ -378,6 +412,12 @@ Dataset read_dataset(const std::string& path) {
                                meta.at("observation_version").get<int>(),
                                meta.at("observation_width").get<int>(), path);
     d.sources = meta.at("sources").get<std::vector<std::string>>();
+    for (std::size_t i = 0; i < d.sources.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (d.sources[i] == d.sources[j])
+          throw std::runtime_error(path + ": metadata/auvnav: sources " + std::to_string(j) +
+                                   " and " + std::to_string(i) + " are both '" + d.sources[i] +
+                                   "' (each source is named once)");
     statuses = status_numbers(meta, path);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": metadata/auvnav: " + e.what());

@@ -8,6 +8,23 @@
 
 namespace auvnav::learning {
 
+namespace {
+
+// A controller that both collections flew over the same suite and seed (their common tasks are
+// the same flights), or "" when none did. Files without a suite (assembled by hand) share none.
+std::string shared_flights(const Dataset& a, const Dataset& b) {
+  const nlohmann::json &ma = a.metadata, &mb = b.metadata;
+  if (!ma.contains("suite") || ma.value("suite", "") != mb.value("suite", "") ||
+      ma.value("seed", nlohmann::json()) != mb.value("seed", nlohmann::json()))
+    return "";
+  for (const auto& c : ma.value("controllers", nlohmann::json::array()))
+    for (const auto& d : mb.value("controllers", nlohmann::json::array()))
+      if (c == d) return c.get<std::string>();
+  return "";
+}
+
+}  // namespace
+
 Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std::string>& names) {
   if (parts.empty()) throw std::runtime_error("merge: no datasets given");
   if (names.size() != parts.size())
@@ -78,6 +95,16 @@ Dataset merge_datasets(const std::vector<Dataset>& parts, const std::vector<std:
       out.append_episode(*where.first, *where.second);
     return out;
   }
+  // Collections are deterministic: two files of the same suite and seed that share a controller
+  // (a copy, one file given twice, or a longer run of the same collection) hold the same flights
+  // of their common tasks, which would count twice.
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (std::size_t q = 0; q < p; ++q)
+      if (const std::string shared = shared_flights(parts[p], parts[q]); !shared.empty())
+        throw std::runtime_error("merge: " + names[p] + " and " + names[q] +
+                                 " fly the same tasks of the same suite and seed with " + shared +
+                                 ": those flights would count twice; collect another seed or "
+                                 "other controllers");
   std::int64_t offset = 0;
   nlohmann::json collections = nlohmann::json::array();
   for (const Dataset& d : parts) {

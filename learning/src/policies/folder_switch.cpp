@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <auvnav/learning/policies/policy_folder.hpp>
+
 namespace auvnav::learning {
 
 std::vector<std::string> split_members(const std::string& among) {
@@ -34,6 +36,15 @@ FolderSwitch folder_switch(const std::string& dir) {
   if (!(s.margin >= 0 && s.margin <= kMaxSwitchMargin))
     throw controllers::ConfigError(file.string() + ": margin " + nlohmann::json(s.margin).dump() +
                                    ": expected a number in [0, 1e9], as the margin parameter");
+  // A trained switch names its heads: a file that names another count was edited or mixed up.
+  if (std::filesystem::exists(std::filesystem::path(dir) / "actor.json")) {
+    const nlohmann::json meta = load_policy_meta(dir);
+    const std::size_t members = split_members(s.among).size();
+    if (meta.contains("heads") && meta.at("heads").get<std::size_t>() != members)
+      throw controllers::ConfigError(file.string() + ": among \"" + s.among + "\" names " +
+                                     std::to_string(members) + " members, but actor.json says " +
+                                     meta.at("heads").dump() + " heads");
+  }
   return s;
 }
 

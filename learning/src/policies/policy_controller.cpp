@@ -110,8 +110,19 @@ class TorchScriptController final : public LearnedController {
                                 static_cast<int>(module_.attr("observation_version").toInt()),
                                 static_cast<int>(module_.attr("observation_width").toInt()), path);
     input_ = torch::zeros({1, layout_->width});
-    if (module_.hasattr("action_repeat"))
-      repeat_ = std::max<int>(1, static_cast<int>(module_.attr("action_repeat").toInt()));
+    if (module_.hasattr("action_repeat")) {
+      const c10::IValue r = module_.attr("action_repeat");
+      if (!r.isInt() || r.toInt() < 1 || r.toInt() > 1000)
+        throw controllers::ConfigError("model " + path + ": attribute action_repeat " +
+                                       c10::str(r) + ", expected a whole number 1 to 1000");
+      repeat_ = static_cast<int>(r.toInt());
+    }
+    if (module_.hasattr("margin")) {
+      const c10::IValue m = module_.attr("margin");
+      if (!m.isDouble() || !(m.toDouble() >= 0) || !std::isfinite(m.toDouble()))
+        throw controllers::ConfigError("model " + path + ": attribute margin " + c10::str(m) +
+                                       ", expected a finite number >= 0");
+    }
     torch::Tensor out;
     try {
       torch::NoGradGuard guard;
@@ -192,6 +203,10 @@ void require_readable_sonar(const ObservationLayout& layout,
 
 std::string resolve_policy_folder(const controllers::Parameters& p, const std::string& fallback) {
   const std::string dir = p.text("model", fallback);
+  if (dir.empty())
+    throw controllers::ConfigError(
+        "parameter 'model': expected a policy folder (actor.json and actor.pt) written by auvnav "
+        "train-sac, train-offline or export, or a shipped model's name (models/README.md)");
   std::string looked;
   for (const std::filesystem::path& place : sim::model_candidates(dir)) {
     if (std::filesystem::exists(place / "actor.json")) return place.string();
@@ -228,8 +243,8 @@ void register_learning_controllers(controllers::Registry& registry) {
     registry.add(s.name, std::string(s.description) + " (" + folder + ")",
                  s.switching ? selector_factory(folder) : policy_factory(folder));
   }
-  registry.add("policy", "any trained actor folder (parameter model)",
-               policy_factory("models/sac"));
+  registry.add("policy", "any trained actor folder (parameter model, required)",
+               policy_factory(""));
   registry.add("torchscript",
                "a TorchScript policy from anywhere, observation -> action in [-1, 1]^3 "
                "(parameter model: the .pt file)",

@@ -39,6 +39,24 @@ void upgrade(nlohmann::json& meta, const std::string& file) {
   }
 }
 
+// The file's checksum against actor.json's, when actor.json records one (folders written before
+// 2026-12-24 do not).
+void verify_checksum(const nlohmann::json& meta, const fs::path& file) {
+  const std::string name = file.filename().string();
+  if (!meta.contains("checksums") || !meta["checksums"].contains(name)) return;
+  const std::string recorded = meta["checksums"][name].get<std::string>();
+  const std::string actual = sim::file_checksum(file);
+  if (actual != recorded)
+    throw std::runtime_error(file.string() + ": checksum " + actual +
+                             ", where actor.json records " + recorded +
+                             " (the file was changed or damaged after it was written)");
+}
+
+// Records `file`'s checksum in the actor.json beside it.
+void record_checksum(nlohmann::json& meta, const fs::path& file) {
+  meta["checksums"][file.filename().string()] = sim::file_checksum(file);
+}
+
 // A count of actor.json: a whole number in [lo, hi] (2.5 was flown as 2, heads -1 as a switch).
 void require_count(const nlohmann::json& meta, const char* key, long lo, long hi,
                    const std::string& file) {
@@ -75,6 +93,11 @@ nlohmann::json load_policy_meta(const std::string& dir) {
     require_count(meta, "critics", 1, 64, file);
     require_count(meta, "action_repeat", 1, 1000, file);
     if (meta.contains("heads")) require_count(meta, "heads", 2, 64, file);
+    if (meta.contains("checksums"))
+      for (const auto& [name, sum] : meta.at("checksums").items())
+        if (!sum.is_string())
+          throw std::runtime_error(file + ": checksums." + name + " " + sum.dump() +
+                                   ", expected a string such as \"fnv1a64:...\"");
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file + ": " + e.what());
   }
@@ -85,8 +108,9 @@ void save_actor(Actor& actor, const SacConfig& config, const nlohmann::json& pro
                 const std::string& dir) {
   fs::create_directories(dir);
   save_module_file(*actor, (fs::path(dir) / "actor.pt").string());
-  sim::write_file_atomically(fs::path(dir) / "actor.json",
-                             policy_meta(config, provenance).dump(2) + "\n");
+  nlohmann::json meta = policy_meta(config, provenance);
+  record_checksum(meta, fs::path(dir) / "actor.pt");
+  sim::write_file_atomically(fs::path(dir) / "actor.json", meta.dump(2) + "\n");
 }
 
 void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critics,
@@ -102,6 +126,7 @@ void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critic
   }
   save_critics(critics, dir);
   nlohmann::json meta = policy_meta(config, provenance);
+  record_checksum(meta, fs::path(dir) / "critics.pt");
   meta["heads"] = heads.size();
   sim::write_file_atomically(fs::path(dir) / "select.json",
                              nlohmann::json{{"among", among}, {"margin", margin}}.dump() + "\n");
@@ -110,7 +135,13 @@ void save_switching_policy(const std::vector<Actor*>& heads, EnsembleMlp& critic
 
 void save_critics(EnsembleMlp& critics, const std::string& dir) {
   fs::create_directories(dir);
-  save_module_file(*critics, (fs::path(dir) / "critics.pt").string());
+  const fs::path file = fs::path(dir) / "critics.pt";
+  save_module_file(*critics, file.string());
+  const fs::path json = fs::path(dir) / "actor.json";
+  if (!fs::exists(json)) return;
+  nlohmann::json meta = nlohmann::json::parse(std::ifstream(json));
+  record_checksum(meta, file);
+  sim::write_file_atomically(json, meta.dump(2) + "\n");
 }
 
 EnsembleMlp load_critics(const std::string& dir) {
@@ -120,6 +151,7 @@ EnsembleMlp load_critics(const std::string& dir) {
                              ": no such file (a policy folder without the critics; train-sac and "
                              "train-offline write them beside the actor)");
   const nlohmann::json meta = load_policy_meta(dir);
+  verify_checksum(meta, file);
   EnsembleMlp critics(meta.at("critics").get<int>(),
                       meta.at("observation_width").get<int>() + kActionWidth,
                       meta.at("hidden").get<int>(), meta.at("layers").get<int>(), 1);
@@ -146,6 +178,7 @@ Actor load_actor(const std::string& dir) {
                              " heads, which has no single actor; fly it with select:model=" + dir);
   Actor actor(meta.at("observation_width").get<int>(), kActionWidth, meta.at("hidden").get<int>(),
               meta.at("layers").get<int>());
+  verify_checksum(meta, fs::path(dir) / "actor.pt");
   load_module_file(*actor, (fs::path(dir) / "actor.pt").string(), "actor.json's hidden and layers");
   actor->eval();
   return actor;

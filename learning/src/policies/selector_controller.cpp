@@ -141,16 +141,19 @@ controllers::Factory selector_factory(const std::string& default_model) {
     const std::string dir = resolve_policy_folder(p, default_model);
     // The folder's own list is read only when `among` does not replace it; paths in it are
     // relative to the folder, as the folder travels with them.
+    // (Read through text() so that the unknown-parameter message lists them.)
     const bool own_list = !p.has("among");
+    const std::string given_among = p.text("among", "");
     // An explicit `among` replaces the folder's switch, its margin too.
     const FolderSwitch own_switch = own_list ? folder_switch(dir) : FolderSwitch{};
-    const std::string among = own_list ? own_switch.among : p.text("among", "");
+    const std::string among = own_list ? own_switch.among : given_among;
     const double margin = p.number_in("margin", own_switch.margin, 0.0, kMaxSwitchMargin);
     // The model folder's own critics, unless `critics` names others (checked here, as the
     // loader's message would name the model folder).
     const bool other_critics = p.has("critics");
+    const std::string given_critics = p.text("critics", "");
     const std::vector<std::string> critic_dirs =
-        other_critics ? split_members(p.text("critics", "")) : std::vector{dir};
+        other_critics ? split_members(given_critics) : std::vector{dir};
     p.require_all_used();
     if (other_critics) {
       for (const std::string& c : critic_dirs)

@@ -131,7 +131,7 @@ class OfflineTask : public TrainingTask {
     require_same({{"algorithm", trained}}, "algorithm", c_.algorithm,
                  "the algorithm must be the one it was trained with");
     algorithm_->load(dir.string());
-    algorithm_->set_updates(state.at("updates").get<long>());
+    algorithm_->set_updates(state_count(state, "updates"));
     rng_.set_state(state.at("rng"));
   }
 

@@ -172,12 +172,12 @@ class SacTask : public TrainingTask {
 
   void load(const fs::path& dir, const nlohmann::json& st) override {
     sac_.load(dir.string());
-    sac_.set_updates(st.at("updates").get<long>());
+    sac_.set_updates(state_count(st, "updates"));
     replay_.load((dir / "replay.bin").string());
-    env_steps_ = st.at("env_steps");
-    episodes_ = st.at("episodes");
-    next_mission_ = st.at("next_mission");
-    update_debt_ = st.at("update_debt");
+    env_steps_ = state_count(st, "env_steps");
+    episodes_ = state_count(st, "episodes");
+    next_mission_ = state_count(st, "next_mission");
+    update_debt_ = state_amount(st, "update_debt");
     rng_.set_state(st.at("rng"));
     for (double x : st.at("recent_returns"))
       recent_returns_.push_back(x);

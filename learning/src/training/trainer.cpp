@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -56,6 +57,24 @@ void append_row(const fs::path& file, const CsvRow& row) {
   if (fresh) f << row.header() << "\n";
   f << row.text() << "\n";
   if (!f) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+long state_count(const nlohmann::json& state, const char* key) {
+  const nlohmann::json& v = state.at(key);
+  const double x = v.is_number() ? v.get<double>() : std::nan("");
+  if (!(x >= 0 && x <= 1e15) || x != std::floor(x))
+    throw std::runtime_error(std::string(key) + " " + v.dump() +
+                             ", expected a whole number 0 to 1e15 (a damaged checkpoint)");
+  return v.get<long>();
+}
+
+double state_amount(const nlohmann::json& state, const char* key) {
+  const nlohmann::json& v = state.at(key);
+  const double x = v.is_number() ? v.get<double>() : std::nan("");
+  if (!(x >= 0) || !std::isfinite(x))
+    throw std::runtime_error(std::string(key) + " " + v.dump() +
+                             ", expected a finite number >= 0 (a damaged checkpoint)");
+  return x;
 }
 
 nlohmann::json run_provenance(const EvalResult& eval, double wall_seconds) {
@@ -208,10 +227,10 @@ struct Run {
                                  ", this auvnav reads formats 1 to " +
                                  std::to_string(kCheckpointFormat));
       task.load(dir, state);
-      previous_wall = state.at("wall_seconds").get<double>();
+      previous_wall = state_amount(state, "wall_seconds");
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error((dir / "state.json").string() + ": " + e.what());
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {
       throw std::runtime_error((dir / "state.json").string() + ": " + e.what());
     }
     for (const char* log : {"train.csv", "eval.csv"})

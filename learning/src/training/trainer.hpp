@@ -69,6 +69,13 @@ class TrainingTask {
 // the evaluation it was exported after. Each task adds what it trained on.
 nlohmann::json run_provenance(const EvalResult& eval, double wall_seconds);
 
+// A count of a checkpoint's state.json (updates, env_steps, episodes): a whole number from 0 to
+// 1e15. @throws std::runtime_error naming the key and the value otherwise.
+long state_count(const nlohmann::json& state, const char* key);
+// A number of state.json that must be finite and at least 0 (wall_seconds, update_debt).
+// @throws std::runtime_error naming the key and the value otherwise.
+double state_amount(const nlohmann::json& state, const char* key);
+
 struct TrainingSchedule {
   long log_every = 1000, eval_every = 10000, checkpoint_every = 10000;
 };

@@ -32,8 +32,16 @@ struct SurveyPoints {
 //         file that cannot be read or one without a point.
 SurveyPoints read_survey_points(const std::filesystem::path& file, VerticalAxis z);
 
+// The resolutions an imported map may have: those of a mission's world.resolution, whose map
+// files must have the world's resolution (docs/mission-format.md).
+inline constexpr double kMinMapResolution = 0.01;  // m
+inline constexpr double kMaxMapResolution = 10.0;  // m
+
 // Every point's cell occupied (OctoMap's updateNode), at `resolution` m.
-// @throws std::invalid_argument for a resolution that is not positive and finite.
+// @throws std::invalid_argument for a resolution outside kMinMapResolution to kMaxMapResolution;
+//         std::runtime_error "FILE:LINE: ..." naming the first point outside the cells the OcTree
+//         can address at that resolution (2^15 cells either side of the origin on each axis,
+//         +-8192 m at 0.25 m), with how many are: OctoMap would drop them without a word.
 std::unique_ptr<octomap::OcTree> octree_from_points(const SurveyPoints& survey, double resolution);
 
 // The points as a bathymetry grid: one depth a node, the nodes evenly spaced in x and in y and
@@ -41,8 +49,10 @@ std::unique_ptr<octomap::OcTree> octree_from_points(const SurveyPoints& survey, 
 // cells from the seabed down to `thickness` m below it is occupied, so the seabed is solid at
 // any resolution finer than the grid's spacing.
 // @throws std::runtime_error naming the file and line of a point off the lattice or a node given
-//         twice, or the first node missing; std::invalid_argument for a resolution or thickness
-//         that is not positive and finite.
+//         twice, or the first node missing, or the first node that lies, or whose seabed
+//         `thickness` m below it lies, outside the OcTree's cells (as octree_from_points);
+//         std::invalid_argument for a resolution out of range (as octree_from_points) or a
+//         thickness that is not positive and finite.
 std::unique_ptr<octomap::OcTree> octree_from_grid(const SurveyPoints& survey, double resolution,
                                                   double thickness);
 

@@ -79,11 +79,24 @@ std::string ompl_benchmark_log(const std::vector<EpisodeRecord>& records,
 void write_comparison(const std::string& dir, const std::vector<EpisodeRecord>& records,
                       const std::vector<std::string>& controllers, const nlohmann::json& about);
 
-// Reads back an episodes.csv of write_comparison (throws naming the file and line).
-std::vector<EpisodeRecord> read_episodes_csv(const std::string& path);
+// What the rows of one results folder's episodes.csv may hold, as its summary.json says.
+struct EpisodesExpected {
+  std::vector<std::string> controllers;  // empty: any name
+  int episodes = 0;                      // tasks 0..episodes-1; 0: any task >= 0
+  Shard shard;                           // and only those with task % count == index
+};
+
+// Reads back an episodes.csv of write_comparison: the header, a row per (task, controller) once,
+// each cell of its column's kind and range (a whole number, a finite number, never NaN; a task
+// and controller of `expected`). Throws std::runtime_error naming the file, the line and the
+// column, and what was expected there.
+std::vector<EpisodeRecord> read_episodes_csv(const std::string& path,
+                                             const EpisodesExpected& expected = {});
 
 // The shards of one comparison (their results folders) as the records of one run, in the
-// unsharded order (task, then controller as listed); throws if a task appears twice.
+// unsharded order (task, then controller as listed); throws if a task appears twice, if a row
+// holds a task, a controller or a value that its folder's summary.json does not allow
+// (read_episodes_csv), or if a shard or an episode of the run is missing.
 std::vector<EpisodeRecord> merge_comparisons(const std::vector<std::string>& dirs,
                                              std::vector<std::string>& controllers,
                                              nlohmann::json& about);

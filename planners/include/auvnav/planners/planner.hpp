@@ -44,6 +44,11 @@ struct PlanResult {
   double raw_length = 0;           // m before simplification
   double min_clearance = 0;        // m, sampled along the final path
   double end_heading = 0;          // rad, of the path's last piece (the next leg's start heading)
+  // With a turning radius: the pieces flown as the straight segments the plan checked because no
+  // valid Dubins curve of the radius joins their ends (it would leave the bounds or meet an
+  // obstacle), so the path turns sharper than the radius at their ends. 0: curves throughout.
+  int straight_pieces = 0;
+  double sharpest_turn = 0;  // rad: the largest change of heading at once at their ends
   bool ok() const { return status == PlanStatus::exact; }
 };
 

@@ -23,4 +23,9 @@ void check_replaceable(const std::filesystem::path& path);
 void check_input_file(const std::filesystem::path& path, const std::string& what,
                       std::uintmax_t max_bytes = std::uintmax_t(1) << 30);
 
+// "fnv1a64:" and the 16 hex digits of the 64-bit FNV-1a hash of the file's bytes: a checksum that
+// tells a file changed or damaged after it was written (not a defence against tampering).
+// Throws std::runtime_error naming the file when it cannot be read.
+std::string file_checksum(const std::filesystem::path& path);
+
 }  // namespace auvnav::sim
