@@ -4,6 +4,7 @@
 // nearest()), in mission files, and the seabed family of the suite generator.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -560,6 +561,49 @@ TEST(SeabedWorldWithShapes, NearestOrdersTheSeabedAmongTheShapes) {
   const Vec3 q(15, 11.5, 12.1);  // 0.5 m off the sphere, 3 m above the bottom
   EXPECT_NEAR(map.static_clearance(q), 0.5, 1e-9);
   EXPECT_NEAR(map.structure_clearance(q), 3.0, 1e-9);
+}
+
+// Distance from p to an axis-aligned box of centre c and half extents e, written out.
+double box_distance(const Vec3& p, const Vec3& c, const Vec3& e) {
+  const Vec3 d = ((p - c).cwiseAbs() - e).cwiseMax(0.0);
+  return d.norm();
+}
+
+// structure_clearance_bound (what pid_apf's opening search skips ahead by): below the true
+// distance to the structures and changing by at most the way moved, over a ridge, a mound and a
+// box, at points from 0.2 to 12 m above the bottom.
+TEST(SeabedWorldWithShapes, TheClearanceBoundIsBelowTheDistanceAndMovesByAtMostTheWayMoved) {
+  WorldSpec spec;
+  spec.bounds = {Vec3(-15, -15, 0), Vec3(15, 15, 25)};
+  spec.seabed = ridge_and_mound();
+  spec.shapes.push_back(Box{Vec3(6, -6, 14), Vec3(2, 1.5, 3), 0.0});
+  const WorldMap map(spec);
+  const Vec3 box_c(6, -6, 14), box_e(2, 1.5, 3);
+  std::uint64_t state = 12345;
+  const auto uniform = [&](double lo, double hi) {  // a small LCG: the test's own numbers
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int checked = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double x = uniform(-10, 10), y = uniform(-10, 10);
+    const Vec3 p(x, y, ridge_and_mound().depth_at(x, y) - uniform(0.2, 12.0));
+    if (box_distance(p, box_c, box_e) == 0.0) continue;
+    const double truth =
+        std::min(brute_signed_distance(*map.seabed(), p, 0.05), box_distance(p, box_c, box_e));
+    const double bound = map.structure_clearance_bound(p);
+    EXPECT_GE(bound, 0.0) << p.transpose();
+    EXPECT_LE(bound, truth + 1e-9) << p.transpose();
+    const Vec3 q = p + Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    EXPECT_LE(std::abs(map.structure_clearance_bound(q) - bound), (q - p).norm() + 1e-9)
+        << p.transpose() << " -> " << q.transpose();
+    ++checked;
+  }
+  EXPECT_GE(checked, 50);
+  // Far above a flat bottom the bound is the height times 1 / sqrt(1 + steepest slope^2).
+  const double slope = ridge_and_mound().max_slope();
+  EXPECT_NEAR(map.structure_clearance_bound(Vec3(-14, 14, 5)), 15.0 / std::hypot(1.0, slope),
+              1e-6);  // the ridge's tail reaches there at 2e-7 m
 }
 
 }  // namespace

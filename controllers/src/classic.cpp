@@ -159,9 +159,24 @@ double structure_clearance(const maps::WorldMap& map, const Vec3& p) {
 
 // Whether the segment keeps `clearance` from every structure, sampled every half metre. Its
 // start is not asked: the vehicle passing a door frame closer than that still sees through it.
+// The samples within reach of a clear one by its bound's excess are clear without asking (the
+// same answer as asking each, at a fraction of the cost in open water).
 bool segment_clear(const maps::WorldMap& map, const Vec3& a, const Vec3& b, double clearance) {
-  return maps::holds_along(
-      a, b, 0.5, [&](const Vec3& q) { return q == a || structure_clearance(map, q) >= clearance; });
+  const int n = 1 + static_cast<int>((b - a).norm() / 0.5);
+  const double spacing = (b - a).norm() / n;
+  for (int i = 0; i <= n;) {
+    const Vec3 q = a + (b - a) * (static_cast<double>(i) / n);
+    if (q == a) {
+      ++i;
+      continue;
+    }
+    const double bound = clearance > 0 ? map.structure_clearance_bound(q) : 0.0;
+    if (bound < clearance && structure_clearance(map, q) < clearance) return false;
+    // 1e-9 m short of the reach, so that rounding never lets a sample through unasked.
+    const double reach = bound - clearance - 1e-9;
+    i += 1 + (reach > spacing ? static_cast<int>(reach / spacing) : 0);
+  }
+  return true;
 }
 
 // How far along the unit `d` from `a` the structures leave `clearance`, up to `range`, in steps

@@ -93,6 +93,7 @@ struct WorldMap::Static {
   double field_range = 0.0;
   std::vector<Shape> shapes;
   std::optional<Seabed> seabed;
+  double seabed_bound_factor = 1.0;  // 1 / sqrt(1 + steepest slope^2)
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_shapes;  // null for spheres
   std::vector<fcl::Transform3d> fcl_poses;
   std::shared_ptr<octomap::OcTree> all;         // shapes rasterized + map files
@@ -399,6 +400,7 @@ WorldMap::WorldMap(const WorldSpec& spec) : moving_(spec.moving) {
   s->field_range = spec.distance_field_range;
   s->shapes = spec.shapes;
   s->seabed = spec.seabed;
+  if (s->seabed) s->seabed_bound_factor = 1.0 / std::hypot(1.0, s->seabed->max_slope());
   s->all = std::make_shared<octomap::OcTree>(spec.resolution);
   for (const Shape& shape : spec.shapes) {
     if (const auto* b = std::get_if<Box>(&shape)) {
@@ -766,6 +768,19 @@ double WorldMap::structure_clearance(const Vec3& point) const {
   const Static& s = *static_;
   return std::min(
       {structure_distance(s.shapes, point), s.map_only_distance(point), s.seabed_distance(point)});
+}
+
+double WorldMap::structure_clearance_bound(const Vec3& point) const {
+  const Static& s = *static_;
+  if (s.map_only) return 0.0;
+  double bound = structure_distance(s.shapes, point);
+  if (s.seabed) {
+    // Between p and any point of the bottom, the bottom rises by at most the slope times the
+    // horizontal way: the distance is at least p's height over it times the factor.
+    const double height = s.seabed->depth_at(point.x(), point.y()) - point.z();
+    bound = std::min(bound, std::max(height, 0.0) * s.seabed_bound_factor);
+  }
+  return bound;
 }
 
 bool WorldMap::is_valid(const Vec3& point, double inflation) const {

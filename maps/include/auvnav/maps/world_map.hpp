@@ -106,6 +106,11 @@ class WorldMap {
   // Distance from `point` to the nearest structure: the static obstacles that are not spheres
   // (boxes, cylinders, the seabed, map cells), which a controller may treat as surfaces.
   double structure_clearance(const Vec3& point) const;
+  // A lower bound of structure_clearance (where that is positive) that changes by at most the
+  // distance moved, cheap to compute: the shapes' distances, the height over the seabed scaled
+  // by its steepest slope, 0 when the map holds cells. Where it exceeds a clearance by r, every
+  // point within r keeps that clearance.
+  double structure_clearance_bound(const Vec3& point) const;
 
   // The static content as one OcTree (shapes rasterized + map files), for tools and files.
   const octomap::OcTree& octree() const;
