@@ -155,7 +155,32 @@ std::vector<std::string> registered() {
   specs.push_back("policy:explore=true");
   specs.push_back("cql_single:proposals=4");  // the critics choose among the actor's proposals
   specs.push_back("pid_apf:action_noise=0.3:noise_hold=5");  // exploration noise, any controller
+  specs.push_back("ompl_los:local=cql");  // a learned policy steering on the global plan
   return specs;
+}
+
+// ompl_los's `local` controller: its parameters as local.KEY; misuse refused by name, and the
+// capabilities are the planner's with the local controller's perception.
+TEST(OmplLosLocal, MisuseIsRefusedByNameAndCapabilitiesMerge) {
+  controllers::Registry r;
+  register_all(r);
+  const auto refusal = [&](const std::string& spec) -> std::string {
+    try {
+      r.create_from_spec(spec);
+    } catch (const controllers::ConfigError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(refusal("ompl_los:local.gap_range=20").find("local=NAME"), std::string::npos);
+  EXPECT_NE(refusal("ompl_los:local=ompl_los").find("another controller"), std::string::npos);
+  EXPECT_NE(refusal("ompl_los:local=no_such").find("no_such"), std::string::npos);
+  EXPECT_NE(refusal("ompl_los:local=pid_apf:local.no_such=1").find("no_such"), std::string::npos);
+  const controllers::Capabilities c =
+      r.create_from_spec("ompl_los:local=pid_apf:local.obstacles=12")->capabilities();
+  EXPECT_TRUE(c.global_plan);
+  EXPECT_TRUE(c.map_access);
+  EXPECT_EQ(c.nearest_obstacles, 12);  // the larger of ompl_los's 8 and the local one's
 }
 
 std::string test_name(const std::string& spec) {

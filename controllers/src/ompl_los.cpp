@@ -6,13 +6,17 @@
 // state it will have, must capture the target keeping `rollout_margin` of water; the first plan of
 // a ladder of safety margins that does is kept. Moving obstacles near the vehicle are avoided by
 // the APF local layer, static ones guard its corners. It replans from where the vehicle is when it
-// strays from the path or passes a target.
+// strays from the path or passes a target. With `local` set, another controller (a learned
+// policy, say) steers instead of LOS and PID: toward the path's lookahead point as its target,
+// doing the local avoidance of what the plan does not know; it takes the target itself on the
+// handover.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include <auvnav/controllers/apf_tracker.hpp>
@@ -42,7 +46,8 @@ class OmplLos final : public Controller {
         rollout_margin_(p.number_in("rollout_margin", 0.3, 0.0, 20.0)),
         handover_(p.number_in("handover_distance", 15.0, 0.0, 1000.0)),
         recheck_every_(static_cast<int>(p.number_in("recheck_every", 50, 1, 1e6))),
-        spiral_angle_(p.number_in("spiral_angle", 0.45, 0.05, 1.2)) {
+        spiral_angle_(p.number_in("spiral_angle", 0.45, 0.05, 1.2)),
+        local_(local_controller(p)) {
     settings_.planner = p.text("planner", settings_.planner);
     const double margin = p.number_in("plan_margin", 1.5, 0.0, 50.0);
     const double lowest = p.number_in("min_plan_margin", 0.0, 0.0, 50.0);
@@ -87,6 +92,12 @@ class OmplLos final : public Controller {
     c.map_access = true;
     c.global_plan = true;
     c.nearest_obstacles = tracker_.neighbours();
+    if (local_) {
+      const Capabilities l = local_->capabilities();
+      c.nearest_obstacles = std::max(c.nearest_obstacles, l.nearest_obstacles);
+      c.observation = l.observation;
+      c.sonar = l.sonar;
+    }
     return c;
   }
 
@@ -100,17 +111,21 @@ class OmplLos final : public Controller {
     unchecked_legs_ = 0;
     fresh_plan_wanted_ = false;
     mode_ = "path";
+    if (local_) local_->reset(context);
   }
 
   std::string episode_note() const override {
     std::string note = std::to_string(plans_) + " plans";
     if (unchecked_legs_ > 0)
       note += ", " + std::to_string(unchecked_legs_) + " legs without a plan that flies";
-    return note + ", last step " + mode_;
+    note += std::string(", last step ") + mode_;
+    if (local_) note += "; local: " + local_->episode_note();
+    return note;
   }
 
   void on_target(int index) override {
     tracker_.new_goal();
+    if (local_) local_->on_target(index);
     segment_ = 0;
     // A leg no plan flew from the predicted arrival is planned again from the real one.
     const std::size_t i = static_cast<std::size_t>(index);
@@ -130,6 +145,7 @@ class OmplLos final : public Controller {
     // under a current).
     if (checked && handing_over(here, *p.target)) {
       mode_ = "handover";
+      if (local_) return local_->act(p);
       Perception q = p;
       q.nearest = &nothing_;
       return tracker_.track(q, p.target->position, true, p.target->speed);
@@ -139,6 +155,7 @@ class OmplLos final : public Controller {
       plan_from(p);
       f = follow(here, p.target_index);
     }
+    if (local_) return steer_locally(p, f.aim);
     if (legs_[static_cast<std::size_t>(p.target_index)].checked) {
       mode_ = "path";
       return tracker_.steer(p, f.aim, p.target->speed);
@@ -148,6 +165,33 @@ class OmplLos final : public Controller {
   }
 
  private:
+  // `local` (a registered name) with the parameters given as local.KEY=VALUE, or none.
+  static std::unique_ptr<Controller> local_controller(const Parameters& p) {
+    const std::string name = p.text("local", "");
+    std::string spec = name;
+    for (const auto& [key, value] : p.passthrough("local."))
+      spec += ":" + key + "=" + value;
+    if (name.empty()) {
+      if (spec.empty()) return nullptr;
+      throw ConfigError("parameters '" + spec.substr(1) + "': local.KEY needs local=NAME");
+    }
+    if (name == "ompl_los")
+      throw ConfigError("parameter 'local' = \"ompl_los\": expected another controller");
+    return Registry::creating().create_from_spec(spec);
+  }
+
+  // The local controller's command toward the path's lookahead point, as its target (with the
+  // leg's capture radius and speed), the leg's target as the one after it.
+  sim::ActuatorCommand steer_locally(const Perception& p, const Vec3& aim) {
+    mode_ = "path, local";
+    aim_ = *p.target;
+    aim_.position = aim;
+    Perception q = p;
+    q.target = &aim_;
+    q.next_target = p.target;
+    return local_->act(q);
+  }
+
   // How a leg may be planned and followed, in the order tried.
   struct Style {
     double margin, turning_radius, lookahead;
@@ -420,6 +464,8 @@ class OmplLos final : public Controller {
   int unchecked_legs_ = 0;
   bool fresh_plan_wanted_ = false;
   const char* mode_ = "path";
+  std::unique_ptr<Controller> local_;  // steers instead of LOS and PID when set
+  Target aim_;                         // the local controller's target: the lookahead point
 };
 
 }  // namespace
