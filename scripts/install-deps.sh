@@ -23,6 +23,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   # ompl_benchmark_statistics, which turns OMPL benchmark logs into Planner Arena databases.
   ompl-demos
+  # The HTML report: three.js built into auvnav, and the browser its test opens it in.
+  libjs-three chromium
 )
 
 missing=()

@@ -98,6 +98,12 @@ add_test(NAME cli_sweep_refusals
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/sweep_refusals)
 set_tests_properties(cli_sweep_refusals PROPERTIES LABELS cli TIMEOUT 60)
 
+# The HTML report of a small comparison, opened in Debian's headless Chromium.
+add_test(NAME cli_report_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.sh $<TARGET_FILE:auvnav_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/suites/dynamic100.yaml ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(cli_report_in_browser PROPERTIES LABELS cli TIMEOUT 300)
+
 # An outside project builds against the installed package with find_package(auvnav).
 add_test(NAME install_find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}

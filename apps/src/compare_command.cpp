@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <thread>
+#include <unistd.h>
 
 #include <auvnav/missions/compare.hpp>
 #include <auvnav/missions/results.hpp>
@@ -14,8 +17,11 @@
 #include <auvnav/sim/files.hpp>
 
 #include "all_controllers.hpp"
+#include "build_commit.hpp"
 #include "cli_checks.hpp"
+#include "report_command.hpp"
 #include "scene.hpp"
+#include "tracks.hpp"
 
 namespace auvnav::apps {
 
@@ -52,9 +58,26 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
       ->capture_default_str();
   c->add_flag("--plots", o.plots,
               "Draw the figures when done (implies --trajectories 0 unless given)");
-  c->add_option("--trajectories", o.trajectory_task,
-                "Also record task K of every controller (trajectories/) for the figures")
-      ->check(CLI::Range(0, kMaxTasks - 1));
+  c->add_option_function<std::string>(
+       "--trajectories",
+       [&o](const std::string& v) {
+         if (v == "all") {
+           o.all_tracks = true;
+           return;
+         }
+         char* end = nullptr;
+         const long k = std::strtol(v.c_str(), &end, 10);
+         if (v.empty() || *end != '\0' || k < 0 || k >= kMaxTasks)
+           throw CLI::ValidationError("--trajectories", "'" + v + "': expected a task number 0-" +
+                                                            std::to_string(kMaxTasks - 1) +
+                                                            " or all");
+         o.trajectory_task = static_cast<int>(k);
+       },
+       "Also record task K of every controller (trajectories/, CSV) for the figures, or all: "
+       "every task's flights, compactly, in tracks/ for auvnav report")
+      ->type_name("K|all");
+  c->add_flag("--report", o.report,
+              "Write OUT/report.html when done (auvnav report; implies --trajectories all)");
 }
 
 namespace {
@@ -119,8 +142,37 @@ int finish_comparison(const CompareOptions& o, const CompareJob& job,
     record_task(job.suite, record, s.controllers, job.registry, o.out + "/trajectories");
     std::printf("recorded task %d of every controller in %s/trajectories\n", record, o.out.c_str());
   }
+  if (o.all_tracks || o.report) {
+    record_tracks(job.suite, s.controllers, job.registry, records, s.threads, o.out + "/tracks");
+    std::printf("recorded every task of every controller in %s/tracks\n", o.out.c_str());
+  }
+  if (o.report) {
+    const int status = run_report_command({o.out, o.out + "/report.html"});
+    if (status != 0) return status;
+  }
   if (o.plots) return run_plot_command(o.out);
   return 0;
+}
+
+// Where a comparison ran: the host's name, its CPU model, its hardware threads, and when.
+nlohmann::json machine_json() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  std::string cpu = "unknown";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);) {
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  const std::time_t now = std::time(nullptr);
+  char utc[32];
+  std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return {{"host", host},
+          {"cpu", cpu},
+          {"hardware_threads", std::thread::hardware_concurrency()},
+          {"finished", utc}};
 }
 
 nlohmann::json describe(const CompareOptions& o, const CompareJob& job, const std::string& shard,
@@ -134,7 +186,9 @@ nlohmann::json describe(const CompareOptions& o, const CompareJob& job, const st
           {"shard", shard},
           {"threads", job.settings.threads},
           {"wall_seconds", wall},
-          {"command", command_line}};
+          {"command", command_line},
+          {"commit", AUVNAV_BUILD_COMMIT},
+          {"machine", machine_json()}};
 }
 
 std::vector<missions::EpisodeRecord> fly(const CompareJob& job,

@@ -23,7 +23,9 @@ struct CompareOptions {
   bool resume = false;  // keep the parts a previous run completed
   std::string out = "out/compare";
   int trajectory_task = -1;  // also record this task's flights (trajectories/) for the figures
+  bool all_tracks = false;   // --trajectories all: every task's flights, compactly (tracks/)
   bool plots = false;        // draw the figures (apps/plot/plot_compare.py) when done
+  bool report = false;       // write OUT/report.html (auvnav report) when done
 };
 
 void add_compare_command(CLI::App& app, CompareOptions& options);

@@ -22,6 +22,7 @@
 #include "output.hpp"
 #include "plan_command.hpp"
 #include "process_group.hpp"
+#include "report_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "trials.hpp"
@@ -141,6 +142,8 @@ int main(int argc, char** argv) {
   auvnav::apps::add_merge_command(app, merge_options);
   std::string plot_dir;
   auvnav::apps::add_plot_command(app, plot_dir);
+  auvnav::apps::ReportOptions report_options;
+  auvnav::apps::add_report_command(app, report_options);
   auvnav::apps::PlanOptions plan_options;
   auvnav::apps::add_plan_command(app, plan_options);
   auvnav::apps::TrainOptions train_options;
@@ -169,6 +172,7 @@ int main(int argc, char** argv) {
       return auvnav::apps::run_controllers_command(controllers_options);
     if (app.got_subcommand("plan")) return auvnav::apps::run_plan_command(plan_options);
     if (app.got_subcommand("plot")) return auvnav::apps::run_plot_command(plot_dir);
+    if (app.got_subcommand("report")) return auvnav::apps::run_report_command(report_options);
     if (const int rc = auvnav::apps::run_map_commands(app, map_options); rc >= 0) return rc;
     auvnav::learning::keep_freed_memory_for_reuse();
     std::string command_line;

@@ -117,15 +117,16 @@ json seabed_json(const maps::Bounds& bounds, const std::function<double(double, 
   return {{"x0", bounds.min.x()}, {"y0", bounds.min.y()}, {"cell", cell}, {"depth", rows}};
 }
 
-json scene_json(const missions::Mission& m, double duration, std::size_t max_voxels) {
+json scene_json(const missions::Mission& m, double duration, std::size_t max_voxels,
+                int seabed_nodes) {
   json j;
   add_start_and_targets(j, m);
   add_shapes(j, m);
   add_moving(j, m, duration);
   add_map_files(j, m, max_voxels);
   if (const auto& bed = m.world.seabed)  // scene_drawing.py draws it as a surface
-    j["seabed"] =
-        seabed_json(m.world.bounds, [&](double x, double y) { return bed->depth_at(x, y); });
+    j["seabed"] = seabed_json(
+        m.world.bounds, [&](double x, double y) { return bed->depth_at(x, y); }, seabed_nodes);
   if (const auto& sonar = m.sonar)  // the fan that trajectory.csv's sonar_* ranges were cast in
     j["sonar"] = {{"horizontal_beams", sonar->horizontal_beams},
                   {"vertical_beams", sonar->vertical_beams},

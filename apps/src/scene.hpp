@@ -21,10 +21,11 @@ inline constexpr std::size_t kSceneMaxVoxels = 20000;
 
 // The scene of a mission: start, targets with their capture radii, workspace bounds, static
 // shapes, the occupied cells of its map files as cubes (at most `max_voxels` over all files), and
-// each moving sphere's track sampled over [0, duration] s (the flight's time; at least 1 s).
-// Throws what maps::load_octree throws for a map file it cannot read.
+// each moving sphere's track sampled over [0, duration] s (the flight's time; at least 1 s), the
+// seabed on a grid of at most `seabed_nodes` a side. Throws what maps::load_octree throws for a
+// map file it cannot read.
 nlohmann::json scene_json(const missions::Mission& mission, double duration,
-                          std::size_t max_voxels = kSceneMaxVoxels);
+                          std::size_t max_voxels = kSceneMaxVoxels, int seabed_nodes = 200);
 
 // A scene as text: one key a line, each element of a list of lists or objects on a line of its
 // own, each compact (JSON, read by any parser).

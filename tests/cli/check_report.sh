@@ -1,0 +1,68 @@
+#!/bin/sh
+# auvnav compare --report writes one self-contained report.html that Debian's headless Chromium
+# opens with no JavaScript error: its table holds summary.csv's numbers, choosing a task draws its
+# tracks (the canvas is not blank, and differs between two tasks), and the time slider moves the
+# moving spheres (the page's #selftest hook reports all of it). A folder that is not a
+# comparison, a cut episodes.csv and a cut or missing track file are refused with the file named.
+set -eu
+AUVNAV=$1 SUITE=$2 OUT=$3
+rm -rf "$OUT" && mkdir -p "$OUT"
+command -v chromium > /dev/null || { echo "chromium not found (scripts/install-deps.sh installs it)"; exit 1; }
+
+"$AUVNAV" compare --suite "$SUITE" --controllers pid_apf,los_pid --episodes 3 --threads 2 \
+  --report --out "$OUT/cmp" > "$OUT/compare.log"
+grep -q "wrote $OUT/cmp/report.html (.* MB; 6 episodes, tracks of 3 tasks)" "$OUT/compare.log" ||
+  { cat "$OUT/compare.log"; exit 1; }
+# Nothing is fetched at view time: no address other than the page's own.
+if grep -Eo '(src|href)="(https?:)?//[^"]*' "$OUT/cmp/report.html"; then
+  echo "report.html loads something from the network"; exit 1
+fi
+
+timeout 120 chromium --headless --no-sandbox --enable-unsafe-swiftshader --window-size=1300,1000 \
+  --virtual-time-budget=5000 --dump-dom "file://$OUT/cmp/report.html#selftest" \
+  > "$OUT/dom.html" 2> "$OUT/chromium.log"
+/usr/bin/python3 - "$OUT/dom.html" "$OUT/cmp/summary.csv" <<'PY'
+import csv, html, json, re, sys
+dom = open(sys.argv[1]).read()
+m = re.search(r'<pre id="selftest"[^>]*>([^<]*)</pre>', dom)
+assert m and m.group(1), "the page wrote no self-test result"
+r = json.loads(html.unescape(m.group(1)))
+assert r["errors"] == [], f"JavaScript errors: {r['errors']}"
+rows = {row["controller"]: row for row in csv.DictReader(open(sys.argv[2]))}
+assert sorted(rows) == sorted(t["controller"] for t in r["table"]), (rows.keys(), r["table"])
+columns = {"episodes": "episodes", "success [95 % CI]": "success_rate",
+           "collisions": "collision_rate", "timeouts": "timeout_rate",
+           "clearance (m)": "min_clearance_median_m", "path (m)": "path_length_median_m"}
+for shown in r["table"]:
+    for page_column, csv_column in columns.items():
+        a, b = float(shown[page_column]), float(rows[shown["controller"]][csv_column])
+        assert abs(a - b) <= 1e-9 * max(1.0, abs(b)), (shown["controller"], page_column, a, b)
+views = r["views"]
+assert len(views) == 2 and all(v["tracks"] == 2 for v in views), views
+for v in views:
+    assert v["drawn"] > v["pixels"] // 50, f"task {v['task']}: the canvas is nearly blank: {v}"
+assert views[0]["hash"] != views[1]["hash"], f"tasks 0 and 1 draw the same picture: {views}"
+mv = r["moving"]
+assert mv and mv["moved"] > 0.1 and mv["hash_changed"], f"the slider moved no sphere: {mv}"
+print("report: table, tracks of two tasks, moving spheres: ok")
+PY
+
+# refused WHAT DIR EXPECTED: auvnav report DIR fails naming EXPECTED, and writes no report.
+refused() {
+  if "$AUVNAV" report "$2" --out "$OUT/refused.html" > /dev/null 2> "$OUT/$1.err"; then
+    echo "report accepted $1"; exit 1
+  fi
+  grep -Fq -- "$3" "$OUT/$1.err" || { echo "$1: expected '$3' in:"; cat "$OUT/$1.err"; exit 1; }
+  test ! -e "$OUT/refused.html"
+}
+mkdir -p "$OUT/empty"
+refused "a folder that is not a comparison" "$OUT/empty" "$OUT/empty: not a comparison"
+cp -r "$OUT/cmp" "$OUT/cut"
+head -c 200 "$OUT/cmp/episodes.csv" > "$OUT/cut/episodes.csv"
+refused "a cut episodes.csv" "$OUT/cut" "$OUT/cut/episodes.csv:2:"
+cp "$OUT/cmp/episodes.csv" "$OUT/cut/episodes.csv"
+head -c 3000 "$OUT/cmp/tracks/task-0001.json" > "$OUT/cut/tracks/task-0001.json"
+refused "a cut track file" "$OUT/cut" "$OUT/cut/tracks/task-0001.json: not JSON"
+rm "$OUT/cut/tracks/task-0001.json"
+refused "a missing track file" "$OUT/cut" "$OUT/cut/tracks/task-0001.json: missing"
+echo "report: refusals: ok"
