@@ -66,16 +66,34 @@ void make_paths_absolute(YAML::Node config, const fs::path& base) {
       fix(stage);
 }
 
-// `set: {sac.actor_lr: 3e-4}`: a dotted key names a nested one of the training config.
-void set_dotted(YAML::Node config, const std::string& key, const YAML::Node& value) {
+std::vector<std::string> dotted_parts(const std::string& key) {
   std::vector<std::string> parts;
   std::stringstream in(key);
   for (std::string p; std::getline(in, p, '.');)
     parts.push_back(p);
+  return parts;
+}
+
+// `set: {sac.actor_lr: 3e-4}`: a dotted key names a nested one of the training config.
+void set_dotted(YAML::Node config, const std::string& key, const YAML::Node& value) {
+  const std::vector<std::string> parts = dotted_parts(key);
   std::vector<YAML::Node> path{config};
   for (std::size_t i = 0; i + 1 < parts.size(); ++i)
     path.push_back(path.back()[parts[i]]);
   path.back()[parts.back()] = YAML::Clone(value);
+}
+
+// The value a variant sets, its paths (a suite, a base) made absolute from `base`, the sweep
+// file's folder: the variant's paths are the sweep file's, as the config's own are the config's.
+YAML::Node with_absolute_paths(const std::string& key, const YAML::Node& value,
+                               const fs::path& base) {
+  YAML::Node partial(YAML::NodeType::Map);  // a Node copied before it holds anything shares nothing
+  set_dotted(partial, key, value);
+  make_paths_absolute(partial, base);
+  YAML::Node at = partial;
+  for (const std::string& part : dotted_parts(key))
+    at.reset(at[part]);
+  return at;
 }
 
 // A variant's `set` keys, each of which must be one the run keeps: not `seed` (the sweep gives
@@ -177,8 +195,10 @@ Sweep load_sweep(const std::string& file) {
       if (v["set"]) {
         if (!v["set"].IsMap()) fail(file, v["set"], "set: expected {key: value, ...}");
         check_set_keys(file, variant, v["set"]);
-        for (const auto& kv : v["set"])
-          set_dotted(r.config, kv.first.as<std::string>(), kv.second);
+        for (const auto& kv : v["set"]) {
+          const std::string key = kv.first.as<std::string>();
+          set_dotted(r.config, key, with_absolute_paths(key, kv.second, base));
+        }
       }
       r.config["seed"] = r.seed;
       s.runs.push_back(r);

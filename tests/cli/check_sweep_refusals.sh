@@ -47,4 +47,20 @@ config: $EXAMPLES/training/sac.yaml
 seeds: [1, 2, 1]
 YAML
 refused seeds "$OUT/seeds.yaml:3: seeds: 1 given twice (expected each once)"
-echo "sweep: variant seeds and settings given twice refused by file, line, variant and key"
+# A path a variant sets is the sweep file's: a validation suite beside the sweep file in sub/ is
+# looked for there, not beside the run's copy of the config.
+mkdir -p "$OUT/sub"
+cat > "$OUT/sub/path.yaml" <<YAML
+algorithm: sac
+config: $EXAMPLES/training/sac.yaml
+seeds: [1]
+variants:
+  - name: elsewhere
+    set: {validation.suite: no_such_suite.yaml}
+YAML
+if "$AUVNAV" sweep "$OUT/sub/path.yaml" --out "$OUT/path" > /dev/null 2> "$OUT/path.err"; then
+  echo "sweep accepted a validation suite that does not exist"; exit 1
+fi
+grep -Fq -- "$OUT/sub/no_such_suite.yaml" "$OUT/path.err" ||
+  { echo "the variant's path was not read from the sweep file's folder:"; cat "$OUT/path.err"; exit 1; }
+echo "sweep: variant seeds and settings given twice refused by file, line, variant and key; a variant's path read from the sweep file's folder"
