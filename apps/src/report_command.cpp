@@ -1,15 +1,19 @@
 #include "report_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <auvnav/missions/compare.hpp>
+#include <auvnav/missions/episode.hpp>
 #include <auvnav/sim/files.hpp>
 
 #include "report_assets.hpp"
@@ -25,7 +29,7 @@ void add_report_command(CLI::App& app, ReportOptions& o) {
       "report",
       "Write a comparison as one self-contained HTML page: tables, the task grid and "
       "3-D replays of the recorded tracks");
-  r->add_option("dir", o.dir, "--out folder of auvnav compare")->required();
+  r->add_option("dir", o.dir, "--out folder of auvnav compare or auvnav run")->required();
   r->add_option("--out", o.out, "HTML file (default DIR/report.html)");
 }
 
@@ -119,9 +123,7 @@ void check_tracks(const fs::path& path, const json& file) {
 json report_data(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ReportError(dir.string() + ": no such folder");
   if (!fs::exists(dir / "summary.json")) {
-    const char* what = fs::exists(dir / "trajectory.csv") ? " (an auvnav run folder)"
-                       : fs::exists(dir / "train.csv")    ? " (a training run)"
-                                                          : "";
+    const char* what = fs::exists(dir / "train.csv") ? " (a training run)" : "";
     throw ReportError(dir.string() + ": not a comparison" + what +
                       ": no summary.json (expected the --out folder of auvnav compare)");
   }
@@ -153,6 +155,93 @@ json report_data(const fs::path& dir) {
   return data;
 }
 
+// trajectory.csv of a run folder as the steps the track keeps: time, position, pitch, yaw and
+// clearance of each row (columns as missions::trajectory_csv writes them).
+std::vector<missions::StepRecord> read_trajectory(const fs::path& path) {
+  std::istringstream in(read_text(path));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> want = {"time_s", "x_m", "y_m", "z_m", "pitch_rad", "yaw_rad"};
+  if (header.size() < 18 || !std::equal(want.begin(), want.end(), header.begin()) ||
+      header[17] != "clearance_m")
+    throw ReportError(path.string() + ":1: not the header of an auvnav run's trajectory.csv");
+  std::vector<missions::StepRecord> steps;
+  for (int number = 2; std::getline(in, line); ++number) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() != header.size())
+      throw ReportError(path.string() + ":" + std::to_string(number) + ": " +
+                        std::to_string(f.size()) + " fields, expected " +
+                        std::to_string(header.size()) + " (cut short?)");
+    missions::StepRecord s;
+    s.state.time = std::strtod(f[0].c_str(), nullptr);
+    s.state.position = {std::strtod(f[1].c_str(), nullptr), std::strtod(f[2].c_str(), nullptr),
+                        std::strtod(f[3].c_str(), nullptr)};
+    s.state.pitch = std::strtod(f[4].c_str(), nullptr);
+    s.state.yaw = std::strtod(f[5].c_str(), nullptr);
+    s.clearance = std::strtod(f[17].c_str(), nullptr);
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+// An auvnav run folder as a comparison of one task and one controller: its tables written by
+// missions::write_comparison and its track as compare records it, in a scratch folder.
+json run_report_data(const fs::path& dir) {
+  const fs::path summary = dir / "summary.json";
+  const json s = read_json(summary);
+  missions::EpisodeRecord r;
+  missions::EpisodeResult flight;
+  json about;
+  try {
+    r.controller = s.at("controller").get<std::string>();
+    const auto status = missions::episode_status_from_string(s.at("status").get<std::string>());
+    if (!status) throw ReportError(summary.string() + ": status: " + s.at("status").dump());
+    missions::EpisodeSummary& m = r.summary;
+    m.status = *status;
+    m.detail = s.value("detail", "");
+    m.targets_reached = s.at("targets_reached").get<int>();
+    m.target_count = s.at("targets").get<int>();
+    m.min_clearance = s.at("min_clearance_m").get<double>();
+    m.path_length = s.at("path_length_m").get<double>();
+    m.straight_line = s.at("straight_line_m").get<double>();
+    m.steps = s.at("steps").get<int>();
+    m.sim_time = s.at("sim_time_s").get<double>();
+    m.controller_seconds = s.at("controller_us_per_step").get<double>() * m.steps * 1e-6;
+    about = {{"suite", s.value("source", "")},
+             {"seed", s.at("seed")},
+             {"episodes", 1},
+             {"command", "auvnav run " + s.value("source", std::string("MISSION")) +
+                             " --controller " + r.controller}};
+  } catch (const json::exception& e) {
+    throw ReportError(summary.string() + ": " + e.what() + " (an auvnav run's summary.json?)");
+  }
+  flight.summary = r.summary;
+  flight.trajectory = read_trajectory(dir / "trajectory.csv");
+  const json scene = read_json(dir / "scene.json");
+  const fs::path scratch =
+      fs::temp_directory_path() / ("auvnav-report-" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  missions::write_comparison(scratch.string(), {r}, {r.controller}, about);
+  fs::create_directories(scratch / "tracks");
+  const json track = {{"task", 0},
+                      {"mission", s.value("mission", "")},
+                      {"scene", scene},
+                      {"tracks", json::array({track_json(r.controller, flight)})}};
+  sim::write_file_atomically(scratch / "tracks" / track_file_name(0), track.dump());
+  json data;
+  try {
+    data = report_data(scratch);
+  } catch (...) {
+    fs::remove_all(scratch);
+    throw;
+  }
+  fs::remove_all(scratch);
+  data["about"]["kind"] = "run";
+  data["about"]["folder"] = dir.string();
+  return data;
+}
+
 // JSON inside a <script> element, where "</script" or "<!--" would end or change it: '<' occurs
 // only inside strings, where \u003c reads back as '<'.
 std::string script_safe(const std::string& text) {
@@ -175,7 +264,9 @@ int run_report_command(const ReportOptions& o) {
   const fs::path out = o.out.empty() ? fs::path(o.dir) / "report.html" : fs::path(o.out);
   json data;
   try {
-    data = report_data(o.dir);
+    const bool run = fs::exists(fs::path(o.dir) / "trajectory.csv") &&
+                     !fs::exists(fs::path(o.dir) / "episodes.csv");
+    data = run ? run_report_data(o.dir) : report_data(o.dir);
   } catch (const ReportError& e) {
     std::fprintf(stderr, "auvnav report: %s\n", e.what());
     return 1;

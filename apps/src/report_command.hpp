@@ -1,4 +1,4 @@
-// `auvnav report DIR`: a comparison as one self-contained HTML page (docs/outputs.md, "report").
+// `auvnav report DIR`: a comparison (or one run) as one self-contained HTML page (docs/outputs.md).
 #pragma once
 
 #include <string>

@@ -2,8 +2,9 @@
 # auvnav compare --report writes one self-contained report.html that Debian's headless Chromium
 # opens with no JavaScript error: its table holds summary.csv's numbers, choosing a task draws its
 # tracks (the canvas is not blank, and differs between two tasks), and the time slider moves the
-# moving spheres (the page's #selftest hook reports all of it). A folder that is not a
-# comparison, a cut episodes.csv and a cut or missing track file are refused with the file named.
+# moving spheres (the page's #selftest hook reports all of it); a run folder's report too. A
+# folder that is not a comparison, a cut episodes.csv and a cut or missing track file are refused
+# with the file named.
 set -eu
 AUVNAV=$1 SUITE=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -45,6 +46,21 @@ assert views[0]["hash"] != views[1]["hash"], f"tasks 0 and 1 draw the same pictu
 mv = r["moving"]
 assert mv and mv["moved"] > 0.1 and mv["hash_changed"], f"the slider moved no sphere: {mv}"
 print("report: table, tracks of two tasks, moving spheres: ok")
+PY
+
+# A run folder (auvnav run) is reported as a comparison of one task: its track drawn, its sphere moving.
+"$AUVNAV" run "$(dirname "$SUITE")/../missions/fig10_dynamic.yaml" --out "$OUT/run" > /dev/null
+"$AUVNAV" report "$OUT/run" > "$OUT/run.log"
+grep -q "wrote $OUT/run/report.html (.* MB; 1 episodes, tracks of 1 tasks)" "$OUT/run.log" || { cat "$OUT/run.log"; exit 1; }
+timeout 120 chromium --headless --no-sandbox --enable-unsafe-swiftshader --window-size=1300,1000 \
+  --virtual-time-budget=5000 --dump-dom "file://$OUT/run/report.html#selftest" \
+  > "$OUT/run_dom.html" 2>> "$OUT/chromium.log"
+/usr/bin/python3 - "$OUT/run_dom.html" <<'PY'
+import html, json, re, sys
+r = json.loads(html.unescape(re.search(r'<pre id="selftest"[^>]*>([^<]*)</pre>', open(sys.argv[1]).read()).group(1)))
+assert r["errors"] == [] and len(r["views"]) == 1 and r["views"][0]["tracks"] == 1, r
+assert r["views"][0]["drawn"] > r["views"][0]["pixels"] // 50 and r["moving"]["moved"] > 0.1, r
+print("report of a run folder: ok")
 PY
 
 # refused WHAT DIR EXPECTED: auvnav report DIR fails naming EXPECTED, and writes no report.
