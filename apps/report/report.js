@@ -38,6 +38,7 @@
   // ---- header ---------------------------------------------------------------------------
   function drawAbout() {
     const a = data.about;
+    if (a.kind === 'training') return;  // drawTraining heads the page
     const m = a.machine || {};
     $('title').textContent = 'auvnav comparison: ' + (a.suite || '');
     const rows = [
@@ -439,6 +440,65 @@
   $('time').addEventListener('input', () => { if (replay) setTime(replay.duration * Number($('time').value) / 1000); });
   controls.addEventListener('change', () => renderer.render(scene, camera));
 
+  // ---- a training run: its curves --------------------------------------------------------
+  // One chart: the rows' y against x, axes at their ranges, the nearest row read out on hover.
+  function chart(title, xs, ys, xName) {
+    const canvas = el('canvas', { width: 380, height: 210 });
+    const caption = el('figcaption', { textContent: title });
+    const ok = ys.map((y, i) => [xs[i], y]).filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y));
+    const g = canvas.getContext('2d');
+    const left = 46, top = 8, w = canvas.width - left - 8, h = canvas.height - top - 24;
+    const lo = (a) => Math.min(...a), hi = (a) => Math.max(...a);
+    const x0 = lo(ok.map((p) => p[0])), x1 = hi(ok.map((p) => p[0]));
+    let y0 = lo(ok.map((p) => p[1])), y1 = hi(ok.map((p) => p[1]));
+    if (y1 === y0) { y0 -= 1; y1 += 1; }
+    const px = (x) => left + w * (x - x0) / ((x1 - x0) || 1), py = (y) => top + h * (1 - (y - y0) / (y1 - y0));
+    const draw = (mark) => {
+      g.clearRect(0, 0, canvas.width, canvas.height);
+      g.strokeStyle = '#999'; g.strokeRect(left, top, w, h);
+      g.fillStyle = '#444'; g.font = '11px sans-serif';
+      g.fillText(y1.toPrecision(3), 2, top + 10); g.fillText(y0.toPrecision(3), 2, top + h);
+      g.fillText(String(x0), left, canvas.height - 6);
+      g.fillText(String(x1) + ' ' + xName, left + w - 90, canvas.height - 6);
+      g.strokeStyle = '#1f77b4'; g.lineWidth = 1.5; g.beginPath();
+      ok.forEach(([x, y], i) => (i ? g.lineTo(px(x), py(y)) : g.moveTo(px(x), py(y))));
+      g.stroke();
+      if (mark) { g.fillStyle = '#d62728'; g.beginPath(); g.arc(px(mark[0]), py(mark[1]), 3, 0, 7); g.fill(); }
+    };
+    draw(null);
+    canvas.addEventListener('mousemove', (e) => {
+      const x = x0 + ((e.offsetX - left) / w) * (x1 - x0);
+      let best = ok[0];
+      for (const p of ok) if (Math.abs(p[0] - x) < Math.abs(best[0] - x)) best = p;
+      if (!best) return;
+      caption.textContent = title + ': ' + best[1].toPrecision(4) + ' at ' + xName + ' ' + best[0];
+      draw(best);
+    });
+    canvas.addEventListener('mouseleave', () => { caption.textContent = title; draw(null); });
+    $('curves').append(el('figure', {}, [canvas, caption]));
+    return { title, points: ok.length };
+  }
+
+  function drawTraining() {
+    for (const id of ['summary-section', 'paired-section', 'tasks-section', 'replay-section']) $(id).hidden = true;
+    $('training').hidden = false;
+    $('title').textContent = 'auvnav training run: ' + data.about.folder;
+    $('about').append(el('dt', { textContent: 'folder' }), el('dd', { textContent: data.about.folder }));
+    const charts = [];
+    // Each column against the file's first (env_steps or updates), wall time left out.
+    const curves = (rows, columns, skip) => {
+      if (!rows.length) return;
+      const xName = columns[0];
+      const xs = rows.map((r) => r[xName]);
+      for (const k of columns.slice(1)) if (!skip.includes(k)) charts.push(chart(k, xs, rows.map((r) => r[k]), xName));
+    };
+    const ev = data.eval.map((r) => Object.assign({}, r, { success_rate: r.successes / r.episodes, collision_rate: r.collisions / r.episodes }));
+    const evColumns = data.eval_columns.length ? [data.eval_columns[0], 'success_rate', 'collision_rate', ...data.eval_columns.slice(1)] : [];
+    curves(ev, evColumns, ['wall_s', 'episodes', 'successes', 'collisions', 'timeouts']);
+    curves(data.train, data.train_columns, ['wall_s']);
+    return charts;
+  }
+
   // ---- the page's own check (report.html#selftest), read by the test suite ---------------
   function canvasDigest() {
     render();
@@ -455,6 +515,18 @@
   }
   function selftest() {
     const out = { errors, controllers, tasks: tasks.length, table: [], views: [], moving: null };
+    if (training) {
+      out.curves = training.map((c) => c.points);
+      out.curve_titles = training.map((c) => c.title);
+      out.drawn = [...$('curves').querySelectorAll('canvas')].map((c) => {
+        const p = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 3; i < p.length; i += 4) if (p[i]) ++n;
+        return n;
+      });
+      $('selftest').textContent = JSON.stringify(out);
+      return;
+    }
     for (const tr of $('summary').querySelectorAll('tr')) {
       if (!tr.dataset.controller) continue;
       const row = { controller: tr.dataset.controller };
@@ -480,6 +552,7 @@
   }
 
   window.auvnavReport = { selectTask, setTime, setFilter, data, selftest };
+  const training = data.about.kind === 'training' ? drawTraining() : null;
 
   drawAbout();
   drawSummary();
@@ -491,6 +564,6 @@
   $('filter-clear').addEventListener('click', () => setFilter({}));
   drawGrid();
   const firstRecorded = tasks.find((t) => data.tracks[String(t)]);
-  selectTask(firstRecorded !== undefined ? firstRecorded : tasks[0]);
+  if (!training) selectTask(firstRecorded !== undefined ? firstRecorded : tasks[0]);
   if (location.hash === '#selftest') selftest();
 })();

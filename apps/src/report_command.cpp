@@ -29,7 +29,8 @@ void add_report_command(CLI::App& app, ReportOptions& o) {
       "report",
       "Write a comparison as one self-contained HTML page: tables, the task grid and "
       "3-D replays of the recorded tracks");
-  r->add_option("dir", o.dir, "--out folder of auvnav compare or auvnav run")->required();
+  r->add_option("dir", o.dir, "--out folder of auvnav compare, run, train-sac or train-offline")
+      ->required();
   r->add_option("--out", o.out, "HTML file (default DIR/report.html)");
 }
 
@@ -123,9 +124,10 @@ void check_tracks(const fs::path& path, const json& file) {
 json report_data(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ReportError(dir.string() + ": no such folder");
   if (!fs::exists(dir / "summary.json")) {
-    const char* what = fs::exists(dir / "train.csv") ? " (a training run)" : "";
-    throw ReportError(dir.string() + ": not a comparison" + what +
-                      ": no summary.json (expected the --out folder of auvnav compare)");
+    throw ReportError(dir.string() +
+                      ": not a comparison, a run or a training run: no summary.json, "
+                      "trajectory.csv or train.csv (expected the --out folder of auvnav compare, "
+                      "run, train-sac or train-offline)");
   }
   json data;
   data["about"] = read_json(dir / "summary.json");
@@ -242,6 +244,29 @@ json run_report_data(const fs::path& dir) {
   return data;
 }
 
+// A training run's folder (train-sac, train-offline): its train.csv and, when there is one,
+// eval.csv, for the curves.
+json training_report_data(const fs::path& dir) {
+  json data = {{"about", {{"kind", "training"}, {"folder", dir.string()}}},
+               {"summary", json::array()},
+               {"episodes", json::array()},
+               {"tracks", json::object()}};
+  // The columns in the files' order (a JSON object's keys are sorted): the first is the x axis.
+  const auto columns = [](const fs::path& path) {
+    std::istringstream in(read_text(path));
+    std::string line;
+    std::getline(in, line);
+    return split(line);
+  };
+  data["train"] = read_table(dir / "train.csv", {"wall_s"});
+  data["train_columns"] = columns(dir / "train.csv");
+  const bool evaluated = fs::exists(dir / "eval.csv");
+  data["eval"] =
+      evaluated ? read_table(dir / "eval.csv", {"episodes", "successes", "wall_s"}) : json::array();
+  data["eval_columns"] = evaluated ? json(columns(dir / "eval.csv")) : json::array();
+  return data;
+}
+
 // JSON inside a <script> element, where "</script" or "<!--" would end or change it: '<' occurs
 // only inside strings, where \u003c reads back as '<'.
 std::string script_safe(const std::string& text) {
@@ -264,9 +289,14 @@ int run_report_command(const ReportOptions& o) {
   const fs::path out = o.out.empty() ? fs::path(o.dir) / "report.html" : fs::path(o.out);
   json data;
   try {
-    const bool run = fs::exists(fs::path(o.dir) / "trajectory.csv") &&
-                     !fs::exists(fs::path(o.dir) / "episodes.csv");
-    data = run ? run_report_data(o.dir) : report_data(o.dir);
+    const fs::path dir(o.dir);
+    const bool comparison = fs::exists(dir / "episodes.csv");
+    if (!comparison && fs::exists(dir / "trajectory.csv"))
+      data = run_report_data(dir);
+    else if (!comparison && fs::exists(dir / "train.csv") && !fs::exists(dir / "summary.json"))
+      data = training_report_data(dir);
+    else
+      data = report_data(dir);
   } catch (const ReportError& e) {
     std::fprintf(stderr, "auvnav report: %s\n", e.what());
     return 1;
@@ -278,9 +308,13 @@ int run_report_command(const ReportOptions& o) {
   replace(page, "/*@REPORT@*/", report_assets::script());
   replace(page, "@DATA@", script_safe(data.dump()));
   sim::write_file_atomically(out, page);
-  std::printf("wrote %s (%.1f MB; %zu episodes, tracks of %zu tasks)\n", out.string().c_str(),
-              static_cast<double>(page.size()) / 1e6, data["episodes"].size(),
-              data["tracks"].size());
+  if (data["about"].value("kind", "") == "training")
+    std::printf("wrote %s (%.1f MB; %zu training rows, %zu evaluations)\n", out.string().c_str(),
+                static_cast<double>(page.size()) / 1e6, data["train"].size(), data["eval"].size());
+  else
+    std::printf("wrote %s (%.1f MB; %zu episodes, tracks of %zu tasks)\n", out.string().c_str(),
+                static_cast<double>(page.size()) / 1e6, data["episodes"].size(),
+                data["tracks"].size());
   return 0;
 }
 

@@ -2,9 +2,9 @@
 # auvnav compare --report writes one self-contained report.html that Debian's headless Chromium
 # opens with no JavaScript error: its table holds summary.csv's numbers, choosing a task draws its
 # tracks (the canvas is not blank, and differs between two tasks), and the time slider moves the
-# moving spheres (the page's #selftest hook reports all of it); a run folder's report too. A
-# folder that is not a comparison, a cut episodes.csv and a cut or missing track file are refused
-# with the file named.
+# moving spheres (the page's #selftest hook reports all of it); a run folder's report and a
+# training run's curves too. A folder that is none of these, a cut episodes.csv and a cut or
+# missing track file are refused with the file named.
 set -eu
 AUVNAV=$1 SUITE=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -63,6 +63,24 @@ assert r["views"][0]["drawn"] > r["views"][0]["pixels"] // 50 and r["moving"]["m
 print("report of a run folder: ok")
 PY
 
+# A training run (the shipped SAC policy's logs) gets its curves: one chart a column of eval.csv
+# and train.csv, each drawn.
+mkdir -p "$OUT/training" && cp "$(dirname "$SUITE")/../../models/sac/train.csv" "$(dirname "$SUITE")/../../models/sac/eval.csv" "$OUT/training/"
+"$AUVNAV" report "$OUT/training" > "$OUT/training.log"
+grep -q "wrote $OUT/training/report.html (.* MB; [0-9]* training rows, [0-9]* evaluations)" "$OUT/training.log" || { cat "$OUT/training.log"; exit 1; }
+timeout 120 chromium --headless --no-sandbox --window-size=1300,1000 --virtual-time-budget=3000 \
+  --dump-dom "file://$OUT/training/report.html#selftest" > "$OUT/training_dom.html" 2>> "$OUT/chromium.log"
+/usr/bin/python3 - "$OUT/training_dom.html" "$OUT/training/train.csv" <<'PY'
+import csv, html, json, re, sys
+r = json.loads(html.unescape(re.search(r'<pre id="selftest"[^>]*>([^<]*)</pre>', open(sys.argv[1]).read()).group(1)))
+assert r["errors"] == [], r["errors"]
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert "success_rate" in r["curve_titles"] and "critic_loss" in r["curve_titles"], r["curve_titles"]
+assert max(r["curves"]) == len(rows), (r["curves"], len(rows))
+assert min(r["drawn"]) > 500, r["drawn"]
+print("report of a training run: ok")
+PY
+
 # refused WHAT DIR EXPECTED: auvnav report DIR fails naming EXPECTED, and writes no report.
 refused() {
   if "$AUVNAV" report "$2" --out "$OUT/refused.html" > /dev/null 2> "$OUT/$1.err"; then
@@ -72,7 +90,7 @@ refused() {
   test ! -e "$OUT/refused.html"
 }
 mkdir -p "$OUT/empty"
-refused "a folder that is not a comparison" "$OUT/empty" "$OUT/empty: not a comparison"
+refused "a folder that is not a comparison" "$OUT/empty" "$OUT/empty: not a comparison, a run or a training run"
 cp -r "$OUT/cmp" "$OUT/cut"
 head -c 200 "$OUT/cmp/episodes.csv" > "$OUT/cut/episodes.csv"
 refused "a cut episodes.csv" "$OUT/cut" "$OUT/cut/episodes.csv:2:"
