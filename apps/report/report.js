@@ -225,6 +225,8 @@
         m4.makeScale(edge, edge, edge).setPosition(v3(x, y, z));
         mesh.setMatrixAt(i, m4);
       });
+      mesh.instanceMatrix.needsUpdate = true;
+      mesh.frustumCulled = false;  // its bounds are the one unit cube's, not the instances'
       g.add(mesh);
     }
     if (scene_.seabed) g.add(seabedMesh(scene_.seabed));

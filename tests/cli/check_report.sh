@@ -63,6 +63,33 @@ assert r["views"][0]["drawn"] > r["views"][0]["pixels"] // 50 and r["moving"]["m
 print("report of a run folder: ok")
 PY
 
+# Map-file cells are drawn (instanced cubes): the pillars of pillar_field.yaml rasterized into an
+# OctoMap file and flown as a map-only world fill much of the picture.
+"$AUVNAV" map build "$(dirname "$SUITE")/../missions/pillar_field.yaml" --out "$OUT/pillars.bt" > /dev/null
+cat > "$OUT/mapped.yaml" <<YAML
+name: pillars-from-a-map
+start: {position: [0, 0, 0], heading_deg: 0, speed: 1.4}
+targets:
+  - {position: [34, 2, 0]}
+world:
+  bounds: {min: [-36, -36, -36], max: [36, 36, 36]}
+  map_files: [pillars.bt]
+limits: {max_steps: 100}
+YAML
+"$AUVNAV" run "$OUT/mapped.yaml" --controller los_pid --out "$OUT/mapped" > /dev/null || true
+"$AUVNAV" report "$OUT/mapped" > /dev/null
+timeout 120 chromium --headless --no-sandbox --enable-unsafe-swiftshader --window-size=1300,1000 \
+  --virtual-time-budget=5000 --dump-dom "file://$OUT/mapped/report.html#selftest" \
+  > "$OUT/mapped_dom.html" 2>> "$OUT/chromium.log"
+/usr/bin/python3 - "$OUT/mapped_dom.html" <<'PY'
+import html, json, re, sys
+r = json.loads(html.unescape(re.search(r'<pre id="selftest"[^>]*>([^<]*)</pre>', open(sys.argv[1]).read()).group(1)))
+assert r["errors"] == [], r["errors"]
+v = r["views"][0]
+assert v["drawn"] > v["pixels"] // 5, f"the map's cells are not drawn: {v}"
+print("report of a map-file world: ok")
+PY
+
 # A training run (the shipped SAC policy's logs) gets its curves: one chart a column of eval.csv
 # and train.csv, each drawn.
 mkdir -p "$OUT/training" && cp "$(dirname "$SUITE")/../../models/sac/train.csv" "$(dirname "$SUITE")/../../models/sac/eval.csv" "$OUT/training/"
