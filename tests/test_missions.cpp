@@ -427,7 +427,7 @@ double start_margin(const Mission& m, double keep_clear) {
   return worst;
 }
 
-// Without start_clear, a moving sphere's phase may begin it on the start (some of the paper's
+// Without start_clear, a moving sphere's phase may begin it near the start (some of the paper's
 // benchmark tasks began in contact); with it, every one begins as far off as static spheres
 // are placed, and the tasks that were clear anyway stay the same.
 TEST(Suite, StartClearKeepsMovingSpheresOffTheStartAtTimeZero) {
@@ -450,6 +450,17 @@ TEST(Suite, StartClearKeepsMovingSpheresOffTheStartAtTimeZero) {
     }
   }
   EXPECT_GT(crowded, 3);  // about 4 % of tasks
+  // Near the start is allowed without start_clear, on the hull never: every task can begin (task
+  // 297 of train_worlds began with a sphere on the hull, and no source could fly it).
+  for (int i = 0; i < 300; ++i) {
+    const Mission m = generate_mission(old, i);
+    EXPECT_NO_THROW(check_mission_geometry(m, maps::WorldMap(m.world), sim::Remus100Parameters{}))
+        << i;
+  }
+  const Mission task297 =
+      generate_mission(load_suite(AUVNAV_EXAMPLES_DIR "/suites/train_worlds.yaml"), 297);
+  EXPECT_NO_THROW(
+      check_mission_geometry(task297, maps::WorldMap(task297.world), sim::Remus100Parameters{}));
   for (const char* benchmark : {"dynamic100", "currents", "disturbances", "multi_target"})
     EXPECT_TRUE(load_suite(std::string(AUVNAV_EXAMPLES_DIR "/suites/") + benchmark + ".yaml")
                     .moving_start_clear)

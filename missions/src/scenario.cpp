@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <auvnav/maps/geometry.hpp>
 #include <auvnav/missions/scenario.hpp>
+#include <auvnav/sim/remus100.hpp>
 #include <auvnav/sim/rng.hpp>
 
 #include "world_families_impl.hpp"
@@ -34,6 +36,15 @@ double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p) {
 // The water kept around the start, for static spheres and (start_clear) moving ones at t = 0.
 bool clear_of_start(const Mission& m, const Vec3& c, double r, double keep_clear) {
   return (c - m.start.position).norm() >= r + keep_clear + 1.0;
+}
+
+// Whether a sphere overlaps the REMUS 100's hull at the start: the check every mission passes
+// before it is flown (check_mission_geometry), so such a task could not begin.
+bool touches_start_hull(const Mission& m, const Vec3& c, double r) {
+  const sim::Remus100Parameters p;
+  const maps::Capsule hull =
+      maps::hull_capsule(m.start.position, m.start.pitch, m.start.heading, p.length, p.diameter);
+  return maps::signed_distance(hull, maps::Sphere{c, r}) <= 0;
 }
 
 // Keeps obstacles off the start and the targets, and inside the workspace.
@@ -182,6 +193,8 @@ Mission draw_task(const ScenarioFamily& f, int index) {
         if (f.families.any() && !clip_to_structures(m, r, track)) continue;
         if (f.moving_start_clear && !clear_of_start(m, track->position(0.0), r, f.keep_clear))
           continue;
+        // Without start_clear a sphere may start near the vehicle, never on its hull.
+        if (touches_start_hull(m, track->position(0.0), r)) continue;
         m.world.moving.push_back({r, track});
         break;
       } catch (const std::invalid_argument&) {
