@@ -632,6 +632,20 @@ TEST(TrainingExamples, EveryConfigLoadsAndSaysWhatItIsFor) {
   EXPECT_LE(configs, 8);
 }
 
+// An unknown key of a config built on a base is named with the file, never with a line 0 (the
+// merged keys carry no line).
+TEST(TrainingExamples, AnUnknownKeyOverABaseNamesTheFileAndNoLineZero) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvnav-unknown-key-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "on_base.yaml").string();
+  std::ofstream(path) << "base: " AUVNAV_EXAMPLES_DIR "/training/cql_heads.yaml\nobservation: x\n";
+  const std::string said = message_of([&] { load_train_offline_config(path, "", {}); });
+  fs::remove_all(dir);
+  EXPECT_NE(said.find(path + ": observation: unknown key"), std::string::npos) << said;
+  EXPECT_EQ(said.find(":0:"), std::string::npos) << said;
+}
+
 // A count or weight out of its range is refused naming the key and the range, before anything
 // trains (updates_per_step: 1e9 trained for ever before the first environment step).
 TEST(TrainingExamples, OutOfRangeSettingsAreRefusedByKey) {

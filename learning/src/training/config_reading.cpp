@@ -146,6 +146,7 @@ void apply_set(YAML::Node& root, const std::string& assignment) {
 std::string place(const std::string& path, const YAML::Node& at) {
   for (const auto& [node, assignment] : t_set_values)
     if (node.is(at)) return "--set " + assignment;
+  if (at.Mark().is_null()) return path;  // a node the merge of the bases made: no line of its own
   return path + ":" + std::to_string(at.Mark().line + 1);
 }
 
