@@ -94,19 +94,12 @@ std::string file_name_of(const std::string& spec) {
 void record_task(const missions::ScenarioFamily& suite, int task,
                  const std::vector<std::string>& names, const controllers::Registry& registry,
                  const std::string& dir) {
-  const missions::Mission m = missions::generate_mission(suite, task);
-  const maps::WorldMap world(m.world);
-  auto vehicle = std::make_shared<const sim::Remus100>();
+  const TaskFlights t = fly_task(suite, task, names, registry);
   std::filesystem::create_directories(dir);
-  double longest = 0.0;  // s: the moving spheres' tracks are sampled over the longest flight
-  for (const std::string& name : names) {
-    auto c = registry.create_from_spec(name);
-    const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
-    sim::write_file_atomically(std::filesystem::path(dir) / (file_name_of(name) + ".csv"),
-                               missions::trajectory_csv(r));
-    longest = std::max(longest, r.summary.sim_time);
-  }
-  write_scene(std::filesystem::path(dir) / "scene.json", m, longest);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    sim::write_file_atomically(std::filesystem::path(dir) / (file_name_of(names[k]) + ".csv"),
+                               missions::trajectory_csv(t.flights[k]));
+  write_scene(std::filesystem::path(dir) / "scene.json", t.mission, t.longest);
 }
 
 }  // namespace

@@ -87,6 +87,20 @@ std::string track_file_name(int task) {
   return name;
 }
 
+TaskFlights fly_task(const missions::ScenarioFamily& suite, int task,
+                     const std::vector<std::string>& controllers,
+                     const controllers::Registry& registry) {
+  TaskFlights out{missions::generate_mission(suite, task), {}, 0.0};
+  const maps::WorldMap world(out.mission.world);
+  const auto vehicle = std::make_shared<const sim::Remus100>();
+  for (const std::string& name : controllers) {
+    auto c = registry.create_from_spec(name);
+    out.flights.push_back(missions::run_episode(out.mission, *c, vehicle, world));
+    out.longest = std::max(out.longest, out.flights.back().summary.sim_time);
+  }
+  return out;
+}
+
 void record_tracks(const missions::ScenarioFamily& suite,
                    const std::vector<std::string>& controllers,
                    const controllers::Registry& registry,
@@ -99,31 +113,27 @@ void record_tracks(const missions::ScenarioFamily& suite,
   for (const auto& [task, unused] : expected)
     tasks.push_back(task);
   std::filesystem::create_directories(dir);
-  auto vehicle = std::make_shared<const sim::Remus100>();
   missions::ParallelSettings settings;
   settings.threads = threads;
   settings.label = "tracks";
   settings.unit = "tasks";
   missions::run_parallel(tasks.size(), settings, [&](std::size_t i) {
     const int task = tasks[i];
-    const missions::Mission m = missions::generate_mission(suite, task);
-    const maps::WorldMap world(m.world);
+    const TaskFlights t = fly_task(suite, task, controllers, registry);
     nlohmann::json flights = nlohmann::json::array();
-    double longest = 0.0;  // s: the moving spheres' tracks are sampled over the longest flight
-    for (const std::string& name : controllers) {
-      auto c = registry.create_from_spec(name);
-      const missions::EpisodeResult r = missions::run_episode(m, *c, vehicle, world);
+    for (std::size_t k = 0; k < controllers.size(); ++k) {
+      const std::string& name = controllers[k];
+      const missions::EpisodeStatus status = t.flights[k].summary.status;
       const auto want = expected[task].find(name);
-      if (want != expected[task].end() && want->second != r.summary.status)
+      if (want != expected[task].end() && want->second != status)
         throw std::runtime_error("tracks: task " + std::to_string(task) + " flown by " + name +
-                                 " ended " + missions::to_string(r.summary.status) +
+                                 " ended " + missions::to_string(status) +
                                  " where the comparison had " + missions::to_string(want->second));
-      flights.push_back(track_json(name, r));
-      longest = std::max(longest, r.summary.sim_time);
+      flights.push_back(track_json(name, t.flights[k]));
     }
     const nlohmann::json file = {{"task", task},
-                                 {"mission", m.name},
-                                 {"scene", scene_json(m, longest, kSceneMaxVoxels, 80)},
+                                 {"mission", t.mission.name},
+                                 {"scene", scene_json(t.mission, t.longest, kSceneMaxVoxels, 80)},
                                  {"tracks", flights}};
     sim::write_file_atomically(std::filesystem::path(dir) / track_file_name(task), file.dump());
   });

@@ -21,6 +21,17 @@ inline constexpr int kTrackStride = 5;
 // t, x, y, z, yaw, pitch, clearance every kTrackStride steps as little-endian float32 in base64.
 nlohmann::json track_json(const std::string& controller, const missions::EpisodeResult& result);
 
+// A task flown again by every controller, in the order given: the flights a comparison made, bit
+// for bit, and the longest flight's time (the moving spheres' tracks are sampled over it).
+struct TaskFlights {
+  missions::Mission mission;
+  std::vector<missions::EpisodeResult> flights;
+  double longest = 0.0;  // s
+};
+TaskFlights fly_task(const missions::ScenarioFamily& suite, int task,
+                     const std::vector<std::string>& controllers,
+                     const controllers::Registry& registry);
+
 // Flies every task of `records` again with every controller (on `threads` threads; the flights
 // are the compared ones, bit for bit) and writes DIR/task-KKKK.json: the task's scene and one
 // track_json a controller, in `controllers`' order. Throws std::runtime_error naming the task and
